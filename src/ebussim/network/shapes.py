@@ -22,6 +22,9 @@ its edges and lines that cross share a junction:
 6. Plain XML nodes (``z`` from the elevation source) and edges (3-D shapes) in the net's UTM
    coordinates with a ``<location>`` (so sumolib/libsumo convert lon/lat), then netconvert.
 
+Roads that no shape drives (a depot's access road) are passed as ``extra_roads`` polylines;
+they enter step 1 like shapes, once in each direction, so they join the bus roads they meet.
+
 Traffic lights: at ``tls_nodes`` (lon/lat positions or node ids), and with ``tls_guess`` at
 every crossing, i.e. a junction with roads to four or more neighbours (not at T-junctions or
 where one line merges into another). This is decided here, not by ``netconvert --tls.guess``:
@@ -367,6 +370,37 @@ def _fmt(v):
     return f"{v:.2f}"
 
 
+#: An extra road must stay this close to the shapes' bounding box [m] (a road given as
+#: (lat, lon) lands thousands of km away and would make a continent-sized network).
+EXTRA_ROAD_MAX_M = 50_000.0
+
+
+def _extra_roads(extra_roads, shape_lon, shape_lat) -> list:
+    """``network_from_shapes(extra_roads=...)`` checked: a list of (lon, lat) arrays near the shapes."""
+    from ebussim.geodesy import haversine_m
+
+    if extra_roads is None:
+        return []
+    out = []
+    for i, road in enumerate(extra_roads):
+        try:
+            pts = np.asarray(road, dtype=float)
+        except (TypeError, ValueError):
+            pts = np.empty((0,))
+        if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2:
+            raise ParameterError(f"extra_roads[{i}]: give a road as a sequence of at least two (lon, lat) points")
+        lon, lat = pts[:, 0], pts[:, 1]
+        if not (np.isfinite(pts).all() and (np.abs(lon) <= 180).all() and (np.abs(lat) <= 85).all()):
+            raise ParameterError(f"extra_roads[{i}]: points must be (lon, lat) in degrees, longitude first")
+        far = haversine_m(lat, lon, np.clip(lat, shape_lat.min(), shape_lat.max()), np.clip(lon, shape_lon.min(), shape_lon.max()))
+        k = int(np.argmax(far))
+        if far[k] > EXTRA_ROAD_MAX_M:
+            raise ParameterError(f"extra_roads[{i}]: point ({lon[k]:.6f}, {lat[k]:.6f}) lies {far[k] / 1000:,.0f} km from the feed's "
+                                 "shapes; give (lon, lat) points near the network, longitude first")
+        out.append((lon, lat))
+    return out
+
+
 def _tls_node_ids(tls_nodes, nodes, junctions, proj_utm, offset, notes):
     if not tls_nodes:
         return set()
@@ -409,6 +443,7 @@ def network_from_shapes(
     tls_nodes=None,
     tls_guess: bool = True,
     snap_m: float = 8.0,
+    extra_roads=None,
 ) -> NetworkBuild:
     """Build a SUMO network from a feed's shapes and map its trips onto it.
 
@@ -424,6 +459,11 @@ def network_from_shapes(
         30 m) or node ids ``"n<k>"``.
     tls_guess : traffic lights at every crossing (junction with four or more neighbours; module doc).
     snap_m : points and lines closer than this are one.
+    extra_roads : roads that no trip of the feed drives but buses need, e.g. a depot's access
+        road (a network from shapes has only the roads of the shapes): a list of polylines, each
+        a sequence of ``(lon, lat)`` points [deg]. Each is built as a two-way road and joins the
+        bus roads where it comes within ``snap_m`` of them (start it on a shape's point, e.g. a
+        terminal, to connect it there).
 
     Returns
     -------
@@ -448,23 +488,33 @@ def network_from_shapes(
     notes = Notes()
     trips = select_trips(feed, trip_ids)
 
-    # polylines, one per distinct shape (or stop sequence)
+    # polylines, one per distinct shape (or stop sequence), then the extra roads both ways
     key_of, poly, shape_of, length_of = trip_polylines(feed, trips, notes)
     keys = list(poly)
-    all_lon = np.concatenate([poly[k][0] for k in keys])
-    all_lat = np.concatenate([poly[k][1] for k in keys])
+    roads = _extra_roads(extra_roads, np.concatenate([poly[k][0] for k in keys]), np.concatenate([poly[k][1] for k in keys]))
+    all_lon = np.concatenate([poly[k][0] for k in keys] + [r[0] for r in roads])
+    all_lat = np.concatenate([poly[k][1] for k in keys] + [r[1] for r in roads])
     utm = Utm.for_points(all_lon, all_lat)
     ux, uy = utm.forward(all_lon, all_lat)
     offset = (-math.floor(float(ux.min())), -math.floor(float(uy.min())))
     polylines_xy = []
-    for k in keys:
-        x, y = utm.forward(*poly[k])
+    for lon, lat in [poly[k] for k in keys] + roads:
+        x, y = utm.forward(lon, lat)
         polylines_xy.append((x + offset[0], y + offset[1]))
+    for x, y in polylines_xy[len(keys):]:
+        polylines_xy.append((x[::-1], y[::-1]))
 
     nodes, lines = planar_graph(polylines_xy, snap_m)
-    for k, seq in zip(keys, lines):
+    labels = [f"{k[0]} {k[1] if k[0] == 'shape' else ''}" for k in keys]
+    labels += [f"extra_roads[{i}]" for i in range(len(roads))] * 2
+    for label, seq in zip(labels, lines):
         if len(seq) < 2:
-            raise ParameterError(f"{k[0]} {k[1] if k[0] == 'shape' else ''}: all its points lie within snap_m={snap_m} m; it is no road")
+            raise ParameterError(f"{label}: all its points lie within snap_m={snap_m} m; it is no road")
+    on_bus_roads = {n for seq in lines[:len(keys)] for n in seq}
+    for i, seq in enumerate(lines[len(keys):len(keys) + len(roads)]):
+        if on_bus_roads.isdisjoint(seq):  # (extra roads joined only to each other are not looked for)
+            raise ParameterError(f"extra_roads[{i}]: meets no bus road; let it start or end on a shape "
+                                 f"(within snap_m={snap_m} m), e.g. at a terminal")
     ends = {seq[0] for seq in lines} | {seq[-1] for seq in lines}
     # junction candidates for traffic lights: nodes where lines meet or part
     deg = defaultdict(set)

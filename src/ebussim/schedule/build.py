@@ -77,6 +77,7 @@ def build_gtfs_scenario(
     lanes: int = 1,
     speed_kmh: float = 50.0,
     tls_lonlat=None,
+    extra_roads=None,
     name: str = "scenario",
 ) -> tuple[Scenario, object]:
     """Build the scenario; returns (Scenario, NetworkBuild).
@@ -87,6 +88,9 @@ def build_gtfs_scenario(
         terminal (no pull-out distance).
     lanes, speed_kmh, tls_lonlat : networks from shapes: lanes per direction, speed limit, and
         junctions to signalise as (lon, lat) pairs (default: guessed).
+    extra_roads : networks from shapes: two-way roads no trip drives, as polylines of (lon, lat)
+        points, e.g. the road from the depot to a terminal (the depot must lie on a bus road;
+        see :func:`ebussim.network.network_from_shapes`). An OSM network has its own roads.
     vehicle : catalogue bus of the fleet: its vType carries SUMO's Energy-model parameters mapped
         from the catalogue (:func:`ebussim.validation.sumo_energy.sumo_compatible`) and its length.
     max_deadhead_m : a bus may end one trip and start the next at another stop this close (as
@@ -108,10 +112,12 @@ def build_gtfs_scenario(
     elevation = _elevation(dem)
     work = out / "network"
     if osm is not None:
+        if extra_roads:
+            raise ParameterError("extra_roads: only for networks from shapes; an OSM extract has its own roads")
         nb = network_from_osm(osm, feed, work, trip_ids=base, elevation=elevation, name=name)
     else:
         nb = network_from_shapes(feed, work, trip_ids=base, elevation=elevation, name=name, lanes=lanes, speed_kmh=speed_kmh,
-                                 tls_nodes=tls_lonlat, tls_guess=tls_lonlat is None)
+                                 tls_nodes=tls_lonlat, tls_guess=tls_lonlat is None, extra_roads=extra_roads)
     # Frequency-expanded trips drive their template's route and stops.
     route_edges = {}
     stop_rows = []

@@ -97,6 +97,16 @@ def _path(net, a, b):
     return [e.getID() for e in path] if path else None
 
 
+def _shortest(net, paths, *, skip_last: bool):
+    """The shortest of the paths that exist (None if none): a pull-out's length leaves out its
+    last edge (the first trip's), a pull-in's its first (the last trip's)."""
+    def length(p):
+        return sum(net.getEdge(e).getLength() for e in (p[:-1] if skip_last else p[1:]))
+
+    paths = [p for p in paths if p is not None]
+    return min(paths, key=length) if paths else None
+
+
 def write_scenario(
     net_build,
     feed_trips: pd.DataFrame,
@@ -122,7 +132,10 @@ def write_scenario(
         (trip_id, stop_sequence, stop_id, arrival_s, departure_s).
     blocks : :func:`ebussim.schedule.blocks.chain_trips` output (trip_id, block, start_s, end_s).
     depot_xy : (x, y) in network coordinates; default: the first stop of each block's first
-        trip (pull-out and pull-in then have no length).
+        trip (pull-out and pull-in then have no length). The depot is put on the nearest bus
+        edge within 500 m; where the road is two-way, pull-out starts on whichever of its two
+        directions gives the shorter way to the first trip and pull-in ends on whichever is
+        reached sooner after the last.
     vtype : an lxml ``<vType>`` element for the buses (e.g. a catalogue bus mapped onto SUMO's
         Energy model); default: a plain bus type ``vtype_id``.
     """
@@ -148,13 +161,18 @@ def write_scenario(
     bus_stops = _bus_stops(st[st["trip_id"].isin(blocks["trip_id"])], net)
     stop_key = {(r.stop_id, r.lane_id): r.bus_stop for r in bus_stops.itertuples()}
 
-    depot_edge = None
+    depot_edges = None
     if depot_xy is not None:
         cands = net.getNeighboringEdges(depot_xy[0], depot_xy[1], r=500.0)
         cands = [(e, d) for e, d in cands if e.allows("bus")]
         if not cands:
             raise ParameterError(f"depot at {depot_xy}: no bus edge within 500 m; give a depot location on the network")
-        depot_edge = min(cands, key=lambda c: c[1])[0].getID()
+        near = min(cands, key=lambda c: c[1])[0]
+        # On a two-way road both directions pass the depot: a bus leaves on the one that leads
+        # to its first trip and comes back on the other, instead of driving to the end of the
+        # wrong one and back (a depot at a dead end would double the depot trip otherwise).
+        depot_edges = [near.getID()] + [e.getID() for e, _ in cands if e.getFromNode() == near.getToNode()
+                                        and e.getToNode() == near.getFromNode()]
 
     root = etree.Element("routes")
     # Buses drive within the SORT comfort limits (1 m/s^2 both ways); SUMO's bus defaults brake
@@ -192,7 +210,8 @@ def write_scenario(
         stop_elems = []
         first_trip = g.iloc[0]["trip_id"]
         start_edge = net_build.route_edges[first_trip][0]
-        pull_out = [start_edge] if depot_edge is None or not first_segment else _path(net, depot_edge, start_edge)
+        pull_out = ([start_edge] if depot_edges is None or not first_segment
+                    else _shortest(net, [_path(net, d, start_edge) for d in depot_edges], skip_last=True))
         if pull_out is None:
             notes.append(f"block {block}: no path from the depot to its first trip; it starts at the trip instead")
             pull_out = [start_edge]
@@ -218,7 +237,8 @@ def write_scenario(
                               "start_s": trip.start_s, "end_s": trip.end_s, "stops": len(tstops)})
         if not ok_trips:
             continue
-        pull_in = [edges[-1]] if depot_edge is None or last_segment[bus] != block else _path(net, edges[-1], depot_edge)
+        pull_in = ([edges[-1]] if depot_edges is None or last_segment[bus] != block
+                   else _shortest(net, [_path(net, edges[-1], d) for d in depot_edges], skip_last=False))
         if pull_in is None:
             notes.append(f"block {block}: no path back to the depot; it ends at its last stop")
             pull_in = [edges[-1]]
