@@ -2,8 +2,10 @@
 
 Each example is built with :func:`ebussim.schedule.build.build_gtfs_scenario` (what
 ``ebussim gtfs build`` runs), copied without the intermediate ``network/`` folder, large
-networks gzipped (SUMO reads ``.net.xml.gz``), then run in ``sumo`` for the whole day to
-record the stops reached and teleports in the example's README.
+networks and background-traffic route files gzipped (SUMO 1.28 reads ``.net.xml.gz`` and
+``.rou.xml.gz`` named in the sumocfg), then run in ``sumo`` for the whole day to record the
+stops reached and teleports (and, with background traffic, the cars and the peak number of
+vehicles on the road) in the example's README.
 
 Run: ``python tools/build_sumo_networks.py [--shared ../shared] [--only NAME ...]``
 """
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import gzip
+import re
 import shutil
 import subprocess
 import sys
@@ -28,6 +31,8 @@ from ebussim.schedule.traffic import teleports_from_log
 from ebussim.sumo import sumo_binary
 
 ROOT = Path(__file__).resolve().parents[1]
+#: Files above this size are stored gzipped (networks, background traffic).
+GZIP_ABOVE_BYTES = 2_000_000
 
 EXAMPLES = {
     "israel_2126_shapes": dict(
@@ -45,6 +50,20 @@ EXAMPLES = {
         source="Terre Haute Transit GTFS + the OpenStreetMap extract terre-haute.osm.xml.gz (data (c) OpenStreetMap contributors, ODbL)",
         how="network from OpenStreetMap cropped around routes 1952, 1958, 1995, GTFS map-matched onto it; depot at 39.4667 N, 87.4139 W",
         kwargs=dict(osm="gtfs/terre_haute/terre-haute.osm.xml.gz", routes=["1952", "1958", "1995"], depot_lonlat=(-87.4139, 39.4667)),
+    ),
+    # The benchmark network of the coupled run: >= 50 buses and >= 500 cars. Depot on the two-way
+    # road past The Pier, ~150 m from the city terminus (The Pier Cairns - Terminus, stops A-E,
+    # where most trips start); the terminus's own edges are the shapes' dead ends. Traffic: a
+    # fixed 200 cars/h, not "light" (2 per lane-km and hour = 733 cars/h on these 366 lane-km):
+    # on a network of only the bus roads, light traffic gridlocked (seed 0: 409 teleports,
+    # 2,479 cars still on the road at the end, 2,639 bus stops missed); 400/h ran clean but
+    # with waiting times rising (seed 1: 1 teleport), 550/h gridlocked (36 teleports).
+    "cairns_shapes": dict(
+        feed="gtfs/cairns_gtfs.zip", date="2014-06-10",
+        source="Sunbus Cairns (TransLink Queensland feed via mrcagney/gtfs_kit, MIT)",
+        how="network from the feed's GTFS shapes (no map data); depot at 16.9215 S, 145.7801 E (by The Pier city terminus)",
+        kwargs=dict(depot_lonlat=(145.7801, -16.9215), traffic=200.0, seed=0),
+        traffic_how="200 cars/h, seed 0; about a quarter of `--traffic light`, which gridlocks this network of bus roads only",
     ),
 }
 
@@ -67,26 +86,68 @@ def build_one(name, spec, shared: Path):
                 shutil.copy2(f, dest / f.name)
     cfg = dest / "scenario.sumocfg"
     net = dest / "scenario.net.xml"
-    if net.stat().st_size > 2_000_000:
-        with open(net, "rb") as a, gzip.open(str(net) + ".gz", "wb", compresslevel=9) as b:
-            shutil.copyfileobj(a, b)
-        net.unlink()
+    if net.stat().st_size > GZIP_ABOVE_BYTES:
+        _gzip(net)
         cfg.write_text(cfg.read_text().replace("scenario.net.xml", "scenario.net.xml.gz"))
+    traffic = dest / "traffic.rou.xml"
+    cars = None
+    if traffic.is_file():
+        # randomTrips/duarouter name the temporary build folder in their header comments.
+        text = traffic.read_text()
+        traffic.write_text(text.replace(str(Path(tmp).resolve()) + "/", "").replace(str(Path(tmp)) + "/", ""))
+        cars = len(re.findall(r"<vehicle ", text))
+        if traffic.stat().st_size > GZIP_ABOVE_BYTES:
+            _gzip(traffic)
+            cfg.write_text(re.sub(r"\btraffic\.rou\.xml\b(?!\.gz)", "traffic.rou.xml.gz", cfg.read_text()))
     # Paths in the sumocfg relative to its folder, so the example opens wherever it is.
     text = cfg.read_text()
     cfg.write_text(text.replace(str(Path(tmp).resolve()) + "/", "").replace(str(Path(tmp)) + "/", ""))
+    cmd = [str(sumo_binary("sumo")), "-c", cfg.name]
+    if cars is not None:
+        cmd += ["--summary-output", "summary.out.xml"]  # vehicles on the road, step by step
     t1 = time.perf_counter()
-    p = subprocess.run([str(sumo_binary("sumo")), "-c", cfg.name], capture_output=True, text=True, cwd=dest)
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=dest)
     run_s = time.perf_counter() - t1
     if p.returncode != 0:
         raise SystemExit(f"{name}: sumo failed:\n{p.stderr[-2000:]}")
     r = stops_reached(dest)
-    for out in ("stops.out.xml", "tripinfo.out.xml"):
+    peak = _peak_running(dest / "summary.out.xml") if cars is not None else None
+    for out in ("stops.out.xml", "tripinfo.out.xml", "summary.out.xml"):
         (dest / out).unlink(missing_ok=True)
     teleports = teleports_from_log(p.stdout + p.stderr)
+    unfinished = _still_running(p.stdout + p.stderr)
     ok = nb.trips[nb.trips["status"] == "ok"]
     fleet = pd.read_csv(dest / "fleet.csv")
     files = sorted(f.name for f in dest.iterdir())
+    buses = scen.blocks["bus"].nunique()
+    vehicles = (f", driven as {len(scen.blocks)} SUMO vehicles (a bus continues as a new vehicle where the network has no road "
+                "for its deadhead)" if len(scen.blocks) != buses else "")
+    rows = [
+        f"| network | {nb.n_nodes} junctions, {nb.n_edges} edges, {nb.length_stats['total_m'] / 1000:.1f} km; elevation: {nb.elevation} |",
+        f"| trips mapped | {len(ok)} of {len(nb.trips)} patterns, route / shape length {ok['length_ratio'].min():.3f} .. {ok['length_ratio'].max():.3f} |",
+        f"| day | {len(scen.trips)} trips in {buses} buses (peak {int(fleet.iloc[-1]['peak_simultaneous_trips'])} "
+        f"simultaneous trips){vehicles}; {len(scen.stops)} bus stops |",
+    ]
+    no_out = sum("no path from the depot" in n for n in scen.notes)
+    no_in = sum("no path back to the depot" in n for n in scen.notes)
+    if "depot_lonlat" in kw and (no_out or no_in):
+        rows.append(f"| depot | pull-out from the depot for {buses - no_out} of {buses} buses, pull-in for {buses - no_in} of {buses}; "
+                    "the others start or end at their terminus (a dead end of the network from shapes, no road to or from the depot) |")
+    if cars is not None:
+        rows.append(f"| background traffic | {cars} cars over the day ({spec.get('traffic_how', kw.get('traffic'))}), in "
+                    f"`{'traffic.rou.xml.gz' if (dest / 'traffic.rou.xml.gz').is_file() else 'traffic.rou.xml'}`; peak "
+                    f"{peak[0]} vehicles on the road at once (buses and cars) at {_hhmm(peak[1])} |")
+    end_note = (f"; {unfinished} vehicle{'s' if unfinished != 1 else ''} still on the road at the end"
+                if cars is not None and unfinished else "")
+    rows.append(f"| whole day in sumo | {int(r['stops_reached'].sum())} of {int(r['stops'].sum())} stops reached; {teleports} teleports"
+                f"{end_note}; {run_s:.1f} s wall |")
+    rows.append(f"| build | {build_s:.1f} s |")
+    if cars is None:
+        traffic_text = "No background\ntraffic is included (add it with `ebussim gtfs build ... --traffic light`)."
+    else:
+        traffic_text = ("The background\ntraffic (cars from SUMO's `randomTrips.py`, routed by `duarouter`) is listed in the "
+                        "sumocfg's route-files next to the buses.")
+    table = "\n".join(rows)
     readme = f"""# {name}
 
 {spec['source']}; service day {spec['date']}; {spec['how']}.
@@ -97,19 +158,47 @@ Open with `sumo-gui -c scenario.sumocfg`, run with `sumo -c scenario.sumocfg`.
 
 | | |
 |---|---|
-| network | {nb.n_nodes} junctions, {nb.n_edges} edges, {nb.length_stats['total_m'] / 1000:.1f} km; elevation: {nb.elevation} |
-| trips mapped | {len(ok)} of {len(nb.trips)} patterns, route / shape length {ok['length_ratio'].min():.3f} .. {ok['length_ratio'].max():.3f} |
-| day | {len(scen.trips)} trips in {len(scen.blocks)} buses (peak {int(fleet.iloc[-1]['peak_simultaneous_trips'])} simultaneous trips); {len(scen.stops)} bus stops |
-| whole day in sumo | {int(r['stops_reached'].sum())} of {int(r['stops'].sum())} stops reached; {teleports} teleports; {run_s:.1f} s wall |
-| build | {build_s:.1f} s |
+{table}
 
 Files: {', '.join(f'`{f}`' for f in files)}. `trips.csv`, `blocks.csv`, `stops.csv` and `fleet.csv` are the tables of the
-trips, the buses (blocks) with their pull-out and pull-in, the bus stops on lanes, and the fleet per route. No background
-traffic is included (add it with `ebussim gtfs build ... --traffic light`).
+trips, the buses (blocks) with their pull-out and pull-in, the bus stops on lanes, and the fleet per route. {traffic_text}
 """
     (dest / "README.md").write_text(readme)
-    print(f"{name}: {len(scen.trips)} trips, {len(scen.blocks)} buses, stops {int(r['stops_reached'].sum())}/{int(r['stops'].sum())}, "
-          f"{teleports} teleports; build {build_s:.1f} s, sumo {run_s:.1f} s -> {dest}")
+    extra = f", {cars} cars, peak {peak[0]} vehicles at {_hhmm(peak[1])}" if cars is not None else ""
+    print(f"{name}: {len(scen.trips)} trips, {buses} buses ({len(scen.blocks)} SUMO vehicles){extra}, stops "
+          f"{int(r['stops_reached'].sum())}/{int(r['stops'].sum())}, {teleports} teleports; build {build_s:.1f} s, "
+          f"sumo {run_s:.1f} s -> {dest}")
+
+
+def _gzip(path: Path):
+    """Replace ``path`` by ``path.gz`` (no timestamp in the header, so a rebuild gives the same bytes)."""
+    with open(path, "rb") as a, open(str(path) + ".gz", "wb") as raw, \
+            gzip.GzipFile(filename="", fileobj=raw, mode="wb", compresslevel=9, mtime=0) as b:
+        shutil.copyfileobj(a, b)
+    path.unlink()
+
+
+def _peak_running(summary: Path) -> tuple[int, float]:
+    """Most vehicles on the road at once in a run's ``--summary-output``, and when."""
+    from lxml import etree
+
+    best = (0, 0.0)
+    for _, el in etree.iterparse(str(summary), tag="step"):
+        n = int(el.get("running"))
+        if n > best[0]:
+            best = (n, float(el.get("time")))
+        el.clear()
+    return best
+
+
+def _still_running(log: str) -> int:
+    """Vehicles on the road when the run ended (SUMO's 'Running: N' statistic)."""
+    m = re.search(r"Running:\s*(\d+)", log)
+    return int(m.group(1)) if m else 0
+
+
+def _hhmm(t_s: float) -> str:
+    return f"{int(t_s // 3600):02d}:{int(t_s % 3600 // 60):02d}"
 
 
 def main(argv=None):
