@@ -1,54 +1,77 @@
 """Benchmark: the energy plugin's overhead on a libsumo run (ratio in one run).
 
 The same scenario stepped in libsumo with no plugin (the baseline) and with the energy plugin
-on every bus every step (:func:`ebussim.simulation.coupled.run_coupled`), both in their own
-process. Default: the shipped Terre Haute day (9 buses) with light background traffic built
-on the fly. The issue's target (<= 10 % overhead) is for a network with >= 50 buses and
->= 500 cars; this prints what it measures and says which case it is.
+on every bus every step (:func:`ebussim.simulation.coupled.run_coupled`), each in its own
+process, alternated ``--repeat`` times (this 2-core machine's timings wander by +-20 %; the
+median of each is compared). Default: the shipped ``cairns_shapes`` day (56 buses, 3,840
+background cars), the issue's target case (>= 50 buses, >= 500 cars; target <= 10 %).
 
-Run: ``python tools/bench_coupled.py [--scenario DIR] [--traffic light]``
+It prints the wall time of each, how much of the coupled run is spent inside SUMO's own step
+and how much in the plugin, per step. ``--batch-steps 1`` runs one kernel call per step.
+
+Run: ``python tools/bench_coupled.py [--scenario DIR] [--repeat 3] [--batch-steps 60]``
 """
 
 from __future__ import annotations
 
 import argparse
+import statistics
 import sys
 import tempfile
-import warnings
 from pathlib import Path
 
-from ebussim.simulation.coupled import run_coupled
+from lxml import etree
+
+from ebussim.simulation.coupled import run_coupled, scenario_buses
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def _cars(cfg: Path) -> int:
+    routes = etree.parse(str(cfg)).getroot().find("input/route-files").get("value").split(",")
+    n = 0
+    for r in routes:
+        p = cfg.parent / r.strip()
+        if p.name.startswith("traffic"):
+            import gzip
+
+            opener = gzip.open if p.suffix == ".gz" else open
+            with opener(p, "rb") as f:
+                n += f.read().count(b"<vehicle ")
+    return n
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scenario", help="a scenario folder (default: Terre Haute built with --traffic)")
-    ap.add_argument("--traffic", default="light")
+    ap.add_argument("--scenario", default=str(ROOT / "sumo_networks" / "cairns_shapes"))
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--batch-steps", type=int, default=60)
+    ap.add_argument("--end-s", type=float, default=None, help="stop at this simulation time (default: all buses home)")
     args = ap.parse_args(argv)
+    cfg = next(p for p in sorted(Path(args.scenario).glob("*.sumocfg")) if p.name != "run.sumocfg")
+    buses = scenario_buses(cfg)["bus"].nunique()
+    cars = _cars(cfg)
+    bare, coupled = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        if args.scenario:
-            cfg = next(Path(args.scenario).glob("*.sumocfg"))
-        else:
-            from ebussim.schedule.build import build_gtfs_scenario
-
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                scen, _ = build_gtfs_scenario(ROOT / "tests" / "data" / "gtfs" / "terre-haute-gtfs.zip", "2017-06-07",
-                                              Path(tmp) / "s", depot_lonlat=(-87.4139, 39.4667), traffic=args.traffic)
-            cfg = scen.sumocfg
-        cars = (cfg.parent / "traffic.rou.xml").read_text().count("<vehicle ") if (cfg.parent / "traffic.rou.xml").is_file() else 0
-        bare = run_coupled(cfg, Path(tmp) / "bare", plugin=False)
-        coupled = run_coupled(cfg, Path(tmp) / "coupled")
-    buses = len(coupled.buses)
-    print(f"{cfg.parent.name}: {buses} buses, {cars} cars, {coupled.steps:,} steps")
-    print(f"baseline, libsumo stepping only: {bare.wall_s:7.2f} s ({bare.wall_s / bare.steps * 1e6:6.1f} us a step)")
-    print(f"with the energy plugin:          {coupled.wall_s:7.2f} s (plugin {coupled.kernel_s:.2f} s, "
-          f"{coupled.kernel_s / coupled.steps * 1e6:6.1f} us a step)")
-    overhead = coupled.wall_s / bare.wall_s - 1
+        for k in range(args.repeat):
+            bare.append(run_coupled(cfg, Path(tmp) / f"bare{k}", plugin=False, end_s=args.end_s))
+            coupled.append(run_coupled(cfg, Path(tmp) / f"coupled{k}", batch_steps=args.batch_steps, end_s=args.end_s))
+            print(f"  run {k + 1}: bare {bare[-1].wall_s:6.2f} s, coupled {coupled[-1].wall_s:6.2f} s", file=sys.stderr)
+    steps = coupled[0].steps
+    b = statistics.median(r.wall_s for r in bare)
+    c = statistics.median(r.wall_s for r in coupled)
+    c_sumo = statistics.median(r.sumo_s for r in coupled)
+    c_plugin = statistics.median(r.kernel_s for r in coupled)
+    us = lambda s: s / steps * 1e6  # noqa: E731
+    print(f"{cfg.parent.name}: {buses} buses, {cars} cars, {steps:,} steps; median of {args.repeat} alternated runs")
+    print(f"baseline, libsumo stepping only: {b:7.2f} s ({us(b):6.1f} us a step)")
+    print(f"with the energy plugin:          {c:7.2f} s ({us(c):6.1f} us a step: SUMO's step {us(c_sumo):6.1f}, "
+          f"plugin {us(c_plugin):6.1f}; batch_steps {args.batch_steps})")
+    overhead = c / b - 1
     case = "target case" if buses >= 50 and cars >= 500 else "not the target case (needs >= 50 buses, >= 500 cars)"
-    print(f"overhead: {100 * overhead:.1f} % ({case}; target <= 10 %)")
+    verdict = "PASS" if overhead <= 0.10 else "MISS"
+    print(f"overhead: {100 * overhead:.1f} % ({case}; target <= 10 %: {verdict}); "
+          f"{c / steps * 1e3 / buses * 1e3:.1f} us per bus-step in all")
     return 0
 
 

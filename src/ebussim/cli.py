@@ -408,6 +408,47 @@ def cmd_gtfs_build(args) -> int:
     return 0
 
 
+def cmd_simulate(args) -> int:
+    """A whole day in traffic with the energy plugin, charging, tables and the SOC figures."""
+    from ebussim.day import simulate_day
+    from ebussim.report.day_figure import write_soc_figures
+    from ebussim.simulation.coupled import read_series
+
+    traffic = args.traffic
+    if traffic is not None:
+        try:
+            traffic = float(traffic)
+        except ValueError:
+            pass
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=traffic, traffic_seed=args.traffic_seed,
+                         vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
+                         ambient_c=args.ambient_c, progress=not args.quiet, end_s=args.end_s)
+    for w in caught:
+        print(f"warning: {w.message}", file=sys.stderr)
+    s = r.summary
+    figs = []
+    if not args.no_figures:
+        series = read_series(r.folder)
+        figs = write_soc_figures(series, Path(r.folder) / "figures", trips=r.trips, overnight=r.overnight_soc,
+                                 reserve_soc=args.reserve_soc, stranded=r.stranded if len(r.stranded) else None)
+    print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
+          f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
+    print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_kwh']:.1f} kWh, {s['revenue_kwh_per_km']:.3f} kWh/km; "
+          f"regen share of braking {100 * s['regen_share']:.0f} %; mean delay at the last stop {s['mean_delay_s']:.0f} s")
+    print(f"min SOC {100 * s['soc_min']:.1f} %; {s['stranded']} stranded below {100 * s['reserve_soc']:.0f} %; "
+          f"opportunity charging {s['opportunity_kwh']:.1f} kWh; overnight {s['overnight_kwh']:.1f} kWh, "
+          f"longest {s['overnight_h_max']:.2f} h")
+    cols = ["bus", "trips", "distance_km", "energy_kwh", "kwh_per_km", "charged_kwh", "soc_min", "soc_end", "stranded",
+            "overnight_h"]
+    print(r.blocks[[c for c in cols if c in r.blocks]].to_string(index=False, float_format=lambda x: f"{x:.3f}"))
+    print(r.chargers[["charger", "power_kw", "points", "sessions", "energy_dc_kwh", "plugged_h", "buses_waited",
+                      "left_uncharged"]].to_string(index=False, float_format=lambda x: f"{x:.2f}"))
+    print(f"\ntables, series and summary.json -> {r.folder}/" + (f"; {len(figs)} SOC figures in figures/" if figs else ""))
+    return 0
+
+
 def cmd_demo(args) -> int:
     """The Table 2 bus, fully loaded, on the standard bus cycles."""
     import pandas as pd
@@ -546,6 +587,23 @@ def build_parser() -> argparse.ArgumentParser:
     gb.add_argument("--vehicle", default="solaris_urbino12_platon", help="catalogue bus of the fleet (default: the Table 2 bus)")
     gb.add_argument("--run", action="store_true", help="then run the day in libsumo and count the stops reached and teleports")
     gb.set_defaults(func=cmd_gtfs_build)
+
+    sm = sub.add_parser("simulate", help="a whole day in SUMO traffic: energy every step, charging, stranded buses, tables")
+    sm.add_argument("scenario", help="scenario folder of `ebussim gtfs build` (or its .sumocfg)")
+    sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures")
+    sm.add_argument("--traffic", help="background traffic: none, light, heavy or vehicles per hour (default: as built)")
+    sm.add_argument("--traffic-seed", type=int, default=None, help="seed of regenerated traffic (default: --seed)")
+    sm.add_argument("--chargers", metavar="JSON", help="chargers at stops and the depot (default: none at stops; "
+                    "a 50 kW depot point per bus)")
+    sm.add_argument("--vehicle", help="catalogue bus for every bus (default: the scenario's vType)")
+    sm.add_argument("--soc-start", type=float, default=1.0, help="SOC at pull-out (default 1.0)")
+    sm.add_argument("--reserve-soc", type=float, default=0.2, help="a bus below this SOC is reported stranded (default 0.2)")
+    sm.add_argument("--ambient-c", type=float, default=20.0, help="ambient temperature for HVAC [degC] (default 20)")
+    sm.add_argument("--seed", type=int, default=42, help="SUMO's random seed (default 42); same seed, same result")
+    sm.add_argument("--end-s", type=float, default=None, help="stop at this simulation time [s] (default: all buses home)")
+    sm.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
+    sm.add_argument("--quiet", action="store_true", help="no progress bar")
+    sm.set_defaults(func=cmd_simulate)
     return p
 
 

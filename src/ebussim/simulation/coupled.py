@@ -1,167 +1,695 @@
 """The energy plugin in the traffic simulation: every SUMO step, one kernel call for all buses on the road.
 
-libsumo runs the scenario in a child process (see :mod:`ebussim.simulation.session`). Buses
-(vehicles with a ``bus`` parameter, as ``ebussim gtfs build`` writes them) are subscribed to at
-departure (speed and slope, read once per step for all of them); each step the kernel advances
-the buses on the road from their speed at the last step to their speed now. SOC and energy
-counters live in arrays per *bus*, so a bus that continues as a second SUMO vehicle keeps its
-battery. Teleports and SUMO's invalid values are filtered (a teleporting bus is treated as
-standing). The per-bus time series is flushed to Parquet in chunks of ``chunk_steps``.
+libsumo runs the scenario in a child process (one simulation per process; see
+:mod:`ebussim.simulation.session`). Buses are the vehicles with a ``bus`` parameter, as
+``ebussim gtfs build`` writes them; everything else is background traffic and costs the
+plugin nothing. Per step:
 
-This is the coupled core; charging at stops and the full-day bookkeeping build on it.
+1. buses that departed join the active set, buses that arrived leave it; state moves between
+   the per-bus arrays and the compact arrays of the buses on the road only when that set
+   changes;
+2. the speed (and, on networks with heights, the height) of every active bus that is not
+   standing at a stop is read with libsumo's getters (cheaper for SUMO than subscriptions);
+   the slope is Δz/Δs between consecutive positions (SUMO's own ``getSlope`` is unreliable on
+   junction lanes); a teleporting bus (SUMO's invalid values) counts as standing and its jump
+   is not booked;
+3. the energy kernel advances all active buses from the speed of the last step to the speed
+   now, with the charger power each one is offered. It runs on blocks of buffered steps
+   (:func:`ebussim.energy.run_trace`, bit-identical to one :func:`ebussim.energy.step` call
+   per step); a block ends at ``batch_steps`` or whenever a bus joins or leaves the road or a
+   charger's offer changes, so each step is advanced with exactly its own inputs;
+4. stop events (SUMO's stop-starting / stop-ending lists) snapshot the bus's counters (for the
+   trip table) and plug buses into the chargers of :mod:`ebussim.simulation.chargers`;
+5. a bus whose SOC falls below ``reserve_soc`` is recorded as stranded (time, place, block,
+   trip) and drives on.
+
+SOC and the energy counters are per *bus*, so a bus that continues as a second SUMO vehicle
+keeps its battery. The per-step series is flushed to Parquet every ``chunk_steps`` steps (each
+file written whole, then renamed into place, so a killed run leaves only readable chunks).
+
+Sign convention (as everywhere in ebussim): battery power and current > 0 is discharge.
 """
 
 from __future__ import annotations
 
+import math
 import multiprocessing as mp
 import os
+import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from lxml import etree
 
-from ebussim.errors import SumoError
+from ebussim.errors import ParameterError, SumoError
 from ebussim.simulation.session import wait_for_child as _wait
 
 INVALID = -1073741824.0
+J_PER_KWH = 3.6e6
 
+#: Columns of the per-step series (one row per bus on the road per step). A row at ``time_s``
+#: books the step that ends at ``time_s``; powers are step means [W], battery power > 0 is
+#: discharge. ``charger_power_w`` is what the battery accepted from a charger (DC);
+#: ``regen_power_w`` the regeneration it accepted; ``wheel_power_w`` < 0 is braking.
+SERIES = ("time_s", "bus", "speed_start_mps", "speed_mps", "slope_rad", "soc", "terminal_power_w", "current_a", "ocv_v",
+          "charger_power_w", "traction_power_w", "regen_power_w", "auxiliary_power_w", "loss_w", "unmet_power_w",
+          "wheel_power_w", "friction_brake_power_w")
+_FLOAT64 = {"time_s", "soc"}
+# series column <- energy-kernel output
+_SERIES_FROM_KERNEL = (("terminal_power_w", "terminal_power_w"), ("current_a", "current_a"), ("ocv_v", "ocv_v"),
+                       ("charger_power_w", "charger_used_w"), ("traction_power_w", "traction_electric_w"),
+                       ("auxiliary_power_w", "auxiliary_power_w"), ("loss_w", "loss_w"),
+                       ("unmet_power_w", "unmet_power_w"), ("wheel_power_w", "wheel_power_w"),
+                       ("friction_brake_power_w", "friction_brake_power_w"))  # the rest is stored as float32 (7 digits; sums are taken in float64)
 
 @dataclass
 class CoupledRun:
+    """What a coupled run gave. ``buses``: per bus the energy terms [kWh], distance, SOC start /
+    min / end, halts, teleports, first departure and last arrival; ``events``: one row per stop
+    (bus, vehicle, busStop, tripId, arrival, departure, timetable ``until``, counters at arrival
+    and at departure, SOC minimum since the previous event); ``chargers``: per stop charger;
+    ``stranded``: where and when buses reached the reserve."""
+
     folder: Path
-    buses: pd.DataFrame  # per bus: energy terms, distance, SOC start/min/end
-    series: list  # Parquet chunk files of the per-step series
+    buses: pd.DataFrame
+    events: pd.DataFrame
+    chargers: pd.DataFrame
+    stranded: pd.DataFrame
+    series: list
     steps: int
+    begin_s: float
+    end_s: float
     wall_s: float
     kernel_s: float  # of which in the energy plugin (kernel + bookkeeping)
+    sumo_energy: bool = False
+    dt_s: float = 1.0
+    sumo_s: float = 0.0  # of the wall time, inside libsumo's simulationStep
+    notes: list = field(default_factory=list)
 
 
-def _child(cfg, out_dir, vehicle_id, soc_start, chunk_steps, plugin, queue):
+def scenario_buses(sumocfg) -> pd.DataFrame:
+    """The buses of a scenario, read from its route files: one row per SUMO vehicle with a
+    ``bus`` parameter (vehicle, bus, vType, depart), in order of departure."""
+    cfg = Path(sumocfg)
+    root = etree.parse(str(cfg)).getroot()
+    el = root.find("input/route-files")
+    if el is None:
+        raise SumoError(f"{cfg}: no <route-files> in the configuration")
+    rows = []
+    for name in el.get("value", "").split(","):
+        name = name.strip()
+        if not name:
+            continue
+        path = cfg.parent / name
+        if not path.is_file():
+            raise SumoError(f"{cfg}: route file {name} is missing")
+        for _, veh in etree.iterparse(str(path), tag="vehicle"):
+            bus = next((p.get("value") for p in veh.iterfind("param") if p.get("key") == "bus"), None)
+            if bus is not None:
+                rows.append({"vehicle": veh.get("id"), "bus": bus, "vtype": veh.get("type", "DEFAULT_VEHTYPE"),
+                             "depart_s": float(veh.get("depart", "0"))})
+            veh.clear()
+    df = pd.DataFrame(rows, columns=["vehicle", "bus", "vtype", "depart_s"])
+    return df.sort_values("depart_s", kind="stable").reset_index(drop=True)
+
+
+class _Plugin:
+    """The per-step state and work of the energy plugin inside the child process.
+
+    Per step it only reads SUMO, calls the kernel and keeps references to the kernel's output
+    arrays; sums, tables and minima are taken per chunk, vectorised over thousands of steps.
+    """
+
+    def __init__(self, ls, cfg: dict, out: Path):
+        from ebussim.energy import run_trace
+        from ebussim.simulation.chargers import ChargerBank
+
+        self.ls = ls
+        self.out = out
+        self.names = cfg["bus_names"]
+        self.bus_of_vehicle = cfg["bus_of_vehicle"]
+        self.params = cfg["params"]
+        self.options = cfg["options"]
+        self.ambient_c = cfg["ambient_c"]
+        self.reserve = cfg["reserve_soc"]
+        self.chunk_steps = cfg["chunk_steps"]
+        self.sumo_energy = cfg["sumo_energy"]
+        self.run_trace = run_trace
+        self.elevation = cfg["elevation"]
+        self.batch = int(cfg["batch_steps"])
+        self.p_v: list = []  # buffered steps of the current active set: speeds, times, height changes
+        self.p_t: list = []
+        self.p_dz: list = []
+        self.p_sumo: list = []
+        n = len(self.names)
+        self.n = n
+        self.soc = np.full(n, float(cfg["soc_start"]))
+        self.charged_ws = np.zeros(n)  # DC energy from chargers, per bus (for the charger sessions)
+        self.offer_dc = np.zeros(n)  # DC power a charger offers [W]
+        self.teleports = np.zeros(n, dtype=int)
+        self.first_depart = np.full(n, np.nan)
+        self.last_arrive = np.full(n, np.nan)
+        self.stranded_flag = np.zeros(n, dtype=bool)
+        self.vehicles_left = np.bincount(list(self.bus_of_vehicle.values()), minlength=n)  # still to arrive
+        self.totals = {k: np.zeros(n) for k in SERIES[6:] if k not in ("current_a", "ocv_v")}
+        for k in ("chemical", "charge_as", "distance_m", "braking", "v3", "ke_pos", "halts", "moving_s", "sumo_wh"):
+            self.totals[k] = np.zeros(n)
+        self.soc_min = self.soc.copy()
+        self.active: list[str] = []  # SUMO vehicle ids on the road, in the order of the compact arrays
+        self.last: dict = {}  # SUMO vehicle -> (speed, z, valid) at its last step
+        # Values are read with libsumo's direct getters, not subscriptions: subscribed values
+        # cost SUMO time inside every step, a getter only when called. A bus standing at a stop
+        # has speed 0 until the stop ends and is not read meanwhile, except for the SUMO
+        # cross-check, which reads SUMO's own energy every step.
+        self.get_speed = ls.vehicle.getSpeed
+        self.get_z = lambda v, _p=ls.vehicle.getPosition3D: _p(v)[-1]  # [-1]: a teleporting bus gets (x, y)
+        self.get_energy = ls.vehicle.getElectricityConsumption
+        self.skip_standing = not self.sumo_energy
+        self.parked: set = set()
+        self.read_dirty = True
+        self.open_stop: dict[str, dict] = {}
+        self.events: list[dict] = []
+        self.stranded: list[dict] = []
+        self.cols = {k: [] for k in SERIES[2:]}
+        self.col_sumo: list = []
+        self.col_bus: list = []
+        self.col_t: list = []
+        self.col_m: list = []
+        self.series_files: list[str] = []
+        self.fresh = False
+        self.bank = ChargerBank(cfg["chargers"])
+        self._gather()
+
+    # -- moving state between the per-bus arrays and the compact arrays of the active buses --
+    def _scatter(self):
+        if len(self.a_idx):
+            self.soc[self.a_idx] = self.a_soc
+            self.charged_ws[self.a_idx] = self.a_charged
+        for j, v in enumerate(self.active):
+            self.last[v] = (float(self.a_v[j]), float(self.a_z[j]), bool(self.a_ok[j]))
+
+    def _gather(self):
+        i = np.array([self.bus_of_vehicle[v] for v in self.active], dtype=np.intp)
+        self.a_idx = i
+        self.a_soc = self.soc[i]
+        self.a_charged = self.charged_ws[i]
+        last = [self.last[v] for v in self.active]
+        self.a_v = np.array([x[0] for x in last], dtype=float)
+        self.a_z = np.array([x[1] for x in last], dtype=float)
+        self.a_ok = np.array([x[2] for x in last], dtype=bool)
+        self.fresh = not self.a_ok.all()
+        self.p = self.params.select(i)
+        self.a_offer = self.offer_dc[i] / self.p.charge_efficiency  # the kernel applies the bus's efficiency
+        self.slot = {v: j for j, v in enumerate(self.active)}
+        self.read_dirty = True
+
+    def _set_offer(self, changes: dict):
+        for b, p in changes.items():
+            self.offer_dc[b] = p
+        if changes and len(self.a_idx):
+            self.a_offer = self.offer_dc[self.a_idx] / self.p.charge_efficiency
+
+    def _charged(self, b: int) -> float:
+        hits = np.flatnonzero(self.a_idx == b)
+        return float(self.a_charged[hits[0]] if len(hits) else self.charged_ws[b])
+
+    # -- the step --
+    def step(self, t: float, arrived) -> None:
+        ls = self.ls
+        dep = ls.simulation.getDepartedIDList()
+        if dep:
+            dep = [v for v in dep if v in self.bus_of_vehicle]  # cars cost nothing
+        if arrived:
+            arrived = [v for v in arrived if v in self.slot]
+        if dep or arrived:
+            self._evaluate()  # the buffered steps belong to the old set of buses on the road
+            self._scatter()
+            for v in arrived:
+                self.parked.discard(v)
+                if v in self.open_stop:  # arrived while standing at its last stop
+                    self._stop_end(v, t)
+                self.active.remove(v)
+                self.last_arrive[self.bus_of_vehicle[v]] = t
+                self.vehicles_left[self.bus_of_vehicle[v]] -= 1
+                self.last.pop(v, None)
+            for v in dep:
+                self.active.append(v)
+                b = self.bus_of_vehicle[v]
+                if math.isnan(self.first_depart[b]):
+                    self.first_depart[b] = t
+                self.last[v] = (0.0, 0.0, False)
+            self._gather()
+        for v in ls.simulation.getStartingTeleportIDList():
+            if v in self.bus_of_vehicle:
+                self.teleports[self.bus_of_vehicle[v]] += 1
+        # A stop that ended in this step unplugs before the kernel books the step (the bus is
+        # moving off); a stop that started plugs in after it (the bus was still braking in).
+        for v in ls.simulation.getStopEndingVehiclesIDList():
+            if v in self.open_stop:
+                self._stop_end(v, t)
+        if self.active:
+            self._energy(t, len(self.active))
+        for v in ls.simulation.getStopStartingVehiclesIDList():
+            if v in self.slot:
+                self._stop_start(v, t)
+        if self.bank.timers and min(x[0] for x in self.bank.timers) <= t:
+            self._evaluate()
+            self._set_offer(self.bank.tick(t, self._charged))
+
+    def _energy(self, t: float, m: int):
+        """Read the active buses' speed (and height) for this step; the kernel runs on the
+        buffered steps in :meth:`_evaluate`."""
+        if self.read_dirty:  # the buses on the road that are not standing at a stop
+            self.read_j = np.array([j for j, v in enumerate(self.active) if v not in self.parked], dtype=np.intp)
+            self.read_v = [self.active[j] for j in self.read_j]
+            self.read_all = len(self.read_j) == m
+            self.read_dirty = False
+        k = len(self.read_j)
+        gs = self.get_speed
+        if self.read_all:
+            v1 = np.fromiter([gs(v) for v in self.read_v], float, m)
+        else:
+            v1 = np.zeros(m)
+            v1[self.read_j] = np.fromiter([gs(v) for v in self.read_v], float, k)
+        if self.elevation:
+            z1 = self.a_z.copy()  # standing buses keep their height
+            gz = self.get_z
+            z1[self.read_j] = np.fromiter([gz(v) for v in self.read_v], float, k)
+        else:
+            z1 = self.a_z
+        if v1.min() < -1.0 or self.fresh:  # SUMO's invalid values (teleport), or buses new on the road
+            ok = v1 > -1.0
+            v1[~ok] = 0.0
+            if self.elevation:
+                z1[~ok] = self.a_z[~ok]
+                fresh = ~(ok & self.a_ok)
+                self.a_z[fresh] = z1[fresh]  # no height change across a jump or at the first step
+            self.a_ok = ok
+            self.fresh = not ok.all()
+        self.p_v.append(v1)
+        self.p_t.append(t)
+        if self.elevation:
+            self.p_dz.append(z1 - self.a_z)
+            self.a_z = z1
+        if self.sumo_energy:
+            ge = self.get_energy
+            e = np.fromiter([ge(v) for v in self.active], float, m)
+            self.p_sumo.append(np.where(e > -1e9, e, 0.0) * (3600.0 / self.dt))  # Wh a step -> W
+        if len(self.p_v) >= self.batch:
+            self._evaluate()
+
+    def _evaluate(self):
+        """Run the energy kernel over the buffered steps of the current active set.
+
+        :func:`ebussim.energy.run_trace` on the block of steps gives the same numbers, bit for
+        bit, as :func:`ebussim.energy.step` called once per step (a test of the energy core
+        checks this); a block ends whenever the set of buses on the road or a charger's offer
+        changes, so every step sees the SOC, speed and charger it would see step by step.
+        """
+        n_steps = len(self.p_v)
+        if not n_steps:
+            return
+        m = len(self.a_idx)
+        dt = self.dt
+        speed = np.empty((n_steps + 1, m))
+        speed[0] = self.a_v
+        speed[1:] = self.p_v
+        if self.elevation:
+            # Slope from the height change over SUMO's (Euler) position update v1 dt.
+            grade = np.asarray(self.p_dz) / np.maximum(speed[1:] * dt, 1e-3)
+            np.clip(grade, -0.5, 0.5, out=grade)
+            slope = np.arcsin(grade)
+        else:
+            slope = np.zeros((n_steps, m))
+        r = self.run_trace(self.p, speed, dt, slope_rad=slope, ambient_c=self.ambient_c, charger_power_w=self.a_offer,
+                           soc_start=self.a_soc, options=self.options)
+        soc = r["soc"]
+        c = self.cols
+        c["speed_start_mps"].append(speed[:-1])
+        c["speed_mps"].append(speed[1:])
+        c["slope_rad"].append(slope)
+        c["soc"].append(soc)
+        for col, key in _SERIES_FROM_KERNEL:
+            c[col].append(r[key])
+        c["regen_power_w"].append(r["regen_electric_w"] - r["regen_curtailed_w"])
+        if self.sumo_energy:
+            self.col_sumo.append(np.asarray(self.p_sumo))
+        self.col_t.extend(self.p_t)
+        self.col_m.extend([m] * n_steps)
+        self.col_bus.extend([self.a_idx] * n_steps)
+        if self.bank.at_stop:
+            self.a_charged += r["charger_used_w"].sum(axis=0) * dt
+        self.a_soc = soc[-1].copy()
+        self.a_v = speed[-1].copy()
+        if soc.min() < self.reserve:
+            self._strand(soc)
+        self.p_v.clear()
+        self.p_t.clear()
+        self.p_dz.clear()
+        self.p_sumo.clear()
+
+    def _stop_start(self, v: str, t: float):
+        stops = self.ls.vehicle.getStops(v, 1)
+        if not stops:
+            return
+        sd = stops[0]
+        b = self.bus_of_vehicle[v]
+        ev = {"bus": self.names[b], "vehicle": v, "bus_stop": sd.stoppingPlaceID, "trip_id": sd.tripId,
+              "arrive_s": t, "depart_s": np.nan, "until_s": sd.until if sd.until > -1e9 else np.nan}
+        self.open_stop[v] = ev
+        self.events.append(ev)
+        if self.skip_standing:
+            self.parked.add(v)
+            self.read_dirty = True
+        if sd.stoppingPlaceID in self.bank.at_stop:
+            self._evaluate()  # the charger books energy up to now
+            self._set_offer(self.bank.arrive(b, sd.stoppingPlaceID, t, self._charged(b)))
+
+    def _stop_end(self, v: str, t: float):
+        ev = self.open_stop.pop(v)
+        if v in self.parked:
+            self.parked.discard(v)
+            self.read_dirty = True
+        ev["depart_s"] = t
+        b = self.bus_of_vehicle[v]
+        if b in self.bank.where:
+            self._evaluate()
+            self._set_offer(self.bank.depart(b, t, self._charged(b), self._charged))
+
+    def _strand(self, soc):
+        """Buses whose SOC fell below the reserve in the evaluated steps ``soc`` (steps x buses).
+
+        ``time_s``, ``soc``, ``trip_id`` and ``last_stop`` are those of the step it happened;
+        the position (edge, x/y, lon/lat) is read when the block is evaluated, ``placed_s``
+        (at most ``batch_steps`` later)."""
+        low = (soc < self.reserve) & ~self.stranded_flag[self.a_idx]
+        ls = self.ls
+        for j in np.flatnonzero(low.any(axis=0)):
+            k = int(np.argmax(low[:, j]))
+            b = int(self.a_idx[j])
+            v = self.active[j]
+            self.stranded_flag[b] = True
+            x, y = ls.vehicle.getPosition(v)
+            try:
+                lon, lat = ls.simulation.convertGeo(x, y)
+            except Exception:  # a network without a projection
+                lon, lat = np.nan, np.nan
+            last = next((e for e in reversed(self.events) if e["vehicle"] == v and e["arrive_s"] <= self.p_t[k]), {})
+            self.stranded.append({"bus": self.names[b], "vehicle": v, "time_s": self.p_t[k], "soc": float(soc[k, j]),
+                                  "trip_id": last.get("trip_id", ""), "last_stop": last.get("bus_stop", ""),
+                                  "edge": ls.vehicle.getRoadID(v),
+                                  "lane_pos_m": ls.vehicle.getLanePosition(v), "x_m": x, "y_m": y, "lon": lon, "lat": lat,
+                                  "placed_s": self.p_t[-1]})
+
+    # -- output --
+    def flush(self):
+        self._evaluate()
+        if not self.col_t:
+            return
+        m = np.array(self.col_m)
+        codes = np.concatenate(self.col_bus)
+        data = {k: np.concatenate([a.ravel() for a in v]) for k, v in self.cols.items()}
+        if self.sumo_energy:
+            data["sumo_power_w"] = np.concatenate([a.ravel() for a in self.col_sumo])
+        self._add_totals(codes, data)
+        df = pd.DataFrame({
+            "time_s": np.repeat(np.array(self.col_t), m),
+            "bus": pd.Categorical.from_codes(codes, categories=self.names),
+            **{k: (v if k in _FLOAT64 else v.astype(np.float32)) for k, v in data.items()},
+        })
+        for v in (*self.cols.values(), self.col_sumo, self.col_t, self.col_m, self.col_bus):
+            v.clear()
+        path = self.out / f"series_{len(self.series_files):04d}.parquet"
+        tmp = path.with_suffix(".parquet.part")
+        df.to_parquet(tmp, index=False)
+        os.replace(tmp, path)  # whole files only: a killed run leaves no half-written chunk
+        self.series_files.append(str(path))
+
+    def _add_totals(self, codes, d):
+        dt = self.dt
+        tot = self.totals
+
+        def add(key, x):
+            tot[key] += np.bincount(codes, weights=x, minlength=self.n)
+
+        for k in ("terminal_power_w", "charger_power_w", "traction_power_w", "regen_power_w", "auxiliary_power_w",
+                  "loss_w", "unmet_power_w", "friction_brake_power_w"):
+            add(k, d[k] * dt)
+        add("chemical", d["ocv_v"] * d["current_a"] * dt)
+        add("charge_as", d["current_a"] * dt)
+        v0, v1 = d["speed_start_mps"], d["speed_mps"]
+        add("distance_m", v1 * dt)
+        add("braking", np.maximum(-d["wheel_power_w"], 0.0) * dt)
+        vm = 0.5 * (v0 + v1)
+        add("v3", vm ** 3 * dt)
+        add("ke_pos", positive_work_j_per_kg(v0, v1, d["slope_rad"], dt, self.options.gravity_mps2))
+        add("halts", ((v0 > 0.1) & (v1 <= 0.1)).astype(float))
+        add("moving_s", (v1 > 0.1) * dt)
+        if "sumo_power_w" in d:
+            add("sumo_wh", d["sumo_power_w"] * dt / 3600.0)
+        np.minimum.at(self.soc_min, codes, d["soc"])
+
+    def result(self):
+        self._scatter()
+        tot = self.totals
+        kwh = lambda k: tot[k] / J_PER_KWH  # noqa: E731
+        buses = pd.DataFrame({
+            "bus": self.names, "terminal_kwh": kwh("terminal_power_w"), "traction_kwh": kwh("traction_power_w"),
+            "regen_kwh": kwh("regen_power_w"), "auxiliary_kwh": kwh("auxiliary_power_w"), "loss_kwh": kwh("loss_w"),
+            "charged_kwh": kwh("charger_power_w"), "chemical_kwh": kwh("chemical"), "unmet_kwh": kwh("unmet_power_w"),
+            "braking_kwh": kwh("braking"), "friction_kwh": kwh("friction_brake_power_w"),
+            "charge_ah": tot["charge_as"] / 3600.0, "distance_km": tot["distance_m"] / 1000.0, "v3_dt": tot["v3"],
+            "ke_pos_j_per_kg": tot["ke_pos"], "halts": tot["halts"].astype(int), "moving_s": tot["moving_s"],
+            "sumo_kwh": tot["sumo_wh"] / 1000.0, "soc_min": self.soc_min, "soc_end": self.soc,
+            "teleports": self.teleports, "first_depart_s": self.first_depart, "last_arrive_s": self.last_arrive,
+            "stranded": self.stranded_flag, "home": self.vehicles_left == 0,
+        })
+        events = pd.DataFrame(self.events, columns=["bus", "vehicle", "bus_stop", "trip_id", "arrive_s", "depart_s", "until_s"])
+        stranded = pd.DataFrame(self.stranded, columns=["bus", "vehicle", "time_s", "soc", "trip_id", "last_stop", "edge",
+                                                        "lane_pos_m", "x_m", "y_m", "lon", "lat", "placed_s"])
+        return buses, events, stranded
+
+
+def positive_work_j_per_kg(v0, v1, slope_rad, dt_s, gravity_mps2):
+    """Per step, the positive part of the kinetic plus potential energy change per kg
+    (``dv^2/2 + g dh``, dh = sin(slope) v1 dt): the numerator of the characteristic acceleration."""
+    return np.maximum(0.5 * (v1 * v1 - v0 * v0) + gravity_mps2 * np.sin(slope_rad) * v1 * dt_s, 0.0)
+
+
+def _progress(t: float, begin: float, end: float, on_road: int, soc_min: float, stranded: int):
+    frac = 0.0 if end <= begin else min(1.0, max(0.0, (t - begin) / (end - begin)))
+    bar = "#" * int(frac * 30)
+    hh = lambda s: f"{int(s // 3600):02d}:{int(s % 3600 // 60):02d}"  # noqa: E731
+    sys.stderr.write(f"\r[{bar:<30}] {100 * frac:3.0f} %  {hh(t)} of {hh(end)}  {on_road:3d} buses on the road  "
+                     f"min SOC {100 * soc_min:5.1f} %  {stranded} stranded ")
+    sys.stderr.flush()
+
+
+def _child(cfg: dict, queue):
     try:
         from ebussim.sumo import sumo_home
 
         os.environ["SUMO_HOME"] = str(sumo_home())
-        import libsumo
+        import libsumo as ls
 
-        from ebussim.energy import step as kernel_step
-        from ebussim.vehicle import bus_parameters, get_vehicle
-
-        out = Path(out_dir)
+        out = Path(cfg["out_dir"])
         out.mkdir(parents=True, exist_ok=True)
-        libsumo.start(["sumo", "-c", str(cfg), "--no-warnings", "true", "--no-step-log", "true"])
-        dt = libsumo.simulation.getDeltaT()
-        vehicle = get_vehicle(vehicle_id)
-        bus_index = {}  # bus name -> index into the state arrays
-        veh_bus = {}  # SUMO vehicle id -> bus index
-        cap = 64
-        soc = np.full(cap, float(soc_start))
-        soc_min = soc.copy()
-        last_v = {}
-        totals = {k: np.zeros(cap) for k in ("terminal_kwh", "traction_kwh", "regen_kwh", "auxiliary_kwh", "loss_kwh", "distance_km")}
-        params_all = None
-        cache = {}
-        rows = {k: [] for k in ("time_s", "bus", "speed_mps", "slope_rad", "terminal_power_w", "current_a", "soc")}
-        series = []
+        (out / "simulation.pid").write_text(str(os.getpid()))
+        # SUMO's own messages (loading, statistics) go to sumo.log; stderr keeps the progress bar.
+        log = os.open(str(out / "sumo.log"), os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        sys.stdout.flush()
+        os.dup2(log, 1)
+        args = ["sumo", "-c", cfg["sumocfg"], "--no-warnings", "true", "--no-step-log", "true"]
+        # SUMO's own outputs into the output folder, never into the scenario (a shipped example).
+        args += ["--stop-output", str(out / "stops.out.xml"), "--tripinfo-output", str(out / "tripinfo.out.xml")]
+        if cfg["seed"] is not None:
+            args += ["--seed", str(int(cfg["seed"]))]
+        for k, v in cfg.get("sumo_options", {}).items():
+            args += [f"--{k}", str(v)]
+        ls.start(args)
+        dt = ls.simulation.getDeltaT()
+        begin = ls.simulation.getTime()
+        end_s = cfg["end_s"]
+        plugin = _Plugin(ls, cfg, out) if cfg["plugin"] else None
+        if plugin is not None:
+            plugin.dt = dt
+        bus_vehicles = set(cfg["bus_of_vehicle"])
+        left = len(bus_vehicles)
         steps = 0
         kernel_s = 0.0
+        last_print = 0.0
+        progress_end = cfg["progress_end_s"] or begin + 1.0
         t0 = time.perf_counter()
-        while libsumo.simulation.getMinExpectedNumber() > 0:
-            libsumo.simulationStep()
+        t = begin
+        sumo_s = 0.0
+        while left > 0 and ls.simulation.getMinExpectedNumber() > 0 and (end_s is None or t < end_s):
+            s0 = time.perf_counter()
+            ls.simulationStep()
+            sumo_s += time.perf_counter() - s0
             steps += 1
-            if not plugin:
+            t = ls.simulation.getTime()
+            if plugin is None:
+                arr = ls.simulation.getArrivedIDList()
+                if arr:
+                    left -= sum(1 for v in arr if v in bus_vehicles)
                 continue
             k0 = time.perf_counter()
-            for vid in libsumo.simulation.getDepartedIDList():
-                bus = libsumo.vehicle.getParameter(vid, "bus")
-                if not bus:
-                    continue  # background traffic
-                if bus not in bus_index:
-                    bus_index[bus] = len(bus_index)
-                    if len(bus_index) > cap:
-                        raise SumoError("more than 64 buses: raise the capacity")  # noqa: TRY301
-                veh_bus[vid] = bus_index[bus]
-                libsumo.vehicle.subscribe(vid, [libsumo.VAR_SPEED, libsumo.VAR_SLOPE])
-                last_v[vid] = 0.0
-            res = libsumo.vehicle.getAllSubscriptionResults()
-            ids = [v for v in res if v in veh_bus]
-            if ids:
-                if params_all is None or len(bus_index) != params_all.n_buses:
-                    params_all = bus_parameters([vehicle] * len(bus_index))
-                    cache.clear()
-                idx = np.array([veh_bus[v] for v in ids])
-                key = tuple(idx)
-                if key not in cache:
-                    cache = {key: params_all.select(idx)}
-                p = cache[key]
-                v1 = np.array([res[v][libsumo.VAR_SPEED] for v in ids])
-                slope_deg = np.array([res[v][libsumo.VAR_SLOPE] for v in ids])
-                v0 = np.array([last_v[v] for v in ids])
-                bad = (v1 == INVALID) | ~np.isfinite(v1)
-                v1 = np.where(bad, 0.0, np.maximum(v1, 0.0))
-                v0 = np.where(bad, 0.0, v0)
-                slope = np.where((slope_deg == INVALID) | ~np.isfinite(slope_deg) | bad, 0.0, np.radians(slope_deg))
-                r = kernel_step(p, soc[idx], v0, v1, dt, slope_rad=slope)
-                soc[idx] = r["soc"]
-                soc_min[idx] = np.minimum(soc_min[idx], r["soc"])
-                # A bus is on the road as one vehicle at a time, so idx has no repeats: plain
-                # fancy-index updates (np.add.at is ten times slower).
-                j = 1.0 / 3.6e6 * dt
-                totals["terminal_kwh"][idx] += r["terminal_power_w"] * j
-                totals["traction_kwh"][idx] += r["traction_electric_w"] * j
-                totals["regen_kwh"][idx] += (r["regen_electric_w"] - r["regen_curtailed_w"]) * j
-                totals["auxiliary_kwh"][idx] += r["auxiliary_power_w"] * j
-                totals["loss_kwh"][idx] += r["loss_w"] * j
-                totals["distance_km"][idx] += r["speed_mps"] * (dt / 1000.0)
-                for v, s in zip(ids, v1):
-                    last_v[v] = s
-                now = libsumo.simulation.getTime()
-                rows["time_s"].append(np.full(len(ids), now))
-                rows["bus"].append(idx)
-                rows["speed_mps"].append(v1)
-                rows["slope_rad"].append(slope)
-                rows["terminal_power_w"].append(r["terminal_power_w"])
-                rows["current_a"].append(r["current_a"])
-                rows["soc"].append(r["soc"])
-            if steps % chunk_steps == 0 and rows["time_s"]:
-                series.append(_flush(rows, out, len(series)))
+            arr = ls.simulation.getArrivedIDList()
+            if arr:
+                left -= sum(1 for v in arr if v in bus_vehicles)
+            plugin.step(t, arr)
+            if steps % plugin.chunk_steps == 0:
+                plugin.flush()
+            if cfg["progress"] and k0 - last_print > 0.5:
+                last_print = k0
+                low = float(min(plugin.soc.min(), plugin.a_soc.min() if len(plugin.a_soc) else 1.0))
+                _progress(t, begin, progress_end, len(plugin.active), low, len(plugin.stranded))
             kernel_s += time.perf_counter() - k0
-        if rows["time_s"]:
-            series.append(_flush(rows, out, len(series)))
         wall = time.perf_counter() - t0
-        libsumo.close()
-        names = sorted(bus_index, key=bus_index.get)
-        n = len(names)
-        table = pd.DataFrame({"bus": names, **{k: v[:n] for k, v in totals.items()},
-                              "soc_start": soc_start, "soc_min": soc_min[:n], "soc_end": soc[:n]})
-        queue.put(("ok", (table, [str(s) for s in series], steps, wall, kernel_s)))
-    except Exception as e:
+        ls.close()
+        if plugin is None:
+            queue.put(("ok", (None, None, None, None, [], steps, begin, t, wall, 0.0, dt, sumo_s)))
+            return
+        plugin.flush()
+        if cfg["progress"]:
+            _progress(t, begin, t, 0, float(plugin.soc.min()), len(plugin.stranded))
+            sys.stderr.write("\n")
+        plugin.bank.close(t, plugin._charged)
+        buses, events, stranded = plugin.result()
+        chargers = plugin.bank.table(t - begin)
+        queue.put(("ok", (buses, events, chargers, stranded, plugin.series_files, steps, begin, t, wall, kernel_s, dt,
+                          sumo_s)))
+    except Exception as e:  # handed to the parent, which raises it as a typed error
         queue.put(("error", f"{type(e).__name__}: {e}"))
 
 
-def _flush(rows, out: Path, k: int) -> Path:
-    df = pd.DataFrame({c: np.concatenate(v) for c, v in rows.items()})
-    for v in rows.values():
-        v.clear()
-    path = out / f"series_{k:04d}.parquet"
-    df.to_parquet(path, index=False)
-    return path
+def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None, options=None, chargers=(),
+                soc_start: float = 1.0, reserve_soc: float = 0.2, seed: int | None = 42, ambient_c: float = 20.0,
+                sumo_energy: bool = False, chunk_steps: int = 3600, plugin: bool = True, end_s: float | None = None,
+                progress: bool = False, sumo_options: dict | None = None, batch_steps: int = 60,
+                timeout_s: float = 7200.0) -> CoupledRun:
+    """Run a scenario with the energy plugin on every bus every step.
 
+    vehicle_id : catalogue bus for every bus; default: the bus's SUMO vType id if the catalogue
+        has it (``ebussim gtfs build`` names the vType after the catalogue bus).
+    params : a :class:`~ebussim.energy.kernel.BusParameters` with one row per bus of
+        :func:`scenario_buses` (in order of first departure), instead of the catalogue.
+    chargers : :class:`~ebussim.simulation.chargers.Charger` list; stop chargers act here.
+    reserve_soc : a bus below this SOC is recorded as stranded (and drives on).
+    seed : SUMO's random seed (``None``: the configuration's).
+    sumo_energy : also book SUMO's own per-step electricity (the vType needs SUMO's Energy
+        model; used by the cross-check).
+    plugin : False steps the same scenario in libsumo with no plugin (the benchmark's baseline).
+    batch_steps : the kernel runs on blocks of at most this many buffered steps (identical
+        numbers; a block also ends when a bus joins or leaves the road or a charger's offer
+        changes, and near the reserve SOC every step is its own block). 1 = a kernel call per step.
+    """
+    from ebussim.energy.kernel import BusParameters, KernelOptions
 
-def run_coupled(sumocfg, out_dir, *, vehicle_id="solaris_urbino12_platon", soc_start=1.0, chunk_steps=3600,
-                plugin=True, timeout_s=3600.0) -> CoupledRun:
-    """Run the scenario with the energy plugin on every bus (``plugin=False``: bare stepping, for timing)."""
     cfg = Path(sumocfg).resolve()
     if not cfg.is_file():
         raise SumoError(f"{cfg}: no such SUMO configuration")
+    if not 0.0 <= soc_start <= 1.0:
+        raise ParameterError(f"soc_start = {soc_start}: give a state of charge in [0, 1]")
+    if not 0.0 <= reserve_soc < 1.0:
+        raise ParameterError(f"reserve_soc = {reserve_soc}: give a state of charge in [0, 1)")
+    if not (isinstance(batch_steps, int) and batch_steps >= 1):
+        raise ParameterError(f"batch_steps = {batch_steps!r}: give a whole number of steps >= 1")
+    if not (isinstance(chunk_steps, int) and chunk_steps >= 1):
+        raise ParameterError(f"chunk_steps = {chunk_steps!r}: give a whole number of steps >= 1")
+    vehicles = scenario_buses(cfg)
+    if vehicles.empty:
+        raise SumoError(f"{cfg}: no vehicle has a 'bus' parameter; build the scenario with ebussim gtfs build")
+    first = vehicles.drop_duplicates("bus")
+    names = list(first["bus"])
+    bus_index = {b: i for i, b in enumerate(names)}
+    if params is None:
+        params = _catalogue_params(first, vehicle_id)
+    elif not isinstance(params, BusParameters) or params.n_buses != len(names):
+        raise ParameterError(f"params: give BusParameters for the {len(names)} buses of {cfg.name} "
+                             "(in the order of ebussim.simulation.coupled.scenario_buses)")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    for old in list(out.glob("series_*.parquet")) + list(out.glob("series_*.part")):
+        old.unlink()  # a rerun into the same folder must not mix in another run's chunks
+    progress_end = None
+    tm = etree.parse(str(cfg)).getroot().find("time/end")
+    if tm is not None:
+        progress_end = float(tm.get("value"))
+    child_cfg = dict(
+        sumocfg=str(cfg), out_dir=str(out), bus_names=names,
+        bus_of_vehicle={v: bus_index[b] for v, b in zip(vehicles["vehicle"], vehicles["bus"])},
+        params=params, options=options or KernelOptions(), chargers=list(chargers), soc_start=float(soc_start),
+        reserve_soc=float(reserve_soc), seed=seed, ambient_c=float(ambient_c), sumo_energy=bool(sumo_energy),
+        chunk_steps=chunk_steps, plugin=bool(plugin), end_s=end_s, progress=bool(progress), progress_end_s=progress_end,
+        sumo_options=dict(sumo_options or {}), batch_steps=batch_steps, elevation=net_has_elevation(cfg),
+    )
     ctx = mp.get_context("spawn")
     q = ctx.Queue()
-    proc = ctx.Process(target=_child, args=(str(cfg), str(out_dir), vehicle_id, soc_start, chunk_steps, plugin, q), daemon=True)
+    proc = ctx.Process(target=_child, args=(child_cfg, q), daemon=True)
     proc.start()
-    status, payload = _wait(q, proc, timeout_s, cfg)
+    try:
+        status, payload = _wait(q, proc, timeout_s, cfg)
+    except SumoError as e:
+        done = sorted(out.glob("series_*.parquet"))
+        raise SumoError(f"{e}; {len(done)} series chunk(s) in {out} are complete and readable "
+                        "(ebussim.simulation.coupled.read_series)") from None
     proc.join(timeout=30)
     if status != "ok":
         raise SumoError(f"{cfg}: the coupled run failed: {payload}")
-    table, series, steps, wall, kernel_s = payload
-    return CoupledRun(Path(out_dir), table, [Path(s) for s in series], steps, wall, kernel_s)
+    buses, events, chargers_t, stranded, series, steps, begin, end, wall, kernel_s, dt, sumo_s = payload
+    if buses is not None:
+        buses.insert(1, "soc_start", float(soc_start))
+    return CoupledRun(out, buses, events, chargers_t, stranded, [Path(s) for s in series], steps, begin, end, wall,
+                      kernel_s, bool(sumo_energy), dt, sumo_s)
+
+
+def net_has_elevation(sumocfg) -> bool:
+    """Whether the scenario's network has heights (3-D lane shapes); on a flat one the plugin
+    subscribes to speeds only (each subscribed value costs SUMO time every step)."""
+    import gzip
+    import re
+
+    cfg = Path(sumocfg)
+    el = etree.parse(str(cfg)).getroot().find("input/net-file")
+    if el is None:
+        raise SumoError(f"{cfg}: no <net-file> in the configuration")
+    net = cfg.parent / el.get("value")
+    opener = gzip.open if net.suffix == ".gz" else open
+    three_d = re.compile(rb'shape="[-0-9.e]+,[-0-9.e]+,[-0-9.e]+[ "]')
+    with opener(net, "rb") as f:
+        tail = b""
+        while chunk := f.read(1 << 22):
+            if three_d.search(tail + chunk):
+                return True
+            tail = chunk[-200:]
+    return False
+
+
+def _catalogue_params(first: pd.DataFrame, vehicle_id):
+    from ebussim.errors import VehicleError
+    from ebussim.vehicle import bus_parameters, get_vehicle
+
+    cache = {}
+    chosen = []
+    for vt in first["vtype"]:
+        key = vehicle_id or vt
+        if key not in cache:
+            try:
+                cache[key] = get_vehicle(key)
+            except VehicleError:
+                raise VehicleError(f"bus vType {vt!r} is not in the vehicle catalogue; give vehicle_id (--vehicle) "
+                                   "with a catalogue bus, see `ebussim vehicles`") from None
+        chosen.append(cache[key])
+    return bus_parameters(chosen)
+
+
+def read_series(out_dir) -> pd.DataFrame:
+    """The per-step series of a coupled run (all complete chunks, also of a run that was killed)."""
+    files = sorted(Path(out_dir).glob("series_*.parquet"))
+    if not files:
+        raise SumoError(f"{out_dir}: no series chunks (series_*.parquet)")
+    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)

@@ -8,9 +8,10 @@ from ebussim.validation.sumo_energy import (
     sumo_binary,
     sumo_compatible,
     sumo_home,
+    with_sumo_battery,
 )
 
 __all__ = [
     "SumoCompatible", "compare", "crosscheck", "run_emissions_driving_cycle", "sumo_binary",
-    "sumo_compatible", "sumo_home",
+    "sumo_compatible", "sumo_home", "with_sumo_battery",
 ]

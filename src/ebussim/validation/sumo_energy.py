@@ -462,3 +462,53 @@ def crosscheck(vehicle: Vehicle | BusParameters, traces, slopes_deg=(0.0,), **kw
     import pandas as pd
 
     return pd.DataFrame([compare(t, vehicle, s, **kw) for t in traces for s in slopes_deg])
+
+
+#: vType parameters that switch SUMO's battery device on for the in-simulation cross-check: a
+#: battery so large that it never limits (SUMO has no regen power limit anyway, its #9576) and
+#: no power cap.
+SUMO_BATTERY_DEVICE = {"has.battery.device": "true", "device.battery.capacity": "1e7",
+                       "device.battery.chargeLevel": "5e6", "maximumPower": "1e12"}
+
+
+def with_sumo_battery(scenario_folder, out_folder, vehicle_id: str | None = None):
+    """A copy of a scenario of ``ebussim gtfs build`` whose buses carry SUMO's battery device.
+
+    The scenario's vType already is :func:`sumo_compatible`'s mapping of its catalogue bus
+    (``ebussim gtfs build`` writes it); this switches SUMO's battery device on
+    (:data:`SUMO_BATTERY_DEVICE`). Returns ``(folder, SumoCompatible)``: run the copy with
+    ``SumoCompatible.params`` (one row per bus) and ``.options`` on our side, so that both sides
+    make the same assumptions (ideal battery, no powertrain or regen limits, SUMO's constants).
+
+    What SUMO's device does not book: a bus parked off the lane at a stop (``parking="true"``)
+    or standing idle in a queue gets no ``constantPowerIntake`` from SUMO, while our
+    auxiliaries keep running; compare on the steps SUMO books (see the coupled cross-check test).
+    """
+    import shutil
+
+    from lxml import etree
+
+    from ebussim.vehicle import get_vehicle
+
+    src, dst = Path(scenario_folder), Path(out_folder)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(src, dst, ignore=shutil.ignore_patterns("*.out.xml", "network"))
+    rou = dst / "buses.rou.xml"
+    tree = etree.parse(str(rou))
+    vts = tree.getroot().findall("vType")
+    if len(vts) != 1:
+        raise ParameterError(f"{rou}: expected the one bus vType of ebussim gtfs build, found {len(vts)}")
+    vt = vts[0]
+    for key, value in SUMO_BATTERY_DEVICE.items():
+        for old in [p for p in vt.iterfind("param") if p.get("key") == key]:
+            vt.remove(old)
+        etree.SubElement(vt, "param", key=key, value=value)
+    tree.write(str(rou), xml_declaration=True, encoding="UTF-8")
+    sc = sumo_compatible(get_vehicle(vehicle_id or vt.get("id")), vtype_id=vt.get("id"))
+    ours = {p.get("key"): float(p.get("value")) for p in sc.vtype.find("vType").iterfind("param")}
+    theirs = {p.get("key"): float(p.get("value")) for p in vt.iterfind("param") if p.get("key") in ours}
+    if any(abs(theirs.get(k, np.nan) - v) > 1e-9 * max(1.0, abs(v)) for k, v in ours.items()):
+        raise ParameterError(f"{rou}: the vType's Energy parameters are not sumo_compatible's mapping of "
+                             f"{vt.get('id')!r}; rebuild the scenario or give vehicle_id")
+    return dst, sc

@@ -1,0 +1,180 @@
+"""Trip and block tables of a coupled day, and the energy closure per block.
+
+A trip runs from its departure at the first stop to its arrival at the last (SUMO's stop
+events; the counters are snapshot at each). Definitions:
+
+* ``energy_kwh``: energy the battery gave at its terminals for traction and auxiliaries, net
+  of the regeneration it accepted, charging not counted (terminal + charged);
+* ``regen_share``: regenerated electric energy the battery accepted / braking energy at the
+  wheels (what the reference calls recuperation);
+* kinetic intensity (O'Keefe et al., SAE 2007-01-0302): characteristic acceleration
+  ``a = sum((dv^2/2 + g dh)+) / D`` over aerodynamic speed squared ``v^2 = sum(v^3 dt) / D``;
+* ``delay_s``: actual arrival at the last stop - the timetable's (trips.csv ``end_s``);
+* ``halts``: stops to standstill (speed through 0.1 m/s), timetabled or not.
+
+Everything is summed from the per-step series (:class:`SeriesIndex`), the one record of the run.
+
+The energy closure (:func:`energy_closure`) compares, per block, the battery's energy out - in
+from its SOC path (sum of OCV(SOC) x capacity x dSOC over every step) with the booked
+``traction + auxiliaries + losses - regen - charged - unmet`` of the same steps.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ebussim.constants import GRAVITY_MPS2
+from ebussim.energy.battery import interpolate_ocv_v
+from ebussim.simulation.coupled import positive_work_j_per_kg
+
+# Per-row quantities summed along each bus's series: name -> function of (series columns, dt).
+_SUMS = {
+    "energy_kwh": lambda d, dt: (d["terminal_power_w"] + d["charger_power_w"]) * dt / 3.6e6,
+    "traction_kwh": lambda d, dt: d["traction_power_w"] * dt / 3.6e6,
+    "auxiliary_kwh": lambda d, dt: d["auxiliary_power_w"] * dt / 3.6e6,
+    "regen_kwh": lambda d, dt: d["regen_power_w"] * dt / 3.6e6,
+    "braking_kwh": lambda d, dt: np.maximum(-d["wheel_power_w"], 0.0) * dt / 3.6e6,
+    "loss_kwh": lambda d, dt: d["loss_w"] * dt / 3.6e6,
+    "charged_kwh": lambda d, dt: d["charger_power_w"] * dt / 3.6e6,
+    "unmet_kwh": lambda d, dt: d["unmet_power_w"] * dt / 3.6e6,
+    "distance_km": lambda d, dt: d["speed_mps"] * dt / 1000.0,
+    "ke_pos": lambda d, dt: positive_work_j_per_kg(d["speed_start_mps"], d["speed_mps"], d["slope_rad"], dt, GRAVITY_MPS2),
+    "v3_dt": lambda d, dt: (0.5 * (d["speed_start_mps"] + d["speed_mps"])) ** 3 * dt,
+    "halts": lambda d, dt: ((d["speed_start_mps"] > 0.1) & (d["speed_mps"] <= 0.1)).astype(float),
+    "sumo_kwh": lambda d, dt: d["sumo_power_w"] * dt / 3.6e6 if "sumo_power_w" in d else np.zeros(len(d["speed_mps"])),
+}
+
+
+class SeriesIndex:
+    """The per-step series grouped by bus, with running sums, for what happened between two times."""
+
+    def __init__(self, series: pd.DataFrame, dt_s: float):
+        bus = series["bus"].astype(str).to_numpy()
+        order = np.lexsort((series["time_s"].to_numpy(), bus))
+        self.bus = bus[order]
+        self.time = series["time_s"].to_numpy()[order]
+        self.soc = series["soc"].to_numpy()[order]
+        d = {c: series[c].to_numpy(dtype=float)[order] for c in series.columns if c not in ("bus", "time_s")}
+        self.cum = {k: np.concatenate(([0.0], np.cumsum(f(d, dt_s)))) for k, f in _SUMS.items()}
+        names, first = np.unique(self.bus, return_index=True)
+        last = np.append(first[1:], len(self.bus))
+        self.span = {str(n): (int(a), int(b)) for n, a, b in zip(names, first, last)}
+
+    def position(self, bus: str, t: float) -> int:
+        """The bus's rows up to and including time ``t`` end at this position (of the sorted rows)."""
+        a, b = self.span[bus]
+        return a + int(np.searchsorted(self.time[a:b], t, side="right"))
+
+    def between(self, bus: str, t0: float, t1: float) -> dict:
+        """Sums over the steps in (t0, t1], SOC at t0 and t1 and the lowest SOC in between."""
+        i0, i1 = self.position(bus, t0), self.position(bus, t1)
+        out = {k: float(c[i1] - c[i0]) for k, c in self.cum.items()}
+        a, _ = self.span[bus]
+        out["soc_start"] = float(self.soc[i0 - 1]) if i0 > a else np.nan
+        out["soc_end"] = float(self.soc[i1 - 1]) if i1 > a else np.nan
+        out["soc_min"] = float(self.soc[i0:i1].min()) if i1 > i0 else out["soc_start"]
+        return out
+
+
+def trip_table(events: pd.DataFrame, trips: pd.DataFrame, index: SeriesIndex) -> pd.DataFrame:
+    """One row per timetabled trip (``trips``: the scenario's trips.csv) with what it took."""
+    rows = []
+    by_trip = {t: g for t, g in events.groupby("trip_id", sort=False)} if len(events) else {}
+    for tr in trips.itertuples(index=False):
+        g = by_trip.get(str(tr.trip_id))
+        base = {"trip_id": tr.trip_id, "bus": tr.bus, "block": tr.block, "route_id": getattr(tr, "route_id", ""),
+                "scheduled_start_s": tr.start_s, "scheduled_end_s": tr.end_s, "stops": int(tr.stops)}
+        if g is None or len(g) < 2 or index is None or str(tr.bus) not in index.span:
+            rows.append({**base, "stops_reached": 0 if g is None else len(g), "complete": False})
+            continue
+        g = g.sort_values("arrive_s")
+        if not np.isfinite(g["depart_s"].iloc[0]):
+            rows.append({**base, "stops_reached": len(g), "complete": False})
+            continue
+        t0, t1 = float(g["depart_s"].iloc[0]), float(g["arrive_s"].iloc[-1])
+        q = index.between(str(tr.bus), t0, t1)
+        dist_km = q["distance_km"]
+        d_m = dist_km * 1000.0
+        a_char = q["ke_pos"] / d_m if d_m > 0 else np.nan
+        v_aero2 = q["v3_dt"] / d_m if d_m > 0 else np.nan
+        rows.append({
+            **base, "stops_reached": len(g), "complete": len(g) == int(tr.stops),
+            "depart_s": t0, "arrive_s": t1, "trip_time_s": t1 - t0,
+            "delay_start_s": t0 - tr.start_s, "delay_s": t1 - tr.end_s,
+            "distance_km": dist_km, "energy_kwh": q["energy_kwh"],
+            "kwh_per_km": q["energy_kwh"] / dist_km if dist_km > 0 else np.nan,
+            "traction_kwh": q["traction_kwh"], "auxiliary_kwh": q["auxiliary_kwh"], "regen_kwh": q["regen_kwh"],
+            "braking_kwh": q["braking_kwh"],
+            "regen_share": q["regen_kwh"] / q["braking_kwh"] if q["braking_kwh"] > 0 else np.nan,
+            "loss_kwh": q["loss_kwh"], "charged_kwh": q["charged_kwh"], "unmet_kwh": q["unmet_kwh"],
+            "soc_start": q["soc_start"], "soc_end": q["soc_end"], "soc_min": q["soc_min"],
+            "soc_drop": q["soc_start"] - q["soc_end"],
+            "char_accel_mps2": a_char, "aero_speed_mps": float(np.sqrt(v_aero2)) if v_aero2 > 0 else np.nan,
+            "kinetic_intensity_per_km": 1000.0 * a_char / v_aero2 if v_aero2 > 0 else np.nan,
+            "halts": q["halts"], "halts_per_km": q["halts"] / dist_km if dist_km > 0 else np.nan,
+            "sumo_kwh": q["sumo_kwh"],
+        })
+    return pd.DataFrame(rows)
+
+
+def energy_closure(series: pd.DataFrame, soc_start: dict, params, names, dt_s: float) -> pd.DataFrame:
+    """Per bus, the battery's energy out - in two ways, from the per-step series.
+
+    ``battery_soc_kwh``: from the SOC path alone, sum over steps of OCV(SOC mid-step) x capacity
+    x (-dSOC); ``battery_books_kwh``: from the booked powers, sum of (traction + auxiliaries +
+    internal loss - regen accepted - charger - unmet) x dt. They agree when every step's SOC
+    change is what its powers say and no step is missing from either.
+    """
+    index = {b: i for i, b in enumerate(names)}
+    rows = []
+    for bus, g in series.groupby("bus", observed=True, sort=False):
+        i = index[str(bus)]
+        g = g.sort_values("time_s")
+        soc = np.concatenate(([soc_start[str(bus)]], g["soc"].to_numpy()))
+        mid = 0.5 * (soc[1:] + soc[:-1])
+        ocv = interpolate_ocv_v(mid, params.ocv_table_v[i])
+        soc_kwh = float(np.sum(ocv * (soc[:-1] - soc[1:])) * params.battery_capacity_as[i] / 3.6e6)
+        p = {c: g[c].to_numpy(dtype=float) for c in ("traction_power_w", "auxiliary_power_w", "loss_w", "regen_power_w",
+                                                       "charger_power_w", "unmet_power_w")}
+        books = float(np.sum(p["traction_power_w"] + p["auxiliary_power_w"] + p["loss_w"] - p["regen_power_w"]
+                             - p["charger_power_w"] - p["unmet_power_w"]) * dt_s / 3.6e6)
+        scale = float(np.sum(p["traction_power_w"] + p["auxiliary_power_w"]) * dt_s / 3.6e6)
+        rows.append({"bus": str(bus), "battery_soc_kwh": soc_kwh, "battery_books_kwh": books,
+                     "closure_rel_error": abs(soc_kwh - books) / max(scale, 1e-9)})
+    return pd.DataFrame(rows, columns=["bus", "battery_soc_kwh", "battery_books_kwh", "closure_rel_error"])
+
+
+def block_table(buses: pd.DataFrame, trips: pd.DataFrame, blocks: pd.DataFrame, overnight: pd.DataFrame | None,
+                closure: pd.DataFrame | None, stranded: pd.DataFrame, reserve_soc: float) -> pd.DataFrame:
+    """One row per bus (its whole day, depot to depot, and the night after)."""
+    t = trips.groupby("bus").agg(trips=("trip_id", "size"), trips_complete=("complete", "sum"))
+    bl = blocks.groupby("bus").agg(pull_out_m=("pull_out_m", "sum"), pull_in_m=("pull_in_m", "sum"))
+    rows = []
+    for b in buses.itertuples(index=False):
+        energy = b.terminal_kwh + b.charged_kwh
+        st = stranded[stranded["bus"] == b.bus]
+        row = {
+            "bus": b.bus, "trips": int(t["trips"].get(b.bus, 0)), "trips_complete": int(t["trips_complete"].get(b.bus, 0)),
+            "pull_out_m": float(bl["pull_out_m"].get(b.bus, np.nan)), "pull_in_m": float(bl["pull_in_m"].get(b.bus, np.nan)),
+            "first_depart_s": b.first_depart_s, "last_arrive_s": b.last_arrive_s, "distance_km": b.distance_km,
+            "energy_kwh": energy, "kwh_per_km": energy / b.distance_km if b.distance_km > 0 else np.nan,
+            "traction_kwh": b.traction_kwh, "auxiliary_kwh": b.auxiliary_kwh, "regen_kwh": b.regen_kwh,
+            "braking_kwh": b.braking_kwh, "regen_share": b.regen_kwh / b.braking_kwh if b.braking_kwh > 0 else np.nan,
+            "loss_kwh": b.loss_kwh, "charged_kwh": b.charged_kwh, "unmet_kwh": b.unmet_kwh,
+            "soc_start": b.soc_start, "soc_min": b.soc_min, "soc_end": b.soc_end,
+            "stranded": bool(len(st)), "stranded_at_s": float(st["time_s"].iloc[0]) if len(st) else np.nan,
+            "stranded_trip": st["trip_id"].iloc[0] if len(st) else "", "reserve_soc": reserve_soc,
+            "halts": b.halts, "teleports": b.teleports,
+        }
+        if closure is not None and (closure["bus"] == b.bus).any():
+            row.update(closure[closure["bus"] == b.bus].iloc[0].drop("bus").to_dict())
+        if overnight is not None and len(overnight):
+            o = overnight[overnight["bus"] == b.bus]
+            if len(o):
+                o = o.iloc[0]
+                row.update({"overnight_kwh": o["energy_dc_kwh"], "overnight_grid_kwh": o["energy_grid_kwh"],
+                            "overnight_h": o["charge_h"], "overnight_wait_h": o["waited_h"], "soc_morning": o["soc_to"],
+                            "full_by_morning": bool(o["full"])})
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -1,0 +1,242 @@
+"""A whole day in SUMO with the energy plugin: charging, closure, stranded buses, SUMO's own
+battery device, a killed run, reruns with a seed, and traffic against none.
+
+The runs use the shipped examples in ``sumo_networks/`` over part of the day (``end_s``) to
+stay fast; ``tools/compare_traffic.py`` and ``tools/bench_coupled.py`` run whole days.
+"""
+
+import json
+import os
+import signal
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from ebussim.cli import main
+from ebussim.day import simulate_day
+from ebussim.day.tables import energy_closure
+from ebussim.errors import SumoError
+from ebussim.simulation.coupled import read_series, run_coupled, scenario_buses
+from ebussim.validation import with_sumo_battery
+from ebussim.vehicle import bus_parameters, get_vehicle
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "sumo_networks"
+TH = EXAMPLES / "terre_haute_shapes"
+ISRAEL = EXAMPLES / "israel_2126_shapes"
+HUB = "782593"  # Terre Haute's transit centre: 238 of the day's stops
+MORNING_S = 30000.0  # 08:20: the first two to three hours of Terre Haute's day
+
+
+@pytest.fixture(scope="module")
+def th_morning(tmp_path_factory):
+    """Terre Haute's morning with one 2-point 150 kW charger at the hub."""
+    tmp = tmp_path_factory.mktemp("th")
+    chargers = tmp / "chargers.json"
+    chargers.write_text(json.dumps({"chargers": [
+        {"id": "hub", "stop_ids": [HUB], "power_kw": 150, "points": 2},
+        {"id": "depot", "depot": True, "power_kw": 50, "points": 9}]}))
+    return simulate_day(TH, tmp / "out", chargers=chargers, end_s=MORNING_S)
+
+
+def test_the_morning_runs_every_bus_and_books_trips(th_morning):
+    r = th_morning
+    done = r.trips[r.trips["complete"]]
+    assert len(r.blocks) == 9 and len(done) >= 12
+    assert (done["stops_reached"] == done["stops"]).all()
+    # Table 2 bus, fully loaded, on a flat city route at 50 km/h
+    assert done["kwh_per_km"].between(0.7, 2.0).all(), done["kwh_per_km"].describe()
+    assert done["regen_share"].between(0.2, 0.9).all()
+    assert (done["soc_min"] <= done[["soc_start", "soc_end"]].min(axis=1) + 1e-12).all()
+    assert done["kinetic_intensity_per_km"].between(0.05, 10).all()
+    for f in ("trips.csv", "blocks.csv", "chargers.csv", "stranded.csv", "overnight.csv", "summary.json"):
+        assert (r.folder / f).is_file(), f
+    s = json.loads((r.folder / "summary.json").read_text())
+    assert s["buses"] == 9 and s["trips_complete"] == len(done)
+
+
+def test_buses_charge_at_the_hub_within_the_charger_and_battery_limits(th_morning):
+    r = th_morning
+    hub = r.chargers.set_index("charger").loc["hub"]
+    assert hub["sessions"] > 5 and hub["energy_dc_kwh"] > 10
+    series = read_series(r.folder)
+    charging = series[series["charger_power_w"] > 0]
+    # only standing buses charge (SUMO starts a stop as the bus creeps its last centimetres),
+    # never above the charger's 150 kW (or the battery's 1 C, 240 kW)
+    assert (charging["speed_mps"] < 1e-9).all() and (charging["speed_start_mps"] < 0.1).all()
+    assert charging["charger_power_w"].max() <= 150e3 * (1 + 1e-6)
+    # The energy the charger table books is what the batteries accepted in the series.
+    assert hub["energy_dc_kwh"] == pytest.approx(charging["charger_power_w"].astype(float).sum() / 3.6e6, rel=1e-4)
+    assert r.blocks["charged_kwh"].sum() == pytest.approx(hub["energy_dc_kwh"], rel=1e-4)
+    # CC-CV: above the CV start (80 % for this bus) the battery takes less than the charger offers
+    full = charging[charging["soc"] > 0.9]
+    assert len(full) and (full["charger_power_w"] < 150e3 * 0.999).all()
+    assert hub["sessions"] + hub["left_uncharged"] <= (r.run.events["bus_stop"].str.startswith(HUB + "@")).sum()
+
+
+def test_energy_accounting_closes_per_block(th_morning):
+    """Battery energy out - in, from the SOC path of every step (OCV x capacity x dSOC), equals
+    traction + auxiliaries + losses - regen - charging - unmet, per block, to 0.1 %."""
+    b = th_morning.blocks
+    assert (b["closure_rel_error"] < 1e-3).all(), b[["bus", "battery_soc_kwh", "battery_books_kwh"]]
+    # The series' books are the run's totals (the block table's energy terms).
+    assert b["battery_books_kwh"].to_numpy() == pytest.approx(
+        (b["traction_kwh"] + b["auxiliary_kwh"] + b["loss_kwh"] - b["regen_kwh"] - b["charged_kwh"] - b["unmet_kwh"]).to_numpy(),
+        rel=1e-6)
+    # The check can fail: lose 60 steps of one bus from the series and that bus no longer closes.
+    series = read_series(th_morning.folder)
+    bus = b.loc[b["energy_kwh"].idxmax(), "bus"]
+    rows = series.index[series["bus"] == bus]
+    cut = series.drop(index=rows[len(rows) // 2: len(rows) // 2 + 60])
+    params = bus_parameters([get_vehicle("solaris_urbino12_platon")] * len(b))
+    broken = energy_closure(cut, dict(zip(b["bus"], b["soc_start"])), params, list(b["bus"]), 1.0).set_index("bus")
+    assert broken.loc[bus, "closure_rel_error"] > 1e-3
+    assert (broken.drop(index=bus)["closure_rel_error"] < 1e-3).all()
+
+
+def test_reserve_reached_is_reported_and_the_run_goes_on(tmp_path):
+    r = simulate_day(ISRAEL, tmp_path / "out", reserve_soc=0.97, soc_start=0.99)
+    st = r.stranded
+    assert len(st) == 1
+    row = st.iloc[0]
+    assert row["bus"] == "C001" and row["soc"] < 0.97 and row["trip_id"] == "435227_040318"
+    assert row["edge"] and np.isfinite(row["lon"]) and 34.0 < row["lon"] < 36.0 and 31.0 < row["lat"] < 33.5
+    assert r.blocks.iloc[0]["stranded"] and r.trips.iloc[0]["complete"]  # it drove on to the end
+    assert r.summary["stranded"] == 1
+
+
+def test_per_trip_energy_matches_sumos_battery_device(tmp_path):
+    """SUMO's own battery device (Energy model) on the same buses in the same traffic.
+
+    Mapping (``ebussim.validation.sumo_energy``): the scenario's vType is sumo_compatible's
+    mapping of the Table 2 bus (mass, rotating mass, frontal area, drag, rolling, radial drag 0,
+    constantPowerIntake = auxiliaries, propulsion/recuperation efficiency); our side runs that
+    mapping's parameters and options (ideal battery, no motor or regen limits, resistances at
+    v(t), SUMO's air density and g). SUMO's device books nothing while a bus is parked off the
+    lane at a stop or stands idle in a queue, where our auxiliaries keep running, so those
+    standing steps are left out of both sides and their auxiliary energy is reported."""
+    scen, sc = with_sumo_battery(TH, tmp_path / "scen")
+    n = scenario_buses(scen / "scenario.sumocfg")["bus"].nunique()
+    params = sc.params.select(np.zeros(n, dtype=int))
+    r = simulate_day(scen, tmp_path / "out", params=params, options=sc.options, soc_start=sc.soc_start,
+                     sumo_energy=True, end_s=MORNING_S, closure=False)
+    series = read_series(r.folder)
+    ours = (series["terminal_power_w"] + series["charger_power_w"]).astype(float)
+    sumo = series["sumo_power_w"].astype(float)
+    unbooked = (sumo == 0.0) & (series["speed_mps"] == 0) & (series["speed_start_mps"] == 0)
+    series = series.assign(ours=ours.where(~unbooked, 0.0), sumo=sumo)
+    rows = []
+    for t in r.trips[r.trips["complete"]].itertuples():
+        g = series[(series["bus"] == t.bus) & (series["time_s"] > t.depart_s) & (series["time_s"] <= t.arrive_s)]
+        rows.append({"trip": t.trip_id, "ours_kwh": g["ours"].sum() / 3.6e6, "sumo_kwh": g["sumo"].sum() / 3.6e6})
+    cmp = pd.DataFrame(rows).assign(rel=lambda d: d["ours_kwh"] / d["sumo_kwh"] - 1)
+    aux_left_out = float(ours[unbooked].sum() / 3.6e6)
+    print(f"\n{len(cmp)} trips: max |rel diff| {cmp['rel'].abs().max():.2e}; "
+          f"standing steps SUMO does not book: {int(unbooked.sum())} bus-steps, {aux_left_out:.2f} kWh of auxiliaries")
+    assert len(cmp) >= 10
+    assert (cmp["rel"].abs() < 0.02).all(), cmp
+    assert float(np.median(cmp["rel"].abs())) < 1e-3  # most trips agree to SUMO's float32 precision
+
+
+def test_a_parameter_changed_on_our_side_breaks_the_sumo_agreement(tmp_path):
+    from dataclasses import replace
+
+    scen, sc = with_sumo_battery(ISRAEL, tmp_path / "scen")
+    heavy = replace(sc.params, drivetrain_efficiency=sc.params.drivetrain_efficiency * 0.9)
+    r = simulate_day(scen, tmp_path / "out", params=heavy, options=sc.options, soc_start=0.5, sumo_energy=True,
+                     closure=False)
+    t = r.trips.iloc[0]
+    assert t["complete"] and abs(t["energy_kwh"] / t["sumo_kwh"] - 1) > 0.02
+
+
+def test_killing_the_simulation_is_a_clear_error_and_flushed_chunks_stay_readable(tmp_path):
+    out = tmp_path / "out"
+    result = {}
+
+    def run():
+        try:
+            run_coupled(TH / "scenario.sumocfg", out, chunk_steps=300)
+        except SumoError as e:
+            result["error"] = e
+
+    th = threading.Thread(target=run)
+    th.start()
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list(out.glob("series_*.parquet"))) < 2:
+        time.sleep(0.2)
+    pid = int((out / "simulation.pid").read_text())
+    os.kill(pid, signal.SIGKILL)
+    th.join(timeout=60)
+    assert "error" in result, "a killed simulation must raise"
+    msg = str(result["error"])
+    assert "ended (exit code -9) without a result" in msg and "readable" in msg
+    s = read_series(out)
+    assert len(s) > 0 and not list(out.glob("*.part"))
+    assert s["soc"].between(0, 1).all()
+
+
+@pytest.fixture(scope="module")
+def th_traffic(tmp_path_factory):
+    """Terre Haute's first hours, without and with light background traffic (two seeds)."""
+    tmp = tmp_path_factory.mktemp("traffic")
+    end = MORNING_S
+    return {
+        "none": simulate_day(TH, tmp / "none", traffic="none", end_s=end, closure=False),
+        "light7": simulate_day(TH, tmp / "light7", traffic="light", seed=7, end_s=end, closure=False),
+        "light7b": simulate_day(TH, tmp / "light7b", traffic="light", seed=7, end_s=end, closure=False),
+        "light8": simulate_day(TH, tmp / "light8", traffic="light", seed=8, end_s=end, closure=False),
+    }
+
+
+def test_a_rerun_with_the_same_seed_gives_identical_results(th_traffic):
+    a, b, c = th_traffic["light7"], th_traffic["light7b"], th_traffic["light8"]
+    pd.testing.assert_frame_equal(a.trips, b.trips)
+    pd.testing.assert_frame_equal(a.blocks, b.blocks)
+    pd.testing.assert_frame_equal(read_series(a.folder), read_series(b.folder))
+    # and the seed matters: another seed gives other cars, hence other trips
+    assert not np.allclose(a.trips["energy_kwh"].dropna(), c.trips["energy_kwh"].dropna())
+
+
+def test_background_traffic_changes_trip_time_halts_and_energy(th_traffic):
+    """Light traffic against none on the same trips: kWh/km, trip time and halts per km differ
+    (reported with -s; tools/compare_traffic.py gives the whole day). The timetable holds the
+    buses at their stops, so a few cars change how they drive more than how long trips take."""
+    none, light = th_traffic["none"].trips, th_traffic["light7"].trips
+    both = none.merge(light, on="trip_id", suffixes=("_none", "_light"))
+    both = both[both["complete_none"] & both["complete_light"]]
+    assert len(both) >= 10
+    assert th_traffic["light7"].summary["traffic_seed"] == 7 and th_traffic["none"].summary["traffic"] == "none"
+    assert th_traffic["light7"].summary["vehicles"] > 500 and th_traffic["none"].summary.get("vehicles", 0) == 0
+    rows = {}
+    for k in ("kwh_per_km", "trip_time_s", "halts_per_km"):
+        a, b = both[f"{k}_none"].to_numpy(), both[f"{k}_light"].to_numpy()
+        rows[k] = (a.mean(), b.mean())
+        assert not np.array_equal(a, b), k
+    print("\n" + "; ".join(f"{k}: {x:.3f} -> {y:.3f}" for k, (x, y) in rows.items()))
+    # the energy change is more than rounding: traffic makes buses slow down and start again
+    assert np.abs(both["kwh_per_km_light"] / both["kwh_per_km_none"] - 1).max() > 1e-3
+
+
+def test_cli_simulate_writes_tables_and_the_soc_figures(tmp_path, capsys):
+    stops = pd.read_csv(ISRAEL / "stops.csv", dtype=str)
+    ch = tmp_path / "c.json"
+    ch.write_text(json.dumps({"chargers": [{"id": "mid", "stop_ids": [stops["stop_id"].iloc[5]], "power_kw": 100}]}))
+    assert main(["simulate", str(ISRAEL), "--chargers", str(ch), "--out", str(tmp_path / "o"), "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "1 buses, 1 of 1 trips complete" in out and "mid" in out
+    assert (tmp_path / "o" / "figures" / "soc_C001.png").stat().st_size > 10_000
+    assert (tmp_path / "o" / "figures" / "soc_fleet.png").is_file()
+    ch_t = pd.read_csv(tmp_path / "o" / "chargers.csv")
+    assert ch_t.loc[ch_t["charger"] == "mid", "sessions"].iloc[0] == 1
+
+
+def test_cli_simulate_bad_input_is_one_clear_line(tmp_path, capsys):
+    assert main(["simulate", str(tmp_path / "nope"), "--out", str(tmp_path / "o")]) == 2
+    assert "no such scenario folder" in capsys.readouterr().err
+    ch = tmp_path / "c.json"
+    ch.write_text(json.dumps({"chargers": [{"id": "x", "stop_ids": ["NOPE"], "power_kw": 100}]}))
+    assert main(["simulate", str(ISRAEL), "--chargers", str(ch), "--out", str(tmp_path / "o")]) == 2
+    assert "'NOPE' is not a stop of this scenario" in capsys.readouterr().err
