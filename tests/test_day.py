@@ -240,3 +240,34 @@ def test_cli_simulate_bad_input_is_one_clear_line(tmp_path, capsys):
     ch.write_text(json.dumps({"chargers": [{"id": "x", "stop_ids": ["NOPE"], "power_kw": 100}]}))
     assert main(["simulate", str(ISRAEL), "--chargers", str(ch), "--out", str(tmp_path / "o")]) == 2
     assert "'NOPE' is not a stop of this scenario" in capsys.readouterr().err
+
+
+def test_the_reference_case_study_day_next_to_the_reference(tmp_path):
+    """sumo_networks/platon_case_study through the coupled day (tools/case_study.py prints it).
+
+    The reference (section 5.7) reports min SOC 67 %, 1.18 kWh/km, 2.7 % SOC per one-way trip,
+    ~55 % regeneration and 2.4 h overnight charging. In SUMO the buses drive every 500 m leg at
+    50 km/h with 1 m/s^2 and then wait for the timetable, so they use more (about 1.45 kWh/km,
+    min SOC about 46 %); the bounds below are the plausible range for that, not the reference."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("case_study", EXAMPLES.parent / "tools" / "case_study.py")
+    cs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cs)
+    table, r = cs.case_study(tmp_path / "out")
+    print("\n" + table.to_string(float_format=lambda x: f"{x:.3f}"))
+    s = r.summary
+    assert s["buses"] == 5 and s["trips_complete"] == s["trips"] == 180 and s["stranded"] == 0 and s["teleports"] == 0
+    ours = table["ebussim (SUMO)"]
+    assert 30 < ours["min_soc_pct"] < 90
+    assert 1.0 < ours["kwh_per_km"] < 1.8
+    assert 2.0 < ours["soc_drop_per_one_way_pct"] < 5.0
+    assert 45 < ours["regen_share_pct"] < 70
+    # Opportunity charging at terminal 1 only, within its 120 kW; every bus full by morning at 30 kW.
+    t1 = r.chargers.set_index("charger").loc["terminal_1"]
+    assert t1["sessions"] >= 180 and t1["left_uncharged"] == 0
+    assert read_series(r.folder)["charger_power_w"].max() <= 120e3 * (1 + 1e-6)
+    assert r.overnight["full"].all()
+    expected_h = (r.overnight["soc_to"] - r.overnight["soc_from"]) * 240.0 / 30.0
+    assert np.allclose(r.overnight["charge_h"], expected_h, rtol=0.05)
+    assert (r.blocks["closure_rel_error"] < 1e-3).all()
