@@ -271,3 +271,32 @@ def test_the_reference_case_study_day_next_to_the_reference(tmp_path):
     expected_h = (r.overnight["soc_to"] - r.overnight["soc_from"]) * 240.0 / 30.0
     assert np.allclose(r.overnight["charge_h"], expected_h, rtol=0.05)
     assert (r.blocks["closure_rel_error"] < 1e-3).all()
+
+
+def test_slopes_come_from_the_heights_on_a_graded_network(tmp_path):
+    """A network on a plane rising 3 % northwards (the route runs mostly north-south): the
+    plugin reads heights (getPosition3D) and books slopes from dz/ds; no slope is steeper than
+    the plane, most are graded, and the battery's books still close."""
+    import math
+
+    from ebussim.schedule.build import build_gtfs_scenario
+    from ebussim.simulation.coupled import net_has_elevation
+
+    kx = 111_195.0 * math.cos(math.radians(32.34))
+    lon = 34.86 + np.linspace(-4000, 4000, 5) / kx
+    lat = 32.34 + np.linspace(-4000, 4000, 5) / 111_195.0
+    lo, la = np.meshgrid(lon, lat)
+    dem = tmp_path / "dem.csv"
+    z = 100 + 0.03 * (la.ravel() - 32.34) * 111_195.0
+    pd.DataFrame({"lat": la.ravel(), "lon": lo.ravel(), "elevation_m": z}).to_csv(dem, index=False)
+    feed = Path(__file__).resolve().parent / "data" / "gtfs" / "israel_route_2126"
+    scen, _ = build_gtfs_scenario(feed, "2018-03-04", tmp_path / "s", dem=dem)
+    assert net_has_elevation(scen.sumocfg) and not net_has_elevation(ISRAEL / "scenario.sumocfg")
+    r = simulate_day(scen.folder, tmp_path / "out")
+    s = read_series(r.folder)
+    moving = s[s["speed_mps"] > 2.0]
+    assert np.abs(moving["slope_rad"]).max() <= math.atan(0.03) * 1.05 + 1e-3
+    assert (np.abs(moving["slope_rad"]) > 0.005).mean() > 0.3
+    assert (r.blocks["closure_rel_error"] < 1e-3).all()
+    flat = simulate_day(ISRAEL, tmp_path / "flat")
+    assert r.trips.iloc[0]["energy_kwh"] != pytest.approx(flat.trips.iloc[0]["energy_kwh"], rel=1e-3)

@@ -2,7 +2,8 @@
 
 Runs a shipped scenario (default: Terre Haute from shapes, 2017-06-07) with ``ebussim
 simulate``'s machinery at each traffic level (regenerated with one seed) and prints, per level,
-the revenue trips' kWh/km, trip time, halts per km, delay at the last stop and regen share, and
+the revenue trips' kWh/km (what they needed, also where a battery ran empty), trip time, halts
+per km, delay at the last stop and regen share, and
 the change against no traffic on the trips that completed at every level.
 
 Run: ``python tools/compare_traffic.py [--scenario DIR] [--levels none light heavy] [--seed 7] [--end-s S]``
@@ -29,6 +30,7 @@ def main(argv=None):
     ap.add_argument("--levels", nargs="+", default=["none", "light", "heavy"])
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--end-s", type=float, default=None)
+    ap.add_argument("--chargers", help="chargers JSON for the run (default: none)")
     args = ap.parse_args(argv)
     runs = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -36,7 +38,7 @@ def main(argv=None):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 r = simulate_day(args.scenario, Path(tmp) / level, traffic=level, seed=args.seed, end_s=args.end_s,
-                                 closure=False)
+                                 chargers=args.chargers, closure=False)
             runs[level] = r
             print(f"{level:>6}: {r.summary.get('vehicles', 0) if level != 'none' else 0} cars, "
                   f"{r.summary['steps']:,} steps in {r.summary['wall_s']:.1f} s, {r.summary['teleports']} bus teleports",
@@ -49,8 +51,9 @@ def main(argv=None):
     for level, r in runs.items():
         t = r.trips[r.trips["trip_id"].isin(done)]
         km = t["distance_km"].sum()
+        # what the trips needed: delivered + what an empty battery could not deliver
         rows.append({"traffic": level, "cars": r.summary.get("vehicles", 0) if level != "none" else 0, "trips": len(t),
-                     "kwh_per_km": t["energy_kwh"].sum() / km, "trip_time_min": t["trip_time_s"].mean() / 60.0,
+                     "kwh_per_km": (t["energy_kwh"] + t["unmet_kwh"]).sum() / km, "trip_time_min": t["trip_time_s"].mean() / 60.0,
                      "halts_per_km": t["halts"].sum() / km, "delay_s": t["delay_s"].mean(),
                      "late_trips": int((t["delay_s"] > 60).sum()), "regen_share": t["regen_kwh"].sum() / t["braking_kwh"].sum()})
     table = pd.DataFrame(rows)

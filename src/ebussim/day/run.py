@@ -79,6 +79,11 @@ def write_run_config(cfg: Path, out: Path, *, traffic=None, traffic_seed: int = 
     absolute("additional-files")
     routes = absolute("route-files")
     info = {"traffic": "as built"}
+    if isinstance(traffic, str) and traffic not in LEVELS and traffic != "none":
+        try:
+            traffic = float(traffic)  # vehicles per hour, given as text
+        except ValueError:
+            raise ParameterError(f"traffic = {traffic!r}: give none, light, heavy or a number of vehicles per hour") from None
     if traffic is not None:
         kept = [r for r in routes.get("value").split(",") if not Path(r).name.startswith("traffic.rou")]
         if traffic not in ("none", 0, 0.0):
