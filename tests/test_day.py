@@ -300,3 +300,22 @@ def test_slopes_come_from_the_heights_on_a_graded_network(tmp_path):
     assert (r.blocks["closure_rel_error"] < 1e-3).all()
     flat = simulate_day(ISRAEL, tmp_path / "flat")
     assert r.trips.iloc[0]["energy_kwh"] != pytest.approx(flat.trips.iloc[0]["energy_kwh"], rel=1e-3)
+
+
+def test_a_second_libsumo_start_in_one_process_is_an_error_not_a_silent_restart():
+    import subprocess
+    import sys
+
+    code = (
+        "from ebussim.simulation.session import start_libsumo\n"
+        "from ebussim.errors import SumoError\n"
+        f"ls = start_libsumo(['-c', {str(ISRAEL / 'scenario.sumocfg')!r}, '--no-step-log', 'true',"
+        " '--stop-output', '/dev/null', '--tripinfo-output', '/dev/null'])\n"
+        "try:\n"
+        f"    start_libsumo(['-c', {str(ISRAEL / 'scenario.sumocfg')!r}])\n"
+        "except SumoError as e:\n"
+        "    print('REFUSED:', e)\n"
+        "ls.close()\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert "REFUSED: a libsumo simulation already runs in this process" in out.stdout, out.stdout + out.stderr

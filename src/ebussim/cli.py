@@ -414,15 +414,9 @@ def cmd_simulate(args) -> int:
     from ebussim.report.day_figure import write_soc_figures
     from ebussim.simulation.coupled import read_series
 
-    traffic = args.traffic
-    if traffic is not None:
-        try:
-            traffic = float(traffic)
-        except ValueError:
-            pass
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=traffic, traffic_seed=args.traffic_seed,
+        r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic, traffic_seed=args.traffic_seed,
                          vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
                          ambient_c=args.ambient_c, progress=not args.quiet, end_s=args.end_s)
     for w in caught:

@@ -490,10 +490,7 @@ def _progress(t: float, begin: float, end: float, on_road: int, soc_min: float, 
 
 def _child(cfg: dict, queue):
     try:
-        from ebussim.sumo import sumo_home
-
-        os.environ["SUMO_HOME"] = str(sumo_home())
-        import libsumo as ls
+        from ebussim.simulation.session import start_libsumo
 
         out = Path(cfg["out_dir"])
         out.mkdir(parents=True, exist_ok=True)
@@ -502,14 +499,14 @@ def _child(cfg: dict, queue):
         log = os.open(str(out / "sumo.log"), os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
         sys.stdout.flush()
         os.dup2(log, 1)
-        args = ["sumo", "-c", cfg["sumocfg"], "--no-warnings", "true", "--no-step-log", "true"]
+        args = ["-c", cfg["sumocfg"], "--no-warnings", "true", "--no-step-log", "true"]
         # SUMO's own outputs into the output folder, never into the scenario (a shipped example).
         args += ["--stop-output", str(out / "stops.out.xml"), "--tripinfo-output", str(out / "tripinfo.out.xml")]
         if cfg["seed"] is not None:
             args += ["--seed", str(int(cfg["seed"]))]
         for k, v in cfg.get("sumo_options", {}).items():
             args += [f"--{k}", str(v)]
-        ls.start(args)
+        ls = start_libsumo(args)
         dt = ls.simulation.getDeltaT()
         begin = ls.simulation.getTime()
         end_s = cfg["end_s"]

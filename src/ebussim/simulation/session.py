@@ -33,19 +33,29 @@ class DayRun:
     wall_s: float
 
 
-def _child(cfg: str, end_s, progress: bool, queue):
+def start_libsumo(args):
+    """Start libsumo with SUMO command-line ``args`` in this (child) process; returns the module.
+
+    The one place ebussim starts libsumo: SUMO_HOME is set to the real home first, and a
+    second start in the same process is a SumoError instead of silently replacing the first.
+    """
     global _RUNNING
+    from ebussim.sumo import sumo_home
+
+    os.environ["SUMO_HOME"] = str(sumo_home())
+    import libsumo
+
+    if _RUNNING:
+        raise SumoError("a libsumo simulation already runs in this process; libsumo allows one per process")
+    _RUNNING = True
+    libsumo.start(["sumo", *args])
+    return libsumo
+
+
+def _child(cfg: str, end_s, progress: bool, queue):
     try:
-        from ebussim.sumo import sumo_home
-
-        os.environ["SUMO_HOME"] = str(sumo_home())
-        import libsumo
-
-        if _RUNNING:
-            raise SumoError("a libsumo simulation already runs in this process; libsumo allows one per process")
-        _RUNNING = True
         t0 = time.perf_counter()
-        libsumo.start(["sumo", "-c", cfg, "--no-warnings", "true"])
+        libsumo = start_libsumo(["-c", cfg, "--no-warnings", "true"])
         begin = libsumo.simulation.getTime()
         steps = 0
         teleports = 0
