@@ -7,7 +7,9 @@ median of each is compared). Default: the shipped ``cairns_shapes`` day (56 buse
 background cars), the issue's target case (>= 50 buses, >= 500 cars; target <= 10 %).
 
 It prints the wall time of each, how much of the coupled run is spent inside SUMO's own step
-and how much in the plugin, per step. ``--batch-steps 1`` runs one kernel call per step.
+and how much in the plugin, per step, and the floor: the same run reading what the plugin
+reads from SUMO and handling the stop events, but computing no energy (``plugin="read"``).
+``--batch-steps 1`` runs one kernel call per step.
 
 Run: ``python tools/bench_coupled.py [--scenario DIR] [--repeat 3] [--batch-steps 60]``
 """
@@ -51,14 +53,17 @@ def main(argv=None):
     cfg = next(p for p in sorted(Path(args.scenario).glob("*.sumocfg")) if p.name != "run.sumocfg")
     buses = scenario_buses(cfg)["bus"].nunique()
     cars = _cars(cfg)
-    bare, coupled = [], []
+    bare, read, coupled = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.repeat):
             bare.append(run_coupled(cfg, Path(tmp) / f"bare{k}", plugin=False, end_s=args.end_s))
+            read.append(run_coupled(cfg, Path(tmp) / f"read{k}", plugin="read", end_s=args.end_s))
             coupled.append(run_coupled(cfg, Path(tmp) / f"coupled{k}", batch_steps=args.batch_steps, end_s=args.end_s))
-            print(f"  run {k + 1}: bare {bare[-1].wall_s:6.2f} s, coupled {coupled[-1].wall_s:6.2f} s", file=sys.stderr)
+            print(f"  run {k + 1}: bare {bare[-1].wall_s:6.2f} s, reading only {read[-1].wall_s:6.2f} s, "
+                  f"coupled {coupled[-1].wall_s:6.2f} s", file=sys.stderr)
     steps = coupled[0].steps
     b = statistics.median(r.wall_s for r in bare)
+    rd = statistics.median(r.wall_s for r in read)
     c = statistics.median(r.wall_s for r in coupled)
     c_sumo = statistics.median(r.sumo_s for r in coupled)
     c_plugin = statistics.median(r.kernel_s for r in coupled)
@@ -67,6 +72,8 @@ def main(argv=None):
     print(f"baseline, libsumo stepping only: {b:7.2f} s ({us(b):6.1f} us a step)")
     print(f"with the energy plugin:          {c:7.2f} s ({us(c):6.1f} us a step: SUMO's step {us(c_sumo):6.1f}, "
           f"plugin {us(c_plugin):6.1f}; batch_steps {args.batch_steps})")
+    print(f"reading only (SUMO values and stop events, no energy): {rd:7.2f} s ({us(rd):6.1f} us a step, "
+          f"+{100 * (rd / b - 1):.1f} %: the floor of any plugin on this network)")
     overhead = c / b - 1
     case = "target case" if buses >= 50 and cars >= 500 else "not the target case (needs >= 50 buses, >= 500 cars)"
     verdict = "PASS" if overhead <= 0.10 else "MISS"

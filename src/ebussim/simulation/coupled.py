@@ -180,6 +180,7 @@ class _Plugin:
         self.col_m: list = []
         self.series_files: list[str] = []
         self.fresh = False
+        self.read_only = False
         self.bank = ChargerBank(cfg["chargers"])
         self._gather()
 
@@ -311,6 +312,11 @@ class _Plugin:
         """
         n_steps = len(self.p_v)
         if not n_steps:
+            return
+        if self.read_only:  # the benchmark's floor: read, book nothing
+            self.a_v = self.p_v[-1]
+            for buf in (self.p_v, self.p_t, self.p_dz, self.p_sumo):
+                buf.clear()
             return
         m = len(self.a_idx)
         dt = self.dt
@@ -511,6 +517,8 @@ def _child(cfg: dict, queue):
         begin = ls.simulation.getTime()
         end_s = cfg["end_s"]
         plugin = _Plugin(ls, cfg, out) if cfg["plugin"] else None
+        if cfg["plugin"] == "read":
+            plugin.read_only = True
         if plugin is not None:
             plugin.dt = dt
         bus_vehicles = set(cfg["bus_of_vehicle"])
@@ -565,7 +573,7 @@ def _child(cfg: dict, queue):
 
 def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None, options=None, chargers=(),
                 soc_start: float = 1.0, reserve_soc: float = 0.2, seed: int | None = 42, ambient_c: float = 20.0,
-                sumo_energy: bool = False, chunk_steps: int = 3600, plugin: bool = True, end_s: float | None = None,
+                sumo_energy: bool = False, chunk_steps: int = 3600, plugin: bool | str = True, end_s: float | None = None,
                 progress: bool = False, sumo_options: dict | None = None, batch_steps: int = 60,
                 timeout_s: float = 7200.0) -> CoupledRun:
     """Run a scenario with the energy plugin on every bus every step.
@@ -579,7 +587,9 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     seed : SUMO's random seed (``None``: the configuration's).
     sumo_energy : also book SUMO's own per-step electricity (the vType needs SUMO's Energy
         model; used by the cross-check).
-    plugin : False steps the same scenario in libsumo with no plugin (the benchmark's baseline).
+    plugin : False steps the same scenario in libsumo with no plugin (the benchmark's baseline);
+        ``"read"`` does all the plugin's SUMO reading and event handling but no energy (the
+        benchmark's floor: what any plugin pays before computing anything; no series, no energy).
     batch_steps : the kernel runs on blocks of at most this many buffered steps (identical
         numbers; a block also ends when a bus joins or leaves the road or a charger's offer
         changes, and near the reserve SOC every step is its own block). 1 = a kernel call per step.
@@ -621,7 +631,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
         bus_of_vehicle={v: bus_index[b] for v, b in zip(vehicles["vehicle"], vehicles["bus"])},
         params=params, options=options or KernelOptions(), chargers=list(chargers), soc_start=float(soc_start),
         reserve_soc=float(reserve_soc), seed=seed, ambient_c=float(ambient_c), sumo_energy=bool(sumo_energy),
-        chunk_steps=chunk_steps, plugin=bool(plugin), end_s=end_s, progress=bool(progress), progress_end_s=progress_end,
+        chunk_steps=chunk_steps, plugin=plugin if plugin == "read" else bool(plugin), end_s=end_s, progress=bool(progress), progress_end_s=progress_end,
         sumo_options=dict(sumo_options or {}), batch_steps=batch_steps, elevation=net_has_elevation(cfg),
     )
     ctx = mp.get_context("spawn")
