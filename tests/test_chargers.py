@@ -40,6 +40,8 @@ def test_a_gtfs_stop_id_gets_a_charger_on_every_busstop_of_that_stop(tmp_path):
     ({"chargers": [{"id": "x", "stop_ids": ["T1"], "power_kw": 100, "efficiency": 95}]}, "efficiency = 95"),
     ({"chargers": [{"id": "x", "stop_ids": ["T1"], "power_kw": 100, "colour": "red"}]}, "unknown key"),
     ({"chargers": [{"id": "x", "power_kw": 100}]}, "stands nowhere"),
+    ({"chargers": [{"id": "x", "stop_ids": ["T1"], "power_kw": 100, "target_soc": 90}]}, "target_soc = 90"),
+    ({"chargers": [{"id": "x", "stop_ids": ["T1"], "power_kw": 100, "max_extension_s": -1}]}, "max_extension_s = -1"),
     ({"chargers": [{"id": "a", "stop_ids": ["T1"], "power_kw": 100}, {"id": "b", "bus_stops": ["T1@e0_0"], "power_kw": 50}]},
      "already has charger 'a'"),
     ({"chargers": [{"id": "d1", "depot": True, "power_kw": 30}, {"id": "d2", "depot": True, "power_kw": 30}]},

@@ -325,3 +325,24 @@ def test_the_benchmarks_reading_only_floor_reads_and_books_nothing(tmp_path):
     r = run_coupled(ISRAEL / "scenario.sumocfg", tmp_path / "o", plugin="read")
     assert r.series == [] and r.buses["terminal_kwh"].iloc[0] == 0.0
     assert len(r.events) == 18 and r.buses["last_arrive_s"].iloc[0] > r.buses["first_depart_s"].iloc[0]
+
+
+def test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates(tmp_path):
+    """The case study with terminal 1's charger set to charge every bus to 90 %: buses stay
+    longer at terminal 1 (SUMO's stop is extended), leave late for their next trip, and the
+    day's lowest SOC rises from about 46 % (no policy, the test above) to above 80 %."""
+    case = EXAMPLES / "platon_case_study"
+    ch = tmp_path / "chargers.json"
+    ch.write_text(json.dumps({"chargers": [
+        {"id": "terminal_1", "stop_ids": ["T1"], "power_kw": 120, "points": 1, "target_soc": 0.9},
+        {"id": "depot", "depot": True, "power_kw": 30, "points": 5}]}))
+    r = simulate_day(case, tmp_path / "out", chargers=ch)
+    t = r.trips
+    assert t["complete"].all() and r.summary["stranded"] == 0
+    assert t["dwell_extended_s"].sum() > 3600 and t["dwell_extended_s"].max() <= 1800 + 1
+    assert (t["delay_start_s"] > 30).sum() >= 20  # the extension made the next departures late
+    assert r.summary["soc_min"] > 0.8
+    held = r.run.events[r.run.events["extended_s"] > 0]
+    assert len(held) and held["bus_stop"].str.startswith("T1@").all()
+    stood = held["depart_s"] - held["arrive_s"]
+    assert (stood >= held["until_s"] - held["arrive_s"] + held["extended_s"] - 2).all()  # SUMO kept them

@@ -10,7 +10,8 @@ events; the counters are snapshot at each). Definitions:
 * kinetic intensity (O'Keefe et al., SAE 2007-01-0302): characteristic acceleration
   ``a = sum((dv^2/2 + g dh)+) / D`` over aerodynamic speed squared ``v^2 = sum(v^3 dt) / D``;
 * ``delay_s``: actual arrival at the last stop - the timetable's (trips.csv ``end_s``);
-* ``halts``: stops to standstill (speed through 0.1 m/s), timetabled or not.
+* ``halts``: stops to standstill (speed through 0.1 m/s), timetabled or not;
+* ``dwell_extended_s``: seconds a charger's target-SOC policy kept the bus past the timetable.
 
 Everything is summed from the per-step series (:class:`SeriesIndex`), the one record of the run.
 
@@ -113,6 +114,7 @@ def trip_table(events: pd.DataFrame, trips: pd.DataFrame, index: SeriesIndex) ->
             "char_accel_mps2": a_char, "aero_speed_mps": float(np.sqrt(v_aero2)) if v_aero2 > 0 else np.nan,
             "kinetic_intensity_per_km": 1000.0 * a_char / v_aero2 if v_aero2 > 0 else np.nan,
             "halts": q["halts"], "halts_per_km": q["halts"] / dist_km if dist_km > 0 else np.nan,
+            "dwell_extended_s": float(g["extended_s"].sum()) if "extended_s" in g else 0.0,
             "sumo_kwh": q["sumo_kwh"],
         })
     return pd.DataFrame(rows)

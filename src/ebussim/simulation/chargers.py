@@ -7,7 +7,11 @@ A charger stands at one or more busStops of a scenario (or at the depot) and has
 * ``efficiency``: grid to DC; the grid draws ``output / efficiency``,
 * ``points``: how many buses it charges at once,
 * ``max_session_s`` (optional): unplug after this long (the reference charges 300 s at
-  terminal 1), and ``connect_s``: seconds from stopping to current flowing (pantograph).
+  terminal 1), and ``connect_s``: seconds from stopping to current flowing (pantograph),
+* ``target_soc`` (optional): the dwell policy. A bus plugged in below it stays at the stop
+  until it could have charged to ``target_soc`` at the charger's (or its battery's) full power,
+  at most ``max_extension_s`` (default 1,800 s) past its timetabled departure; SUMO then runs it
+  late and the delay propagates (the trip table's delays show it).
 
 A bus charges while it stands at the charger's stop (SUMO's stop-start and stop-end events),
 within the charger's power and the battery's own limits (C-rate, CC-CV taper, full battery:
@@ -51,6 +55,8 @@ class Charger:
     depot: bool = False
     max_session_s: float = math.inf
     connect_s: float = 0.0
+    target_soc: float | None = None
+    max_extension_s: float = 1800.0
 
     def __post_init__(self):
         where = f"charger {self.id!r}"
@@ -64,6 +70,10 @@ class Charger:
             raise ParameterError(f"{where}: max_session_s = {self.max_session_s}; give a duration > 0 s or leave it out")
         if not self.connect_s >= 0:
             raise ParameterError(f"{where}: connect_s = {self.connect_s}; give a duration >= 0 s")
+        if self.target_soc is not None and not 0.0 < self.target_soc <= 1.0:
+            raise ParameterError(f"{where}: target_soc = {self.target_soc}; give a state of charge in (0, 1], e.g. 0.9")
+        if not self.max_extension_s >= 0:
+            raise ParameterError(f"{where}: max_extension_s = {self.max_extension_s}; give a duration >= 0 s")
         if not self.depot and not self.bus_stops:
             raise ParameterError(f"{where}: stands nowhere; give stop_ids or bus_stops, or \"depot\": true")
 
@@ -92,7 +102,8 @@ def read_chargers(path, stops: pd.DataFrame | None = None) -> list[Charger]:
     return chargers_from_records(items, stops, source=str(path))
 
 
-_KEYS = {"id", "stop_ids", "bus_stops", "power_kw", "efficiency", "points", "depot", "max_session_s", "connect_s"}
+_KEYS = {"id", "stop_ids", "bus_stops", "power_kw", "efficiency", "points", "depot", "max_session_s", "connect_s",
+         "target_soc", "max_extension_s"}
 
 
 def chargers_from_records(items, stops: pd.DataFrame | None = None, source: str = "chargers") -> list[Charger]:
@@ -119,8 +130,11 @@ def chargers_from_records(items, stops: pd.DataFrame | None = None, source: str 
             eff = float(item.get("efficiency", DEFAULT_EFFICIENCY))
             max_s = float(item.get("max_session_s", math.inf))
             connect = float(item.get("connect_s", 0.0))
+            target = None if item.get("target_soc") is None else float(item["target_soc"])
+            max_ext = float(item.get("max_extension_s", 1800.0))
         except (TypeError, ValueError):
-            raise ParameterError(f"{where}: power_kw, efficiency, max_session_s and connect_s must be numbers") from None
+            raise ParameterError(f"{where}: power_kw, efficiency, max_session_s, connect_s, target_soc and "
+                                 "max_extension_s must be numbers") from None
         points = item.get("points", 1)
         if isinstance(points, float) and points.is_integer():
             points = int(points)
@@ -143,7 +157,7 @@ def chargers_from_records(items, stops: pd.DataFrame | None = None, source: str 
             if bs in owner:
                 raise ParameterError(f"{where}: busStop {bs!r} already has charger {owner[bs]!r}; one charger per stop")
             owner[bs] = cid
-        out.append(Charger(cid, power_kw * 1000.0, eff, points, bus_stops, depot, max_s, connect))
+        out.append(Charger(cid, power_kw * 1000.0, eff, points, bus_stops, depot, max_s, connect, target, max_ext))
     if sum(c.depot for c in out) > 1:
         raise ParameterError(f"{source}: more than one depot charger; give one (with as many points as needed)")
     ids = [c.id for c in out]

@@ -212,6 +212,35 @@ class _Plugin:
             self.offer_dc[b] = p
         if changes and len(self.a_idx):
             self.a_offer = self.offer_dc[self.a_idx] / self.p.charge_efficiency
+        for b, p in changes.items():
+            st = self.bank.where.get(b)
+            if p > 0 and st is not None and st.charger.target_soc is not None:
+                self._extend_dwell(b, st.charger)
+
+    def _extend_dwell(self, b: int, charger):
+        """The dwell policy: keep the bus at the stop until it could reach the charger's target
+        SOC at full power (at most ``max_extension_s`` past its timetabled departure)."""
+        hits = np.flatnonzero(self.a_idx == b)
+        if not len(hits):
+            return
+        j = int(hits[0])
+        v = self.active[j]
+        ev = self.open_stop.get(v)
+        soc = float(self.a_soc[j])
+        if ev is None or soc >= charger.target_soc:
+            return
+        p = self.p
+        energy_j = (charger.target_soc - soc) * float(p.battery_capacity_as[j] * p.ocv_table_v[j].mean())
+        power_w = min(charger.power_w, float(p.max_charge_power_w[j]))
+        t_now = self.ls.simulation.getTime()
+        until = ev["until_s"] if np.isfinite(ev["until_s"]) else t_now
+        new_end = min(t_now + charger.connect_s + energy_j / power_w, until + charger.max_extension_s)
+        if new_end <= until:
+            return
+        # SUMO ends a stop at max(arrival + duration, until): both move.
+        self.ls.vehicle.setStopParameter(v, 0, "duration", f"{new_end - ev['arrive_s']:.0f}")
+        self.ls.vehicle.setStopParameter(v, 0, "until", f"{new_end:.0f}")
+        ev["extended_s"] = new_end - until
 
     def _charged(self, b: int) -> float:
         hits = np.flatnonzero(self.a_idx == b)
@@ -473,7 +502,9 @@ class _Plugin:
             "teleports": self.teleports, "first_depart_s": self.first_depart, "last_arrive_s": self.last_arrive,
             "stranded": self.stranded_flag, "home": self.vehicles_left == 0,
         })
-        events = pd.DataFrame(self.events, columns=["bus", "vehicle", "bus_stop", "trip_id", "arrive_s", "depart_s", "until_s"])
+        events = pd.DataFrame(self.events, columns=["bus", "vehicle", "bus_stop", "trip_id", "arrive_s", "depart_s", "until_s",
+                                                    "extended_s"])
+        events["extended_s"] = events["extended_s"].fillna(0.0)
         stranded = pd.DataFrame(self.stranded, columns=["bus", "vehicle", "time_s", "soc", "trip_id", "last_stop", "edge",
                                                         "lane_pos_m", "x_m", "y_m", "lon", "lat", "placed_s"])
         return buses, events, stranded
