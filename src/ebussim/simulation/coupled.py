@@ -1,4 +1,4 @@
-"""The energy plugin in the traffic simulation: every SUMO step, one kernel call for all buses on the road.
+"""The energy plugin in the traffic simulation: every SUMO step of every bus on the road goes through the energy kernel.
 
 libsumo runs the scenario in a child process (one simulation per process; see
 :mod:`ebussim.simulation.session`). Buses are the vehicles with a ``bus`` parameter, as
@@ -18,10 +18,11 @@ plugin nothing. Per step:
    (:func:`ebussim.energy.run_trace`, bit-identical to one :func:`ebussim.energy.step` call
    per step); a block ends at ``batch_steps`` or whenever a bus joins or leaves the road or a
    charger's offer changes, so each step is advanced with exactly its own inputs;
-4. stop events (SUMO's stop-starting / stop-ending lists) snapshot the bus's counters (for the
-   trip table) and plug buses into the chargers of :mod:`ebussim.simulation.chargers`;
-5. a bus whose SOC falls below ``reserve_soc`` is recorded as stranded (time, place, block,
-   trip) and drives on.
+4. stop events (SUMO's stop-starting / stop-ending lists) are recorded (busStop, trip,
+   arrival, departure: the trip table sums the series between them) and plug buses into the
+   chargers of :mod:`ebussim.simulation.chargers`, whose target-SOC policy may extend the stop;
+5. a bus whose SOC falls below ``reserve_soc`` is recorded as stranded (time, SOC, trip, last
+   stop, and where it is when its block is evaluated) and drives on.
 
 SOC and the energy counters are per *bus*, so a bus that continues as a second SUMO vehicle
 keeps its battery. The per-step series is flushed to Parquet every ``chunk_steps`` steps (each
@@ -687,7 +688,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
 
 def net_has_elevation(sumocfg) -> bool:
     """Whether the scenario's network has heights (3-D lane shapes); on a flat one the plugin
-    subscribes to speeds only (each subscribed value costs SUMO time every step)."""
+    reads speeds only (every value read costs time in every step)."""
     import gzip
     import re
 
