@@ -431,6 +431,9 @@ def cmd_simulate(args) -> int:
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
     print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_kwh']:.1f} kWh, {s['revenue_kwh_per_km']:.3f} kWh/km; "
           f"regen share of braking {100 * s['regen_share']:.0f} %; mean delay at the last stop {s['mean_delay_s']:.0f} s")
+    if s["revenue_unmet_kwh"] > 0:
+        print(f"empty batteries: {s['revenue_unmet_kwh']:.1f} kWh more were needed on revenue trips "
+              f"({(s['revenue_kwh'] + s['revenue_unmet_kwh']) / s['revenue_km']:.3f} kWh/km with them)")
     print(f"min SOC {100 * s['soc_min']:.1f} %; {s['stranded']} stranded below {100 * s['reserve_soc']:.0f} %; "
           f"opportunity charging {s['opportunity_kwh']:.1f} kWh; overnight {s['overnight_kwh']:.1f} kWh, "
           f"longest {s['overnight_h_max']:.2f} h")

@@ -186,6 +186,8 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
         "wall_s": round(run.wall_s, 2), "plugin_s": round(run.kernel_s, 2),
         "revenue_km": km, "revenue_kwh": float(done["energy_kwh"].sum()) if len(done) else 0.0,
         "revenue_kwh_per_km": float(done["energy_kwh"].sum()) / km if km > 0 else math.nan,
+        # what empty batteries could not deliver (SUMO drove the bus anyway)
+        "revenue_unmet_kwh": float(done["unmet_kwh"].sum()) if len(done) else 0.0,
         "day_km": float(buses["distance_km"].sum()), "day_kwh": float((buses["terminal_kwh"] + buses["charged_kwh"]).sum()),
         "regen_share": float(buses["regen_kwh"].sum() / buses["braking_kwh"].sum()) if buses["braking_kwh"].sum() > 0 else math.nan,
         "soc_min": float(buses["soc_min"].min()), "stranded": int(buses["stranded"].sum()), "reserve_soc": reserve_soc,
