@@ -6,10 +6,15 @@ import pytest
 from ebussim.cli import main
 
 
-def test_demo_runs(capsys):
-    assert main(["demo"]) == 0
+def test_demo_runs(capsys, tmp_path):
+    assert main(["demo", "--out", str(tmp_path / "day")]) == 0
     out = capsys.readouterr().out
     assert "SORT2" in out and "kWh/km" in out and "1.18 kWh/km" in out
+    # and the reference case study's day in SUMO, next to the reference
+    assert "180 of 180 trips" in out and "min_soc_pct" in out and "67.000" in out
+    assert (tmp_path / "day" / "figures" / "soc_B1.png").is_file()
+    assert main(["demo", "--no-day"]) == 0
+    assert "180 of 180" not in capsys.readouterr().out
 
 
 def test_vehicles_lists_and_shows(capsys):

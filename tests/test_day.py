@@ -249,12 +249,10 @@ def test_the_reference_case_study_day_next_to_the_reference(tmp_path):
     ~55 % regeneration and 2.4 h overnight charging. In SUMO the buses drive every 500 m leg at
     50 km/h with 1 m/s^2 and then wait for the timetable, so they use more (about 1.45 kWh/km,
     min SOC about 46 %); the bounds below are the plausible range for that, not the reference."""
-    import importlib.util
+    from ebussim.day.reference import CASE_STUDY, run_case_study
 
-    spec = importlib.util.spec_from_file_location("case_study", EXAMPLES.parent / "tools" / "case_study.py")
-    cs = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(cs)
-    table, r = cs.case_study(tmp_path / "out")
+    assert CASE_STUDY == EXAMPLES / "platon_case_study"
+    table, r = run_case_study(tmp_path / "out")
     print("\n" + table.to_string(float_format=lambda x: f"{x:.3f}"))
     s = r.summary
     assert s["buses"] == 5 and s["trips_complete"] == s["trips"] == 180 and s["stranded"] == 0 and s["teleports"] == 0

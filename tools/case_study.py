@@ -16,31 +16,12 @@ import sys
 import tempfile
 from pathlib import Path
 
-import pandas as pd
-
-from ebussim.day import simulate_day
-
-ROOT = Path(__file__).resolve().parents[1]
-SCENARIO = ROOT / "sumo_networks" / "platon_case_study"
-
-#: The reference's results (platon-d4.2, section 5.7, Figures 5 and 6).
-REFERENCE = {"min_soc_pct": 67.0, "kwh_per_km": 1.18, "soc_drop_per_one_way_pct": 2.7, "regen_share_pct": 55.0,
-             "overnight_h": 2.4}
+from ebussim.day.reference import run_case_study
 
 
-def case_study(out, traffic=None, seed: int = 42) -> tuple[pd.DataFrame, object]:
-    r = simulate_day(SCENARIO, out, chargers=SCENARIO / "chargers.json", traffic=traffic, seed=seed)
-    t = r.trips[r.trips["complete"]]
-    ours = {
-        "min_soc_pct": 100.0 * r.summary["soc_min"],
-        "kwh_per_km": t["energy_kwh"].sum() / t["distance_km"].sum(),
-        "soc_drop_per_one_way_pct": 100.0 * t["soc_drop"].mean(),  # charging is at the terminals, outside trips
-        "regen_share_pct": 100.0 * t["regen_kwh"].sum() / t["braking_kwh"].sum(),
-        "overnight_h": float(r.overnight["charge_h"].mean()),
-    }
-    table = pd.DataFrame({"reference": REFERENCE, "ebussim (SUMO)": ours})
-    table["ratio"] = table["ebussim (SUMO)"] / table["reference"]
-    return table, r
+def case_study(out, traffic=None, seed: int = 42):
+    """(comparison table, DayResult) of the case study's day: :func:`ebussim.day.reference.run_case_study`."""
+    return run_case_study(out, traffic=traffic, seed=seed)
 
 
 def main(argv=None):

@@ -447,7 +447,7 @@ def cmd_simulate(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    """The Table 2 bus, fully loaded, on the standard bus cycles."""
+    """The Table 2 bus, fully loaded, on the standard bus cycles; then the case study's day in SUMO."""
     import pandas as pd
 
     from ebussim.cycle import run_cycle
@@ -470,8 +470,41 @@ def cmd_demo(args) -> int:
     print(f"{vehicle.name}, fully loaded ({vehicle.mass_kg():,.0f} kg), 20 degC, start SOC 90 %\n")
     print(pd.DataFrame(rows).to_string(index=False))
     print("\nReference (PLATON D4.2, 5.7): 1.18 kWh/km; published 12 m e-buses: 1.0-1.35 kWh/km.")
-    print("Next: `ebussim cycle SORT2 --vehicle solaris_urbino12_platon --out sort2.parquet`")
+    if not args.no_day:
+        _demo_day(args.out)
+    print("Next: `ebussim cycle SORT2 --vehicle solaris_urbino12_platon --out sort2.parquet`, "
+          "`ebussim simulate sumo_networks/terre_haute_shapes --out th/`")
     return 0
+
+
+def _demo_day(out) -> None:
+    """The reference case study's whole day in SUMO, next to the reference's results."""
+    import tempfile
+
+    from ebussim.day.reference import CASE_STUDY, run_case_study
+
+    if not (CASE_STUDY / "scenario.sumocfg").is_file():
+        print(f"\n(the case-study scenario is in the source tree's sumo_networks/, not found at {CASE_STUDY}; "
+              "install with `pip install -e .` from a checkout to run it)")
+        return
+    print("\nThe reference case study's full day in SUMO (sumo_networks/platon_case_study: 5 buses, "
+          "18 round trips each, 120 kW at terminal 1, 30 kW overnight):")
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(out) if out else Path(tmp) / "case_study"
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            table, r = run_case_study(folder)
+        if out:
+            from ebussim.report.day_figure import write_soc_figures
+            from ebussim.simulation.coupled import read_series
+
+            write_soc_figures(read_series(folder), folder / "figures", trips=r.trips, overnight=r.overnight_soc)
+    s = r.summary
+    print(f"{s['trips_complete']} of {s['trips']} trips, {s['revenue_km']:.0f} km, {s['stranded']} stranded; "
+          f"{s['steps']:,} SUMO steps with the energy core on every bus in {s['wall_s']:.1f} s")
+    print(table.to_string(float_format=lambda x: f"{x:.3f}"))
+    if out:
+        print(f"tables, series and SOC figures (the reference's Figure 6) -> {out}/")
 
 
 def _add_run_options(p) -> None:
@@ -490,7 +523,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"ebussim {__import__('ebussim').__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
-    d = sub.add_parser("demo", help="run the shipped example: the reference bus on the standard cycles")
+    d = sub.add_parser("demo", help="run the shipped examples: the reference bus on the standard cycles and "
+                                    "the reference case study's full day in SUMO")
+    d.add_argument("--out", help="keep the case-study day's tables, series and SOC figures here")
+    d.add_argument("--no-day", action="store_true", help="the cycles only, no SUMO run")
     d.set_defaults(func=cmd_demo)
 
     v = sub.add_parser("vehicles", help="list the vehicle catalogue")
