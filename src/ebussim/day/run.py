@@ -152,9 +152,9 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
     charger_list = _chargers(chargers, stops, len(names))
     depot = next(c for c in charger_list if c.depot)
     if params is None:
-        from ebussim.simulation.coupled import _catalogue_params
+        from ebussim.simulation.coupled import catalogue_params
 
-        params = _catalogue_params(vehicles.drop_duplicates("bus"), vehicle_id)
+        params = catalogue_params(vehicles.drop_duplicates("bus"), vehicle_id)
     run = run_coupled(run_cfg, out, params=params, options=options, chargers=[c for c in charger_list if not c.depot],
                       soc_start=soc_start, reserve_soc=reserve_soc, seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy,
                       chunk_steps=chunk_steps, end_s=end_s, progress=progress, timeout_s=timeout_s)

@@ -646,7 +646,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     names = list(first["bus"])
     bus_index = {b: i for i, b in enumerate(names)}
     if params is None:
-        params = _catalogue_params(first, vehicle_id)
+        params = catalogue_params(first, vehicle_id)
     elif not isinstance(params, BusParameters) or params.n_buses != len(names):
         raise ParameterError(f"params: give BusParameters for the {len(names)} buses of {cfg.name} "
                              "(in the order of ebussim.simulation.coupled.scenario_buses)")
@@ -708,7 +708,9 @@ def net_has_elevation(sumocfg) -> bool:
     return False
 
 
-def _catalogue_params(first: pd.DataFrame, vehicle_id):
+def catalogue_params(first: pd.DataFrame, vehicle_id=None):
+    """Kernel parameters for the buses of :func:`scenario_buses` (one row per bus): each bus's
+    vType looked up in the vehicle catalogue, or ``vehicle_id`` for all of them."""
     from ebussim.errors import VehicleError
     from ebussim.vehicle import bus_parameters, get_vehicle
 
