@@ -27,25 +27,7 @@ import pandas as pd
 
 from ebussim.constants import GRAVITY_MPS2
 from ebussim.energy.battery import interpolate_ocv_v
-from ebussim.simulation.coupled import positive_work_j_per_kg
-
-# Per-row quantities summed along each bus's series: name -> function of (series columns, dt).
-_SUMS = {
-    "energy_kwh": lambda d, dt: (d["terminal_power_w"] + d["charger_power_w"]) * dt / 3.6e6,
-    "traction_kwh": lambda d, dt: d["traction_power_w"] * dt / 3.6e6,
-    "auxiliary_kwh": lambda d, dt: d["auxiliary_power_w"] * dt / 3.6e6,
-    "regen_kwh": lambda d, dt: d["regen_power_w"] * dt / 3.6e6,
-    "braking_kwh": lambda d, dt: np.maximum(-d["wheel_power_w"], 0.0) * dt / 3.6e6,
-    "loss_kwh": lambda d, dt: d["loss_w"] * dt / 3.6e6,
-    "charged_kwh": lambda d, dt: d["charger_power_w"] * dt / 3.6e6,
-    "unmet_kwh": lambda d, dt: d["unmet_power_w"] * dt / 3.6e6,
-    "distance_km": lambda d, dt: d["speed_mps"] * dt / 1000.0,
-    "ke_pos": lambda d, dt: positive_work_j_per_kg(d["speed_start_mps"], d["speed_mps"], d["slope_rad"], dt, GRAVITY_MPS2),
-    "v3_dt": lambda d, dt: (0.5 * (d["speed_start_mps"] + d["speed_mps"])) ** 3 * dt,
-    "halts": lambda d, dt: ((d["speed_start_mps"] > 0.1) & (d["speed_mps"] <= 0.1)).astype(float),
-    "sumo_kwh": lambda d, dt: d["sumo_power_w"] * dt / 3.6e6 if "sumo_power_w" in d else np.zeros(len(d["speed_mps"])),
-}
-
+from ebussim.simulation.coupled import step_amounts
 
 class SeriesIndex:
     """The per-step series grouped by bus, with running sums, for what happened between two times."""
@@ -57,7 +39,7 @@ class SeriesIndex:
         self.time = series["time_s"].to_numpy()[order]
         self.soc = series["soc"].to_numpy()[order]
         d = {c: series[c].to_numpy(dtype=float)[order] for c in series.columns if c not in ("bus", "time_s")}
-        self.cum = {k: np.concatenate(([0.0], np.cumsum(f(d, dt_s)))) for k, f in _SUMS.items()}
+        self.cum = {k: np.concatenate(([0.0], np.cumsum(x))) for k, x in step_amounts(d, dt_s, GRAVITY_MPS2).items()}
         names, first = np.unique(self.bus, return_index=True)
         last = np.append(first[1:], len(self.bus))
         self.span = {str(n): (int(a), int(b)) for n, a, b in zip(names, first, last)}
@@ -68,9 +50,15 @@ class SeriesIndex:
         return a + int(np.searchsorted(self.time[a:b], t, side="right"))
 
     def between(self, bus: str, t0: float, t1: float) -> dict:
-        """Sums over the steps in (t0, t1], SOC at t0 and t1 and the lowest SOC in between."""
+        """Sums of :func:`~ebussim.simulation.coupled.step_amounts` over the steps in (t0, t1]
+        (energies in kWh, distance in km), SOC at t0 and t1 and the lowest SOC in between."""
         i0, i1 = self.position(bus, t0), self.position(bus, t1)
-        out = {k: float(c[i1] - c[i0]) for k, c in self.cum.items()}
+        d = {k: float(c[i1] - c[i0]) for k, c in self.cum.items()}
+        out = {f"{k}_kwh": d.get(k, 0.0) / 3.6e6 for k in ("traction", "auxiliary", "regen", "braking", "loss", "charged",
+                                                          "unmet", "sumo")}
+        out["energy_kwh"] = (d["terminal"] + d["charged"]) / 3.6e6  # at the terminals, charging not counted
+        out["distance_km"] = d["distance_m"] / 1000.0
+        out["ke_pos"], out["v3_dt"], out["halts"] = d["ke_pos_j_per_kg"], d["v3_dt"], d["halts"]
         a, _ = self.span[bus]
         out["soc_start"] = float(self.soc[i0 - 1]) if i0 > a else np.nan
         out["soc_end"] = float(self.soc[i1 - 1]) if i1 > a else np.nan

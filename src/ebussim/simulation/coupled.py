@@ -155,9 +155,7 @@ class _Plugin:
         self.last_arrive = np.full(n, np.nan)
         self.stranded_flag = np.zeros(n, dtype=bool)
         self.vehicles_left = np.bincount(list(self.bus_of_vehicle.values()), minlength=n)  # still to arrive
-        self.totals = {k: np.zeros(n) for k in SERIES[6:] if k not in ("current_a", "ocv_v")}
-        for k in ("chemical", "charge_as", "distance_m", "braking", "v3", "ke_pos", "halts", "moving_s", "sumo_wh"):
-            self.totals[k] = np.zeros(n)
+        self.totals: dict = {}  # per bus, the sums of step_amounts over the series
         self.soc_min = self.soc.copy()
         self.active: list[str] = []  # SUMO vehicle ids on the road, in the order of the compact arrays
         self.last: dict = {}  # SUMO vehicle -> (speed, z, valid) at its last step
@@ -465,41 +463,25 @@ class _Plugin:
         self.series_files.append(str(path))
 
     def _add_totals(self, codes, d):
-        dt = self.dt
-        tot = self.totals
-
-        def add(key, x):
-            tot[key] += np.bincount(codes, weights=x, minlength=self.n)
-
-        for k in ("terminal_power_w", "charger_power_w", "traction_power_w", "regen_power_w", "auxiliary_power_w",
-                  "loss_w", "unmet_power_w", "friction_brake_power_w"):
-            add(k, d[k] * dt)
-        add("chemical", d["ocv_v"] * d["current_a"] * dt)
-        add("charge_as", d["current_a"] * dt)
-        v0, v1 = d["speed_start_mps"], d["speed_mps"]
-        add("distance_m", v1 * dt)
-        add("braking", np.maximum(-d["wheel_power_w"], 0.0) * dt)
-        vm = 0.5 * (v0 + v1)
-        add("v3", vm ** 3 * dt)
-        add("ke_pos", positive_work_j_per_kg(v0, v1, d["slope_rad"], dt, self.options.gravity_mps2))
-        add("halts", ((v0 > 0.1) & (v1 <= 0.1)).astype(float))
-        add("moving_s", (v1 > 0.1) * dt)
-        if "sumo_power_w" in d:
-            add("sumo_wh", d["sumo_power_w"] * dt / 3600.0)
+        for k, x in step_amounts(d, self.dt, self.options.gravity_mps2).items():
+            add = np.bincount(codes, weights=x, minlength=self.n)
+            self.totals[k] = self.totals[k] + add if k in self.totals else add
         np.minimum.at(self.soc_min, codes, d["soc"])
 
     def result(self):
         self._scatter()
-        tot = self.totals
+        zero = np.zeros(self.n)
+        tot = {k: self.totals.get(k, zero) for k in (*_ENERGY_J, "charge_as", "distance_m", "v3_dt", "ke_pos_j_per_kg",
+                                                     "halts", "moving_s")}
         kwh = lambda k: tot[k] / J_PER_KWH  # noqa: E731
         buses = pd.DataFrame({
-            "bus": self.names, "terminal_kwh": kwh("terminal_power_w"), "traction_kwh": kwh("traction_power_w"),
-            "regen_kwh": kwh("regen_power_w"), "auxiliary_kwh": kwh("auxiliary_power_w"), "loss_kwh": kwh("loss_w"),
-            "charged_kwh": kwh("charger_power_w"), "chemical_kwh": kwh("chemical"), "unmet_kwh": kwh("unmet_power_w"),
-            "braking_kwh": kwh("braking"), "friction_kwh": kwh("friction_brake_power_w"),
-            "charge_ah": tot["charge_as"] / 3600.0, "distance_km": tot["distance_m"] / 1000.0, "v3_dt": tot["v3"],
-            "ke_pos_j_per_kg": tot["ke_pos"], "halts": tot["halts"].astype(int), "moving_s": tot["moving_s"],
-            "sumo_kwh": tot["sumo_wh"] / 1000.0, "soc_min": self.soc_min, "soc_end": self.soc,
+            "bus": self.names, "terminal_kwh": kwh("terminal"), "traction_kwh": kwh("traction"),
+            "regen_kwh": kwh("regen"), "auxiliary_kwh": kwh("auxiliary"), "loss_kwh": kwh("loss"),
+            "charged_kwh": kwh("charged"), "chemical_kwh": kwh("chemical"), "unmet_kwh": kwh("unmet"),
+            "braking_kwh": kwh("braking"), "friction_kwh": kwh("friction"),
+            "charge_ah": tot["charge_as"] / 3600.0, "distance_km": tot["distance_m"] / 1000.0, "v3_dt": tot["v3_dt"],
+            "ke_pos_j_per_kg": tot["ke_pos_j_per_kg"], "halts": tot["halts"].astype(int), "moving_s": tot["moving_s"],
+            "sumo_kwh": kwh("sumo"), "soc_min": self.soc_min, "soc_end": self.soc,
             "teleports": self.teleports, "first_depart_s": self.first_depart, "last_arrive_s": self.last_arrive,
             "stranded": self.stranded_flag, "home": self.vehicles_left == 0,
         })
@@ -509,6 +491,38 @@ class _Plugin:
         stranded = pd.DataFrame(self.stranded, columns=["bus", "vehicle", "time_s", "soc", "trip_id", "last_stop", "edge",
                                                         "lane_pos_m", "x_m", "y_m", "lon", "lat", "placed_s"])
         return buses, events, stranded
+
+
+#: The energies among :func:`step_amounts` [J] (the bus table gives them in kWh).
+_ENERGY_J = ("terminal", "traction", "regen", "auxiliary", "loss", "charged", "unmet", "friction", "braking",
+             "chemical", "sumo")
+
+
+def step_amounts(d, dt_s: float, gravity_mps2: float) -> dict:
+    """What each row of the per-step series adds up to, in SI (J, A s, m, s, counts).
+
+    ``d`` maps series columns to arrays. The one definition behind the run's per-bus totals
+    and the trip table's sums between two times: energies [J] (battery terminals, traction,
+    accepted regen, auxiliaries, internal loss, charger DC, unmet, friction brakes, braking at
+    the wheels, chemical OCV x I, SUMO's own where the series has it), charge [A s], distance
+    (SUMO's Euler update v1 dt) [m], v^3 dt and positive kinetic + potential work per kg (for
+    kinetic intensity), halts (speed through 0.1 m/s) and seconds moving.
+    """
+    v0, v1 = d["speed_start_mps"], d["speed_mps"]
+    vm = 0.5 * (v0 + v1)
+    out = {
+        "terminal": d["terminal_power_w"] * dt_s, "traction": d["traction_power_w"] * dt_s,
+        "regen": d["regen_power_w"] * dt_s, "auxiliary": d["auxiliary_power_w"] * dt_s, "loss": d["loss_w"] * dt_s,
+        "charged": d["charger_power_w"] * dt_s, "unmet": d["unmet_power_w"] * dt_s,
+        "friction": d["friction_brake_power_w"] * dt_s, "braking": np.maximum(-d["wheel_power_w"], 0.0) * dt_s,
+        "chemical": d["ocv_v"] * d["current_a"] * dt_s, "charge_as": d["current_a"] * dt_s,
+        "distance_m": v1 * dt_s, "v3_dt": vm ** 3 * dt_s,
+        "ke_pos_j_per_kg": positive_work_j_per_kg(v0, v1, d["slope_rad"], dt_s, gravity_mps2),
+        "halts": ((v0 > 0.1) & (v1 <= 0.1)).astype(float), "moving_s": (v1 > 0.1) * dt_s,
+    }
+    if "sumo_power_w" in d:
+        out["sumo"] = d["sumo_power_w"] * dt_s
+    return out
 
 
 def positive_work_j_per_kg(v0, v1, slope_rad, dt_s, gravity_mps2):
