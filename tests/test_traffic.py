@@ -44,3 +44,12 @@ def test_teleports_from_log():
     assert teleports_from_log("Statistics (avg of 12):\n Teleports: 7 (Collisions: 1, Jam: 6)") == 7
     assert teleports_from_log("Warning: Teleporting vehicle 'a'; ...\nWarning: Teleporting vehicle 'b'") == 2
     assert teleports_from_log("nothing") == 0
+
+
+def test_traffic_levels_names_numbers_and_text():
+    from ebussim.schedule.traffic import traffic_level
+
+    assert traffic_level("light") == "light" and traffic_level("none") == "none"
+    assert traffic_level("450") == 450.0 and traffic_level(200) == 200.0
+    with pytest.raises(ParameterError, match="traffic = 'medium': give none, light, heavy or a number"):
+        traffic_level("medium")

@@ -366,16 +366,11 @@ def cmd_gtfs_build(args) -> int:
             tls = [(float(p.split(",")[1]), float(p.split(",")[0])) for p in args.tls.split(";") if p.strip()]
         except (ValueError, IndexError):
             raise EbussimError(f"--tls {args.tls!r}: give LAT,LON;LAT,LON;... of the junctions to signalise") from None
-    traffic = args.traffic
-    try:
-        traffic = float(traffic)
-    except ValueError:
-        pass
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         scen, nb = build_gtfs_scenario(
             args.feed, args.date, args.out, routes=args.routes, osm=args.osm, dem=args.dem, depot_lonlat=depot,
-            traffic=traffic, seed=args.seed, min_layover_s=args.min_layover_s, max_deadhead_m=args.max_deadhead_m,
+            traffic=args.traffic, seed=args.seed, min_layover_s=args.min_layover_s, max_deadhead_m=args.max_deadhead_m,
             vehicle=args.vehicle, lanes=args.lanes, speed_kmh=args.speed_kmh, tls_lonlat=tls, name=args.name,
         )
     shown = 0

@@ -63,7 +63,7 @@ def write_run_config(cfg: Path, out: Path, *, traffic=None, traffic_seed: int = 
 
     traffic : None (as built), ``"none"``, ``"light"``, ``"heavy"`` or vehicles per hour.
     """
-    from ebussim.schedule.traffic import LEVELS, background_traffic, lane_km
+    from ebussim.schedule.traffic import day_traffic, traffic_level
 
     root = etree.parse(str(cfg)).getroot()
     base = cfg.parent.resolve()
@@ -79,29 +79,18 @@ def write_run_config(cfg: Path, out: Path, *, traffic=None, traffic_seed: int = 
     absolute("additional-files")
     routes = absolute("route-files")
     info = {"traffic": "as built"}
-    if isinstance(traffic, str) and traffic not in LEVELS and traffic != "none":
-        try:
-            traffic = float(traffic)  # vehicles per hour, given as text
-        except ValueError:
-            raise ParameterError(f"traffic = {traffic!r}: give none, light, heavy or a number of vehicles per hour") from None
     if traffic is not None:
         kept = [r for r in routes.get("value").split(",") if not Path(r).name.startswith("traffic.rou")]
-        if traffic not in ("none", 0, 0.0):
-            net = Path(net_el.get("value"))
-            if isinstance(traffic, str):
-                if traffic not in LEVELS:
-                    raise ParameterError(f"traffic = {traffic!r}: give none, light, heavy or a number of vehicles per hour")
-                vph = LEVELS[traffic] * lane_km(net)
-            else:
-                vph = float(traffic)
-            trips = pd.read_csv(base / "trips.csv")
-            begin, end = float(trips["start_s"].min()) - 600.0, float(trips["end_s"].max())
-            tf = out / "traffic.rou.xml"
-            s = background_traffic(net, tf, vehicles_per_hour=vph, begin_s=max(begin, 0.0), end_s=end, seed=traffic_seed)
-            kept.append(str(tf.resolve()))
-            info = {"traffic": traffic, "traffic_seed": traffic_seed, **{k: v for k, v in s.items() if np.isscalar(v)}}
-        else:
+        trips = pd.read_csv(base / "trips.csv")
+        tf = out / "traffic.rou.xml"
+        s = day_traffic(Path(net_el.get("value")), tf, traffic, first_departure_s=trips["start_s"].min(),
+                        last_arrival_s=trips["end_s"].max(), seed=traffic_seed)
+        if s is None:
             info = {"traffic": "none"}
+        else:
+            kept.append(str(tf.resolve()))
+            info = {"traffic": traffic_level(traffic), "traffic_seed": traffic_seed,
+                    **{k: v for k, v in s.items() if np.isscalar(v)}}
         routes.set("value", ",".join(kept))
     for el in root.find("output") if root.find("output") is not None else []:
         el.set("value", str((out / Path(el.get("value")).name).resolve()))

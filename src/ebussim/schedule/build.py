@@ -19,7 +19,7 @@ import pandas as pd
 from ebussim.errors import ParameterError
 from ebussim.schedule.blocks import chain_trips, check_blocks
 from ebussim.schedule.scenario import Scenario, write_scenario
-from ebussim.schedule.traffic import LEVELS, background_traffic, lane_km
+from ebussim.schedule.traffic import day_traffic
 
 
 def _elevation(dem):
@@ -136,14 +136,11 @@ def build_gtfs_scenario(
     if problems:
         warnings.warn("blocks: " + "; ".join(problems))
     traffic_file = None
-    if traffic not in (None, "none", 0, 0.0):
-        vph = LEVELS[traffic] * lane_km(nb.net_file) if isinstance(traffic, str) else float(traffic)
-        if isinstance(traffic, str) and traffic not in LEVELS:
-            raise ParameterError(f"--traffic {traffic!r}: give none, light, heavy or a number of vehicles per hour")
-        begin = float(blocks["start_s"].min()) - 600
-        end = float(blocks["end_s"].max())
+    if traffic is not None:
         traffic_file = out / "network" / "traffic.rou.xml"
-        background_traffic(nb.net_file, traffic_file, vehicles_per_hour=vph, begin_s=max(begin, 0.0), end_s=end, seed=seed)
+        if day_traffic(nb.net_file, traffic_file, traffic, first_departure_s=blocks["start_s"].min(),
+                       last_arrival_s=blocks["end_s"].max(), seed=seed) is None:
+            traffic_file = None
     depot_xy = None
     if depot_lonlat is not None:
         from ebussim.network import NetProjection

@@ -24,6 +24,29 @@ from ebussim.errors import ParameterError, SumoError
 LEVELS = {"none": 0.0, "light": 2.0, "heavy": 8.0}
 
 
+def traffic_level(traffic):
+    """A ``--traffic`` value as a level of :data:`LEVELS` or a number of vehicles per hour
+    (numbers given as text too); ParameterError for anything else."""
+    if isinstance(traffic, str) and traffic not in LEVELS:
+        try:
+            return float(traffic)
+        except ValueError:
+            raise ParameterError(f"traffic = {traffic!r}: give none, light, heavy or a number of vehicles per hour") from None
+    return traffic if isinstance(traffic, str) else float(traffic)
+
+
+def day_traffic(net_file, out_file, traffic, *, first_departure_s: float, last_arrival_s: float, seed: int = 0):
+    """Background traffic for a service day, from 10 minutes before the first departure to the
+    last arrival: a level of :data:`LEVELS` (vehicles per hour per lane-km of the network) or
+    vehicles per hour. Returns :func:`background_traffic`'s summary, or None for no traffic."""
+    level = traffic_level(traffic)
+    vph = LEVELS[level] * lane_km(net_file) if isinstance(level, str) else level
+    if vph == 0:
+        return None
+    return background_traffic(net_file, out_file, vehicles_per_hour=vph, begin_s=max(float(first_departure_s) - 600.0, 0.0),
+                              end_s=float(last_arrival_s), seed=seed)
+
+
 def lane_km(net_file) -> float:
     """Total lane length of the network's normal (non-internal) edges [km]."""
     import sumolib
