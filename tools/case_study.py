@@ -19,11 +19,6 @@ from pathlib import Path
 from ebussim.day.reference import run_case_study
 
 
-def case_study(out, traffic=None, seed: int = 42):
-    """(comparison table, DayResult) of the case study's day: :func:`ebussim.day.reference.run_case_study`."""
-    return run_case_study(out, traffic=traffic, seed=seed)
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--traffic", default=None, help="background traffic (default: as built, none)")
@@ -33,7 +28,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(args.out) if args.out else Path(tmp) / "case"
-        table, r = case_study(out, args.traffic, args.seed)
+        table, r = run_case_study(out, traffic=args.traffic, seed=args.seed)
         if args.figure:
             from ebussim.report.day_figure import plot_soc_day
             from ebussim.simulation.coupled import read_series

@@ -28,7 +28,7 @@ from ebussim.day.overnight import overnight_charging
 from ebussim.day.tables import SeriesIndex, block_table, energy_closure, trip_table
 from ebussim.errors import ParameterError, SumoError
 from ebussim.simulation.chargers import Charger, default_depot, read_chargers
-from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled, scenario_buses
+from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled
 
 
 @dataclass
@@ -99,16 +99,12 @@ def write_run_config(cfg: Path, out: Path, *, traffic=None, traffic_seed: int = 
     return run, info
 
 
-def _chargers(chargers, stops: pd.DataFrame, n_buses: int) -> list[Charger]:
+def _chargers(chargers, stops: pd.DataFrame) -> list[Charger]:
     if chargers is None:
-        items = []
-    elif isinstance(chargers, (str, Path)):
-        items = read_chargers(chargers, stops)
-    else:
-        items = list(chargers)
-    if not any(c.depot for c in items):
-        items.append(default_depot(n_buses))
-    return items
+        return []
+    if isinstance(chargers, (str, Path)):
+        return read_chargers(chargers, stops)
+    return list(chargers)
 
 
 def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed: int | None = None,
@@ -136,18 +132,15 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
     blocks = pd.read_csv(folder / "blocks.csv", dtype={"bus": str, "block": str})
     stops = pd.read_csv(folder / "stops.csv", dtype={"stop_id": str, "bus_stop": str})
     run_cfg, traffic_info = write_run_config(cfg, out, traffic=traffic, traffic_seed=seed if traffic_seed is None else traffic_seed)
-    vehicles = scenario_buses(run_cfg)
-    names = list(vehicles.drop_duplicates("bus")["bus"])
-    charger_list = _chargers(chargers, stops, len(names))
-    depot = next(c for c in charger_list if c.depot)
-    if params is None:
-        from ebussim.simulation.coupled import catalogue_params
-
-        params = catalogue_params(vehicles.drop_duplicates("bus"), vehicle_id)
-    run = run_coupled(run_cfg, out, params=params, options=options, chargers=[c for c in charger_list if not c.depot],
-                      soc_start=soc_start, reserve_soc=reserve_soc, seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy,
-                      chunk_steps=chunk_steps, end_s=end_s, progress=progress, timeout_s=timeout_s)
+    charger_list = _chargers(chargers, stops)
+    run = run_coupled(run_cfg, out, vehicle_id=vehicle_id, params=params, options=options,
+                      chargers=[c for c in charger_list if not c.depot], soc_start=soc_start, reserve_soc=reserve_soc,
+                      seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy, chunk_steps=chunk_steps, end_s=end_s,
+                      progress=progress, timeout_s=timeout_s)
     buses = run.buses
+    params = run.params
+    names = list(buses["bus"])
+    depot = next((c for c in charger_list if c.depot), None) or default_depot(len(names))
     night, night_soc = overnight_charging(buses, params, depot, options=options)
     series = read_series(out) if run.series else None
     soc_e = None

@@ -38,7 +38,7 @@ import multiprocessing as mp
 import os
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -88,7 +88,7 @@ class CoupledRun:
     sumo_energy: bool = False
     dt_s: float = 1.0
     sumo_s: float = 0.0  # of the wall time, inside libsumo's simulationStep
-    notes: list = field(default_factory=list)
+    params: object = None  # the BusParameters the buses ran with, one row per bus of ``buses``
 
 
 def scenario_buses(sumocfg) -> pd.DataFrame:
@@ -697,7 +697,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     if buses is not None:
         buses.insert(1, "soc_start", float(soc_start))
     return CoupledRun(out, buses, events, chargers_t, stranded, [Path(s) for s in series], steps, begin, end, wall,
-                      kernel_s, bool(sumo_energy), dt, sumo_s)
+                      kernel_s, bool(sumo_energy), dt, sumo_s, params)
 
 
 def net_has_elevation(sumocfg) -> bool:
