@@ -168,7 +168,6 @@ def chargers_from_records(items, stops: pd.DataFrame | None = None, source: str 
 
 @dataclass
 class _Session:
-    bus: int
     start_s: float  # plugged in (current flows from start_s + connect_s)
     energy_start_ws: float
 
@@ -191,8 +190,9 @@ class ChargerState:
 class ChargerBank:
     """The stop chargers of a run, driven by stop events; pure Python (no SUMO), so testable alone.
 
-    ``arrive(bus, bus_stop, t, energy_ws)`` and ``depart(bus, t, energy_ws)`` return the buses
-    whose offered charger power changes, as ``{bus: power_w}`` (0 = unplugged).
+    ``arrive(bus, bus_stop, t, energy_ws)``, ``depart(bus, t, energy_ws, energy_of)`` and
+    ``tick(t, energy_of)`` return the buses whose offered charger power changes, as
+    ``{bus: power_w}`` (0 = unplugged); ``energy_of(bus)`` gives any bus's counter.
     ``energy_ws`` is the bus's charged-energy counter (DC, W s), so each session's energy is
     the counter's difference between unplug and plug.
     """
@@ -200,8 +200,8 @@ class ChargerBank:
     def __init__(self, chargers):
         self.states = {c.id: ChargerState(c) for c in chargers if not c.depot}
         self.at_stop = {bs: self.states[c.id] for c in chargers if not c.depot for bs in c.bus_stops}
-        self.where: dict[int, ChargerState] = {}  # bus -> charger it is plugged into or queued at
-        self.timers: list = []  # (t_off, bus): sessions with a time limit
+        self.where: dict[int, ChargerState] = {}  # bus -> charger it stands at (plugged, queued or done)
+        self.timers: list = []  # (t, "on" | "off", bus): connection delays ending, session limits
 
     def arrive(self, bus: int, bus_stop: str, t: float, energy_ws: float) -> dict:
         st = self.at_stop.get(bus_stop)
@@ -215,7 +215,7 @@ class ChargerBank:
         return {}
 
     def _plug(self, st: ChargerState, bus: int, t: float, energy_ws: float) -> dict:
-        st.plugged[bus] = _Session(bus, t, energy_ws)
+        st.plugged[bus] = _Session(t, energy_ws)
         st.sessions += 1
         c = st.charger
         if math.isfinite(c.max_session_s):

@@ -582,15 +582,12 @@ def _child(cfg: dict, queue):
             sumo_s += time.perf_counter() - s0
             steps += 1
             t = ls.simulation.getTime()
-            if plugin is None:
-                arr = ls.simulation.getArrivedIDList()
-                if arr:
-                    left -= sum(1 for v in arr if v in bus_vehicles)
-                continue
-            k0 = time.perf_counter()
-            arr = ls.simulation.getArrivedIDList()
+            arr = ls.simulation.getArrivedIDList()  # the run ends when every bus is home
             if arr:
                 left -= sum(1 for v in arr if v in bus_vehicles)
+            if plugin is None:
+                continue
+            k0 = time.perf_counter()
             plugin.step(t, arr)
             if steps % plugin.chunk_steps == 0:
                 plugin.flush()
