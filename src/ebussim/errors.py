@@ -38,3 +38,23 @@ class GtfsError(EbussimError):
 
 class NetworkError(EbussimError):
     """A bus network for the charging optimiser is inconsistent (a line without stops, a bad headway...)."""
+
+
+class InternalError(RuntimeError):
+    """A failure that is ebussim's fault, not the input's (a bug, a crashed simulation child).
+
+    The command line exits 1 for it (2 is bad input) and names ``log_path``, the file that
+    keeps the full traceback (in the run folder where there is one), instead of printing it.
+    """
+
+    def __init__(self, message: str, log_path=None):
+        super().__init__(message)
+        self.log_path = log_path
+
+
+class RunStopped(Exception):
+    """A run was stopped by a signal (SIGINT, SIGTERM) and says so; what was computed is flushed.
+
+    Not an input error and not a bug: the command line prints its message on one line and
+    exits 130.
+    """
