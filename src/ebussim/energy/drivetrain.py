@@ -59,9 +59,10 @@ class EfficiencyMap:
         if not np.all((e > 0) & (e <= 1)):
             bad = e[~((e > 0) & (e <= 1))][0]
             raise ParameterError(f"EfficiencyMap: efficiency value {bad} outside (0, 1]; give fractions, not percent")
-        object.__setattr__(self, "torque_nm", t)
-        object.__setattr__(self, "speed_radps", w)
-        object.__setattr__(self, "efficiency", e)
+        for name, arr in (("torque_nm", t), ("speed_radps", w), ("efficiency", e)):
+            arr = arr.copy()  # its own, read-only: a map is shared by parameter sets
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
 
     def __call__(self, torque_nm, speed_radps):
         """Efficiency at ``(|torque|, speed)``."""

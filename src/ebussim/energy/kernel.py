@@ -73,10 +73,12 @@ class BusParameters:
 
     Names carry their unit. ``ocv_table_v`` has shape (N, K) on a uniform SOC grid 0..1.
 
-    Treat it as immutable, arrays included: the kernel derives per-bus constants from it once
-    (cached on the instance) instead of on every step. To change a value build a new one
-    (``dataclasses.replace``, :meth:`select`, :meth:`from_values`); do not modify its arrays
-    in place.
+    Immutable, arrays included: the kernel derives per-bus constants from it once (cached on
+    the instance) instead of on every step, so every array is the instance's own read-only
+    copy and an in-place edit (``p.mass_kg[0] *= 2``) raises numpy's ``ValueError:
+    assignment destination is read-only`` instead of going unseen by the cache. To change a
+    value build a new one (``dataclasses.replace(p, mass_kg=...)``, :meth:`select`,
+    :meth:`from_values`): a new instance starts with no cached constants.
     """
 
     mass_kg: np.ndarray
@@ -111,6 +113,21 @@ class BusParameters:
     soc_min: np.ndarray
     soc_max: np.ndarray
     efficiency_map: EfficiencyMap | None = field(default=None)
+
+    def __post_init__(self):
+        # Own read-only copies: the caller's arrays (or views of them) cannot change the set
+        # behind the kernel's cached constants.
+        for f in fields(self):
+            if f.name == "efficiency_map":
+                continue
+            arr = np.array(getattr(self, f.name), dtype=float)
+            arr.setflags(write=False)
+            object.__setattr__(self, f.name, arr)
+
+    def __reduce__(self):
+        # Through __init__ on unpickling (the simulation child gets its parameters pickled), so
+        # the arrays are read-only there too and no cached constants travel along.
+        return (type(self), tuple(getattr(self, f.name) for f in fields(self)))
 
     @property
     def n_buses(self) -> int:
