@@ -32,3 +32,39 @@ def test_coupled_run_on_the_israel_example(tmp_path):
 def test_missing_config_is_a_clear_error(tmp_path):
     with pytest.raises(SumoError, match="no such SUMO configuration"):
         run_coupled(tmp_path / "nope.sumocfg", tmp_path / "out")
+
+
+def test_the_series_folder_reads_as_one_dataset_and_reruns_replace_it(tmp_path):
+    """``series/part-*.parquet`` share one schema: pandas reads the folder as one table, the
+    same as read_series; an earlier release's ``series_NNNN.parquet`` layout still reads, and a
+    rerun into the folder leaves no chunk of an earlier run of either layout."""
+    from ebussim.simulation.coupled import read_series
+
+    scen = EXAMPLES / "israel_2126_shapes" / "scenario.sumocfg"
+    out = tmp_path / "out"
+    r = run_coupled(scen, out, chunk_steps=500)
+    chunks = sorted((out / "series").glob("part-*.parquet"))
+    assert len(chunks) >= 3 and [Path(p) for p in r.series] == chunks
+    s = read_series(out)
+    pd.testing.assert_frame_equal(pd.read_parquet(out / "series"), s)
+    assert isinstance(s["bus"].dtype, pd.CategoricalDtype) and len(s) == sum(len(pd.read_parquet(c)) for c in chunks)
+    # the old layout of existing run folders
+    old = tmp_path / "old"
+    old.mkdir()
+    for i, c in enumerate(chunks):
+        shutil.copy(c, old / f"series_{i:04d}.parquet")
+    pd.testing.assert_frame_equal(read_series(old), s)
+    # a rerun into the same folder: stale chunks of both layouts are gone, the new series is whole
+    (out / "series" / "part-000099.parquet").write_bytes(chunks[0].read_bytes())
+    (out / "series" / ".part-000100.parquet.tmp").write_bytes(b"half written")
+    shutil.copy(chunks[0], out / "series_0007.parquet")
+    r2 = run_coupled(scen, out, chunk_steps=500)
+    assert sorted((out / "series").iterdir()) == [Path(p) for p in r2.series] and not list(out.glob("series_*"))
+    pd.testing.assert_frame_equal(read_series(out), s)
+
+
+def test_a_run_folder_without_series_is_a_clear_error(tmp_path):
+    from ebussim.simulation.coupled import read_series
+
+    with pytest.raises(SumoError, match=r"no series chunks \(series/part-\*\.parquet\)"):
+        read_series(tmp_path)

@@ -165,7 +165,7 @@ def test_killing_the_simulation_is_a_clear_error_and_flushed_chunks_stay_readabl
     th = threading.Thread(target=run)
     th.start()
     deadline = time.time() + 120
-    while time.time() < deadline and len(list(out.glob("series_*.parquet"))) < 2:
+    while time.time() < deadline and len(list(out.glob("series/part-*.parquet"))) < 2:
         time.sleep(0.2)
     pid = int((out / "simulation.pid").read_text())
     os.kill(pid, signal.SIGKILL)
@@ -174,7 +174,7 @@ def test_killing_the_simulation_is_a_clear_error_and_flushed_chunks_stay_readabl
     msg = str(result["error"])
     assert "ended (exit code -9) without a result" in msg and "readable" in msg
     s = read_series(out)
-    assert len(s) > 0 and not list(out.glob("*.part"))
+    assert len(s) > 0 and len(pd.read_parquet(out / "series")) == len(s)  # a half-written chunk stays hidden
     assert s["soc"].between(0, 1).all()
 
 

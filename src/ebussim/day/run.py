@@ -9,7 +9,7 @@
    chargers, stranded buses, per-step series;
 3. charges every bus overnight at the depot (:mod:`ebussim.day.overnight`);
 4. writes ``trips.csv``, ``blocks.csv``, ``chargers.csv``, ``stranded.csv``, ``overnight.csv``
-   and ``summary.json`` beside the series (``series_*.parquet``).
+   and ``summary.json`` beside the series (``series/part-*.parquet``).
 """
 
 from __future__ import annotations

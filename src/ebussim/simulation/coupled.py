@@ -25,8 +25,10 @@ plugin nothing. Per step:
    stop, and where it is when its block is evaluated) and drives on.
 
 SOC and the energy counters are per *bus*, so a bus that continues as a second SUMO vehicle
-keeps its battery. The per-step series is flushed to Parquet every ``chunk_steps`` steps (each
-file written whole, then renamed into place, so a killed run leaves only readable chunks).
+keeps its battery. The per-step series is flushed to Parquet every ``chunk_steps`` steps into
+``series/part-NNNNNN.parquet`` (one schema, so ``pd.read_parquet("RUN/series")`` reads the
+folder as one dataset; each file is written whole under a hidden name, which dataset readers
+skip, then renamed into place, so a killed run leaves only readable chunks).
 
 Sign convention (as everywhere in ebussim): battery power and current > 0 is discharge.
 """
@@ -50,6 +52,9 @@ from ebussim.simulation.session import wait_for_child as _wait
 
 INVALID = -1073741824.0
 J_PER_KWH = 3.6e6
+
+#: The run folder's subfolder of series chunks (``part-NNNNNN.parquet``, read as one dataset).
+SERIES_DIR = "series"
 
 #: Columns of the per-step series (one row per bus on the road per step). A row at ``time_s``
 #: books the step that ends at ``time_s``; powers are step means [W], battery power > 0 is
@@ -456,8 +461,10 @@ class _Plugin:
         })
         for v in (*self.cols.values(), self.col_sumo, self.col_t, self.col_m, self.col_bus):
             v.clear()
-        path = self.out / f"series_{len(self.series_files):04d}.parquet"
-        tmp = path.with_suffix(".parquet.part")
+        folder = self.out / SERIES_DIR
+        folder.mkdir(exist_ok=True)
+        path = folder / f"part-{len(self.series_files):06d}.parquet"
+        tmp = folder / f".{path.name}.tmp"  # hidden: pyarrow's dataset discovery skips it
         df.to_parquet(tmp, index=False)
         os.replace(tmp, path)  # whole files only: a killed run leaves no half-written chunk
         self.series_files.append(str(path))
@@ -663,7 +670,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
                              "(in the order of ebussim.simulation.coupled.scenario_buses)")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    for old in list(out.glob("series_*.parquet")) + list(out.glob("series_*.part")):
+    for old in _old_chunks(out):
         old.unlink()  # a rerun into the same folder must not mix in another run's chunks
     progress_end = None
     tm = etree.parse(str(cfg)).getroot().find("time/end")
@@ -684,7 +691,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     try:
         status, payload = _wait(q, proc, timeout_s, cfg)
     except SumoError as e:
-        done = sorted(out.glob("series_*.parquet"))
+        done = series_chunks(out)
         raise SumoError(f"{e}; {len(done)} series chunk(s) in {out} are complete and readable "
                         "(ebussim.simulation.coupled.read_series)") from None
     proc.join(timeout=30)
@@ -739,9 +746,27 @@ def catalogue_params(first: pd.DataFrame, vehicle_id=None):
     return bus_parameters(chosen)
 
 
+def series_chunks(out_dir) -> list[Path]:
+    """The complete series chunks of a run folder in order: ``series/part-*.parquet``, or the
+    ``series_NNNN.parquet`` beside the tables that run folders of earlier releases hold."""
+    out = Path(out_dir)
+    files = sorted((out / SERIES_DIR).glob("part-*.parquet"))
+    return files if files else sorted(out.glob("series_*.parquet"))
+
+
+def _old_chunks(out: Path) -> list[Path]:
+    """Every series file of an earlier run in ``out`` (both layouts, half-written ones included)."""
+    d = out / SERIES_DIR
+    return [*d.glob("part-*.parquet"), *d.glob(".part-*.tmp"), *out.glob("series_*.parquet"), *out.glob("series_*.part")]
+
+
 def read_series(out_dir) -> pd.DataFrame:
-    """The per-step series of a coupled run (all complete chunks, also of a run that was killed)."""
-    files = sorted(Path(out_dir).glob("series_*.parquet"))
+    """The per-step series of a coupled run (all complete chunks, also of a run that was killed).
+
+    The same table as ``pd.read_parquet(out_dir / "series")``; also reads the earlier layout
+    (``series_NNNN.parquet`` in the run folder itself).
+    """
+    files = series_chunks(out_dir)
     if not files:
-        raise SumoError(f"{out_dir}: no series chunks (series_*.parquet)")
+        raise SumoError(f"{out_dir}: no series chunks ({SERIES_DIR}/part-*.parquet); run `ebussim simulate` into it first")
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
