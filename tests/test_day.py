@@ -48,7 +48,7 @@ def test_the_morning_runs_every_bus_and_books_trips(th_morning):
     assert len(r.blocks) == 9 and len(done) >= 12
     assert (done["stops_reached"] == done["stops"]).all()
     # Table 2 bus, fully loaded, on a flat city route at 50 km/h
-    assert done["kwh_per_km"].between(0.7, 2.0).all(), done["kwh_per_km"].describe()
+    assert done["needed_kwh_per_km"].between(0.7, 2.0).all(), done["needed_kwh_per_km"].describe()
     assert done["regen_share"].between(0.2, 0.9).all()
     assert (done["soc_min"] <= done[["soc_start", "soc_end"]].min(axis=1) + 1e-12).all()
     assert done["kinetic_intensity_per_km"].between(0.05, 10).all()
@@ -84,11 +84,12 @@ def test_energy_accounting_closes_per_block(th_morning):
     assert (b["closure_rel_error"] < 1e-3).all(), b[["bus", "battery_soc_kwh", "battery_books_kwh"]]
     # The series' books are the run's totals (the block table's energy terms).
     assert b["battery_books_kwh"].to_numpy() == pytest.approx(
-        (b["traction_kwh"] + b["auxiliary_kwh"] + b["loss_kwh"] - b["regen_kwh"] - b["charged_kwh"] - b["unmet_kwh"]).to_numpy(),
+        (b["traction_kwh"] + b["auxiliary_kwh"] + b["loss_kwh"] - b["regen_kwh"] - b["charged_kwh"] - b["unmet_kwh"]
+         - b["regen_held_kwh"]).to_numpy(),
         rel=1e-6)
     # The check can fail: lose 60 steps of one bus from the series and that bus no longer closes.
     series = read_series(th_morning.folder)
-    bus = b.loc[b["energy_kwh"].idxmax(), "bus"]
+    bus = b.loc[b["needed_kwh"].idxmax(), "bus"]
     rows = series.index[series["bus"] == bus]
     cut = series.drop(index=rows[len(rows) // 2: len(rows) // 2 + 60])
     params = bus_parameters([get_vehicle("solaris_urbino12_platon")] * len(b))
@@ -149,7 +150,7 @@ def test_a_parameter_changed_on_our_side_breaks_the_sumo_agreement(tmp_path):
     r = simulate_day(scen, tmp_path / "out", params=heavy, options=sc.options, soc_start=0.5, sumo_energy=True,
                      closure=False)
     t = r.trips.iloc[0]
-    assert t["complete"] and abs(t["energy_kwh"] / t["sumo_kwh"] - 1) > 0.02
+    assert t["complete"] and abs(t["delivered_kwh"] / t["sumo_kwh"] - 1) > 0.02
 
 
 def test_killing_the_simulation_is_a_clear_error_and_flushed_chunks_stay_readable(tmp_path):
@@ -197,7 +198,7 @@ def test_a_rerun_with_the_same_seed_gives_identical_results(th_traffic):
     pd.testing.assert_frame_equal(a.blocks, b.blocks)
     pd.testing.assert_frame_equal(read_series(a.folder), read_series(b.folder))
     # and the seed matters: another seed gives other cars, hence other trips
-    assert not np.allclose(a.trips["energy_kwh"].dropna(), c.trips["energy_kwh"].dropna())
+    assert not np.allclose(a.trips["needed_kwh"].dropna(), c.trips["needed_kwh"].dropna())
 
 
 def test_background_traffic_changes_trip_time_halts_and_energy(th_traffic):
@@ -211,13 +212,13 @@ def test_background_traffic_changes_trip_time_halts_and_energy(th_traffic):
     assert th_traffic["light7"].summary["traffic_seed"] == 7 and th_traffic["none"].summary["traffic"] == "none"
     assert th_traffic["light7"].summary["vehicles"] > 500 and th_traffic["none"].summary.get("vehicles", 0) == 0
     rows = {}
-    for k in ("kwh_per_km", "trip_time_s", "halts_per_km"):
+    for k in ("needed_kwh_per_km", "trip_time_s", "halts_per_km"):
         a, b = both[f"{k}_none"].to_numpy(), both[f"{k}_light"].to_numpy()
         rows[k] = (a.mean(), b.mean())
         assert not np.array_equal(a, b), k
     print("\n" + "; ".join(f"{k}: {x:.3f} -> {y:.3f}" for k, (x, y) in rows.items()))
     # the energy change is more than rounding: traffic makes buses slow down and start again
-    assert np.abs(both["kwh_per_km_light"] / both["kwh_per_km_none"] - 1).max() > 1e-3
+    assert np.abs(both["needed_kwh_per_km_light"] / both["needed_kwh_per_km_none"] - 1).max() > 1e-3
 
 
 def test_cli_simulate_writes_tables_and_the_soc_figures(tmp_path, capsys):
@@ -297,7 +298,7 @@ def test_slopes_come_from_the_heights_on_a_graded_network(tmp_path):
     assert (np.abs(moving["slope_rad"]) > 0.005).mean() > 0.3
     assert (r.blocks["closure_rel_error"] < 1e-3).all()
     flat = simulate_day(ISRAEL, tmp_path / "flat")
-    assert r.trips.iloc[0]["energy_kwh"] != pytest.approx(flat.trips.iloc[0]["energy_kwh"], rel=1e-3)
+    assert r.trips.iloc[0]["needed_kwh"] != pytest.approx(flat.trips.iloc[0]["needed_kwh"], rel=1e-3)
 
 
 def test_a_second_libsumo_start_in_one_process_is_an_error_not_a_silent_restart():
@@ -344,3 +345,69 @@ def test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates
     assert len(held) and held["bus_stop"].str.startswith("T1@").all()
     stood = held["depart_s"] - held["arrive_s"]
     assert (stood >= held["until_s"] - held["arrive_s"] + held["extended_s"] - 2).all()  # SUMO kept them
+
+
+CASE = EXAMPLES / "platon_case_study"
+CASE_MORNING_S = 34200.0  # 09:30: four hours of the case study, about ten trips a bus
+
+
+@pytest.fixture(scope="module")
+def case_empty(tmp_path_factory):
+    """The case study's morning with no stop charger, pulled out at 10 % SOC (the batteries run
+    empty after two or three trips) and at 70 % (they never do): the same SUMO day."""
+    tmp = tmp_path_factory.mktemp("empty")
+    with pytest.warns(UserWarning, match="SOC reserve"):
+        low = simulate_day(CASE, tmp / "low", soc_start=0.1, end_s=CASE_MORNING_S)
+    high = simulate_day(CASE, tmp / "high", soc_start=0.7, end_s=CASE_MORNING_S)
+    return low, high
+
+
+def test_when_batteries_run_empty_a_trip_shows_what_it_needed_delivered_and_lacked(case_empty):
+    low, high = case_empty
+    t = low.trips[low.trips["complete"]]
+    assert len(t) >= 40 and (t["unmet_kwh"] > 1.0).sum() >= 20  # the case: many trips on empty batteries
+    assert t["needed_kwh"].to_numpy() == pytest.approx((t["delivered_kwh"] + t["unmet_kwh"]).to_numpy(), abs=1e-9)
+    assert (t["needed_kwh"] > 0).all() and (t["delivered_kwh"] >= 0).all() and (t["unmet_kwh"] >= 0).all()
+    assert (t["needed_kwh_per_km"] >= t["delivered_kwh_per_km"]).all() and not t["regenerates_net"].any()
+    # What was needed does not depend on the battery: the same trips on batteries that never ran empty.
+    h = high.trips.set_index("trip_id").loc[t["trip_id"]]
+    assert (h["unmet_kwh"] == 0).all() and (h["needed_kwh"] == h["delivered_kwh"]).all()
+    assert t["needed_kwh"].to_numpy() == pytest.approx(h["needed_kwh"].to_numpy(), rel=1e-6)
+    # Delivered is what the battery and chargers gave in the series; an empty battery that ends a
+    # trip holding its last braking's regeneration gave less than nothing (the old negative trip
+    # energy): that shows as regen_held_kwh, not as a negative trip.
+    s = read_series(low.folder)
+    given = np.array([s.loc[(s["bus"] == r.bus) & (s["time_s"] > r.depart_s) & (s["time_s"] <= r.arrive_s),
+                            ["terminal_power_w", "charger_power_w"]].astype(float).sum().sum() / 3.6e6
+                      for r in t.itertuples()])
+    assert (given < 0).sum() >= 10
+    assert t["delivered_kwh"].to_numpy() == pytest.approx(np.maximum(given, 0.0), abs=1e-4)
+    assert t["regen_held_kwh"].to_numpy() == pytest.approx(np.maximum(-given, 0.0), abs=1e-4)
+    # The headline is what the trips needed; delivered and unmet beside it, in the summary and on screen.
+    m = low.summary
+    assert m["revenue_kwh_per_km"] == pytest.approx(high.summary["revenue_kwh_per_km"], rel=1e-6)
+    assert m["revenue_kwh_per_km"] > m["revenue_delivered_kwh_per_km"] > 0
+    assert m["revenue_needed_kwh"] == pytest.approx(m["revenue_delivered_kwh"] + m["revenue_unmet_kwh"], rel=1e-12)
+    assert m["buses_with_unmet"] == 5 and high.summary["buses_with_unmet"] == 0
+    assert m["day_needed_kwh"] == pytest.approx(m["day_delivered_kwh"] + m["day_unmet_kwh"], rel=1e-12)
+    b = low.blocks
+    assert b["needed_kwh"].to_numpy() == pytest.approx((b["delivered_kwh"] + b["unmet_kwh"]).to_numpy(), abs=1e-9)
+    assert json.loads((low.folder / "summary.json").read_text())["revenue_unmet_kwh"] == pytest.approx(m["revenue_unmet_kwh"])
+
+
+def test_a_trip_that_charges_more_than_it_uses_does_not_show_negative_energy(tmp_path):
+    """A charger at a stop halfway along the trip with a 95 % target: the bus stands there until
+    its battery takes far more than the whole trip uses; its energy stays what it drove."""
+    stops = pd.read_csv(ISRAEL / "stops.csv", dtype=str)
+    ch = tmp_path / "c.json"
+    ch.write_text(json.dumps({"chargers": [{"id": "mid", "stop_ids": [stops["stop_id"].iloc[9]], "power_kw": 150,
+                                            "target_soc": 0.95}]}))
+    r = simulate_day(ISRAEL, tmp_path / "o", chargers=ch, soc_start=0.5, reserve_soc=0.1)
+    flat = simulate_day(ISRAEL, tmp_path / "none", soc_start=0.5, reserve_soc=0.1)
+    t, f = r.trips.iloc[0], flat.trips.iloc[0]
+    assert t["complete"] and t["charged_kwh"] > 5 * t["needed_kwh"] and t["soc_end"] > t["soc_start"]
+    assert t["needed_kwh"] > 0 and t["delivered_kwh"] == pytest.approx(t["needed_kwh"]) and t["unmet_kwh"] == 0
+    # the same drive as without the charger, plus the auxiliaries of the longer stand
+    assert t["needed_kwh"] - f["needed_kwh"] == pytest.approx(
+        t["auxiliary_kwh"] - f["auxiliary_kwh"], abs=0.02 * f["needed_kwh"])
+    assert not t["regenerates_net"]

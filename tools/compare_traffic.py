@@ -53,7 +53,7 @@ def main(argv=None):
         km = t["distance_km"].sum()
         # what the trips needed: delivered + what an empty battery could not deliver
         rows.append({"traffic": level, "cars": r.summary.get("vehicles", 0) if level != "none" else 0, "trips": len(t),
-                     "kwh_per_km": (t["energy_kwh"] + t["unmet_kwh"]).sum() / km, "trip_time_min": t["trip_time_s"].mean() / 60.0,
+                     "kwh_per_km": t["needed_kwh"].sum() / km, "trip_time_min": t["trip_time_s"].mean() / 60.0,
                      "halts_per_km": t["halts"].sum() / km, "delay_s": t["delay_s"].mean(),
                      "late_trips": int((t["delay_s"] > 60).sum()), "regen_share": t["regen_kwh"].sum() / t["braking_kwh"].sum()})
     table = pd.DataFrame(rows)

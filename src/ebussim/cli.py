@@ -424,16 +424,18 @@ def cmd_simulate(args) -> int:
                                  reserve_soc=args.reserve_soc, stranded=r.stranded if len(r.stranded) else None)
     print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
-    print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_kwh']:.1f} kWh, {s['revenue_kwh_per_km']:.3f} kWh/km; "
-          f"regen share of braking {100 * s['regen_share']:.0f} %; mean delay at the last stop {s['mean_delay_s']:.0f} s")
+    print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_needed_kwh']:.1f} kWh needed, "
+          f"{s['revenue_kwh_per_km']:.3f} kWh/km; regen share of braking {100 * s['regen_share']:.0f} %; "
+          f"mean delay at the last stop {s['mean_delay_s']:.0f} s")
     if s["revenue_unmet_kwh"] > 0:
-        print(f"empty batteries: {s['revenue_unmet_kwh']:.1f} kWh more were needed on revenue trips "
-              f"({(s['revenue_kwh'] + s['revenue_unmet_kwh']) / s['revenue_km']:.3f} kWh/km with them)")
+        print(f"empty batteries ({s['buses_with_unmet']} buses): of the {s['revenue_needed_kwh']:.1f} kWh needed on revenue "
+              f"trips {s['revenue_delivered_kwh']:.1f} kWh delivered ({s['revenue_delivered_kwh_per_km']:.3f} kWh/km), "
+              f"{s['revenue_unmet_kwh']:.1f} kWh unmet")
     print(f"min SOC {100 * s['soc_min']:.1f} %; {s['stranded']} stranded below {100 * s['reserve_soc']:.0f} %; "
           f"opportunity charging {s['opportunity_kwh']:.1f} kWh; overnight {s['overnight_kwh']:.1f} kWh, "
           f"longest {s['overnight_h_max']:.2f} h")
-    cols = ["bus", "trips", "distance_km", "energy_kwh", "kwh_per_km", "charged_kwh", "soc_min", "soc_end", "stranded",
-            "overnight_h"]
+    cols = ["bus", "trips", "distance_km", "needed_kwh", "needed_kwh_per_km", "unmet_kwh", "charged_kwh", "soc_min",
+            "soc_end", "stranded", "overnight_h"]
     print(r.blocks[[c for c in cols if c in r.blocks]].to_string(index=False, float_format=lambda x: f"{x:.3f}"))
     print(r.chargers[["charger", "power_kw", "points", "sessions", "energy_dc_kwh", "plugged_h", "buses_waited",
                       "left_uncharged"]].to_string(index=False, float_format=lambda x: f"{x:.2f}"))

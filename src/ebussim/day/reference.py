@@ -25,7 +25,7 @@ def compare(result) -> pd.DataFrame:
     t = result.trips[result.trips["complete"]]
     ours = {
         "min_soc_pct": 100.0 * result.summary["soc_min"],
-        "kwh_per_km": t["energy_kwh"].sum() / t["distance_km"].sum(),
+        "kwh_per_km": t["needed_kwh"].sum() / t["distance_km"].sum(),
         "soc_drop_per_one_way_pct": 100.0 * t["soc_drop"].mean(),  # charging is at the terminals, outside trips
         "regen_share_pct": 100.0 * t["regen_kwh"].sum() / t["braking_kwh"].sum(),
         "overnight_h": float(result.overnight["charge_h"].mean()),

@@ -25,7 +25,7 @@ import pandas as pd
 from lxml import etree
 
 from ebussim.day.overnight import overnight_charging
-from ebussim.day.tables import SeriesIndex, block_table, energy_closure, trip_table
+from ebussim.day.tables import SeriesIndex, block_table, energy_closure, energy_summary, trip_table
 from ebussim.errors import ParameterError, SumoError
 from ebussim.simulation.chargers import Charger, default_depot, read_chargers
 from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled
@@ -166,11 +166,13 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
         "scenario": str(folder), "sumo_seed": seed, **traffic_info, "buses": len(names), "trips": len(tt),
         "trips_complete": int(len(done)), "steps": run.steps, "simulated_s": run.end_s - run.begin_s,
         "wall_s": round(run.wall_s, 2), "plugin_s": round(run.kernel_s, 2),
-        "revenue_km": km, "revenue_kwh": float(done["energy_kwh"].sum()) if len(done) else 0.0,
-        "revenue_kwh_per_km": float(done["energy_kwh"].sum()) / km if km > 0 else math.nan,
-        # what empty batteries could not deliver (SUMO drove the bus anyway)
-        "revenue_unmet_kwh": float(done["unmet_kwh"].sum()) if len(done) else 0.0,
-        "day_km": float(buses["distance_km"].sum()), "day_kwh": float((buses["terminal_kwh"] + buses["charged_kwh"]).sum()),
+        # Energy of the complete revenue trips (tables.energy_split): what they needed, whatever the
+        # battery could give, is the headline (revenue_kwh_per_km); what empty batteries could not
+        # give is unmet (SUMO drove the bus anyway), the rest delivered.
+        **energy_summary("revenue", done, km),
+        "buses_with_unmet": int((bt["unmet_kwh"] > 0).sum()),
+        "day_km": float(buses["distance_km"].sum()),
+        **{f"day_{k}": float(bt[k].sum()) for k in ("needed_kwh", "delivered_kwh", "unmet_kwh")},
         "regen_share": float(buses["regen_kwh"].sum() / buses["braking_kwh"].sum()) if buses["braking_kwh"].sum() > 0 else math.nan,
         "soc_min": float(buses["soc_min"].min()), "stranded": int(buses["stranded"].sum()), "reserve_soc": reserve_soc,
         "opportunity_kwh": float(buses["charged_kwh"].sum()), "overnight_kwh": float(night["energy_dc_kwh"].sum()),

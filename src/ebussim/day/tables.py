@@ -3,8 +3,15 @@
 A trip runs from its departure at the first stop to its arrival at the last (SUMO's stop
 events; the counters are snapshot at each). Definitions:
 
-* ``energy_kwh``: energy the battery gave at its terminals for traction and auxiliaries, net
-  of the regeneration it accepted, charging not counted (terminal + charged);
+* energy (:func:`energy_split`; battery power > 0 is discharge, energies at the battery
+  terminals): ``needed_kwh`` what the drive and the auxiliaries asked of the battery, net of
+  the regeneration it accepted (traction + auxiliaries - regen), whatever the battery could
+  give; ``delivered_kwh`` what the battery and chargers gave them; ``unmet_kwh`` = needed -
+  delivered, what an empty battery (or its C-rate) could not give; ``charged_kwh`` the chargers'
+  DC energy accepted while plugged in during the trip, apart: a trip's energy does not go
+  negative because it charged (the charger's power that fed the auxiliaries counts as
+  delivered, the rest as charging). ``needed_kwh`` < 0 only when a trip regenerates more than
+  it uses (``regenerates_net``, warned about);
 * ``regen_share``: regenerated electric energy the battery accepted / braking energy at the
   wheels (what the reference calls recuperation);
 * kinetic intensity (O'Keefe et al., SAE 2007-01-0302): characteristic acceleration
@@ -14,6 +21,7 @@ events; the counters are snapshot at each). Definitions:
 * ``dwell_extended_s``: seconds a charger's target-SOC policy kept the bus past the timetable.
 
 Everything is summed from the per-step series (:class:`SeriesIndex`), the one record of the run.
+The same energy columns are in the block table, over the bus's whole day.
 
 The energy closure (:func:`energy_closure`) compares, per block, the battery's energy out - in
 from its SOC path (sum of OCV(SOC) x capacity x dSOC over every step) with the booked
@@ -22,12 +30,39 @@ from its SOC path (sum of OCV(SOC) x capacity x dSOC over every step) with the b
 
 from __future__ import annotations
 
+import math
+import warnings
+
 import numpy as np
 import pandas as pd
 
 from ebussim.constants import GRAVITY_MPS2
 from ebussim.energy.battery import interpolate_ocv_v
 from ebussim.simulation.coupled import step_amounts
+
+
+def energy_split(needed_kwh, refused_kwh) -> dict:
+    """Needed, delivered and unmet energy of a stretch of driving (a trip, a bus's day) [kWh].
+
+    ``needed_kwh``: traction + auxiliaries - accepted regen; ``refused_kwh``: the sum of the
+    steps' unmet power (what the battery refused to give in those steps). Per step, needed =
+    terminal + charger + unmet exactly, so ``needed - refused`` is what the battery and the
+    chargers gave. An empty battery still takes in the regeneration of every braking and gives
+    it back in the next acceleration, so a stretch that ends just after braking can leave the
+    battery with more than it had at the start: then refused > needed and the battery and
+    chargers gave less than nothing. That is not the stretch's own shortfall: its unmet energy
+    is at most what it needed (``delivered`` is then 0) and the rest, the regeneration the
+    battery still holds at its end for what follows, is ``regen_held_kwh``.
+
+    Returns ``delivered_kwh``, ``unmet_kwh`` (``needed = delivered + unmet``) and
+    ``regen_held_kwh`` (``refused = unmet + regen_held``), elementwise.
+    """
+    needed = np.asarray(needed_kwh, dtype=float)
+    refused = np.maximum(np.asarray(refused_kwh, dtype=float), 0.0)
+    unmet = np.minimum(refused, np.maximum(needed, 0.0))
+    out = {"delivered_kwh": needed - unmet, "unmet_kwh": unmet, "regen_held_kwh": refused - unmet}
+    return {k: float(v) if v.ndim == 0 else v for k, v in out.items()}
+
 
 class SeriesIndex:
     """The per-step series grouped by bus, with running sums, for what happened between two times."""
@@ -56,7 +91,8 @@ class SeriesIndex:
         d = {k: float(c[i1] - c[i0]) for k, c in self.cum.items()}
         out = {f"{k}_kwh": d.get(k, 0.0) / 3.6e6 for k in ("traction", "auxiliary", "regen", "braking", "loss", "charged",
                                                           "unmet", "sumo")}
-        out["energy_kwh"] = (d["terminal"] + d["charged"]) / 3.6e6  # at the terminals, charging not counted
+        out["needed_kwh"] = out["traction_kwh"] + out["auxiliary_kwh"] - out["regen_kwh"]
+        out.update(energy_split(out["needed_kwh"], out.pop("unmet_kwh")))
         out["distance_km"] = d["distance_m"] / 1000.0
         out["ke_pos"], out["v3_dt"], out["halts"] = d["ke_pos_j_per_kg"], d["v3_dt"], d["halts"]
         a, _ = self.span[bus]
@@ -91,12 +127,11 @@ def trip_table(events: pd.DataFrame, trips: pd.DataFrame, index: SeriesIndex) ->
             **base, "stops_reached": len(g), "complete": len(g) == int(tr.stops),
             "depart_s": t0, "arrive_s": t1, "trip_time_s": t1 - t0,
             "delay_start_s": t0 - tr.start_s, "delay_s": t1 - tr.end_s,
-            "distance_km": dist_km, "energy_kwh": q["energy_kwh"],
-            "kwh_per_km": q["energy_kwh"] / dist_km if dist_km > 0 else np.nan,
+            "distance_km": dist_km, **_energy_columns(q, dist_km),
             "traction_kwh": q["traction_kwh"], "auxiliary_kwh": q["auxiliary_kwh"], "regen_kwh": q["regen_kwh"],
             "braking_kwh": q["braking_kwh"],
             "regen_share": q["regen_kwh"] / q["braking_kwh"] if q["braking_kwh"] > 0 else np.nan,
-            "loss_kwh": q["loss_kwh"], "charged_kwh": q["charged_kwh"], "unmet_kwh": q["unmet_kwh"],
+            "loss_kwh": q["loss_kwh"], "charged_kwh": q["charged_kwh"],
             "soc_start": q["soc_start"], "soc_end": q["soc_end"], "soc_min": q["soc_min"],
             "soc_drop": q["soc_start"] - q["soc_end"],
             "char_accel_mps2": a_char, "aero_speed_mps": float(np.sqrt(v_aero2)) if v_aero2 > 0 else np.nan,
@@ -105,7 +140,22 @@ def trip_table(events: pd.DataFrame, trips: pd.DataFrame, index: SeriesIndex) ->
             "dwell_extended_s": float(g["extended_s"].sum()) if "extended_s" in g else 0.0,
             "sumo_kwh": q["sumo_kwh"],
         })
-    return pd.DataFrame(rows)
+    table = pd.DataFrame(rows)
+    if "regenerates_net" in table:
+        net = table[table["regenerates_net"].fillna(False).astype(bool)]
+        if len(net):
+            warnings.warn(f"{len(net)} trip(s) regenerate more than they use (needed_kwh < 0, e.g. {net['trip_id'].iloc[0]}: "
+                          f"{net['needed_kwh'].iloc[0]:.3f} kWh): their energy is negative by the physics, see trips.csv "
+                          "regenerates_net")
+    return table
+
+
+def _energy_columns(q: dict, distance_km: float) -> dict:
+    """The energy columns of a trip or block row from its ``needed_kwh`` and :func:`energy_split`."""
+    per_km = (lambda x: x / distance_km) if distance_km > 0 else (lambda x: np.nan)  # noqa: E731
+    return {"needed_kwh": q["needed_kwh"], "delivered_kwh": q["delivered_kwh"], "unmet_kwh": q["unmet_kwh"],
+            "needed_kwh_per_km": per_km(q["needed_kwh"]), "delivered_kwh_per_km": per_km(q["delivered_kwh"]),
+            "regen_held_kwh": q["regen_held_kwh"], "regenerates_net": bool(q["needed_kwh"] < 0)}
 
 
 def energy_closure(series: pd.DataFrame, soc_start: dict, params, names, dt_s: float) -> pd.DataFrame:
@@ -142,16 +192,17 @@ def block_table(buses: pd.DataFrame, trips: pd.DataFrame, blocks: pd.DataFrame, 
     bl = blocks.groupby("bus").agg(pull_out_m=("pull_out_m", "sum"), pull_in_m=("pull_in_m", "sum"))
     rows = []
     for b in buses.itertuples(index=False):
-        energy = b.terminal_kwh + b.charged_kwh
+        needed = b.traction_kwh + b.auxiliary_kwh - b.regen_kwh
+        energy = {"needed_kwh": needed, **energy_split(needed, b.unmet_kwh)}
         st = stranded[stranded["bus"] == b.bus]
         row = {
             "bus": b.bus, "trips": int(t["trips"].get(b.bus, 0)), "trips_complete": int(t["trips_complete"].get(b.bus, 0)),
             "pull_out_m": float(bl["pull_out_m"].get(b.bus, np.nan)), "pull_in_m": float(bl["pull_in_m"].get(b.bus, np.nan)),
             "first_depart_s": b.first_depart_s, "last_arrive_s": b.last_arrive_s, "distance_km": b.distance_km,
-            "energy_kwh": energy, "kwh_per_km": energy / b.distance_km if b.distance_km > 0 else np.nan,
+            **_energy_columns(energy, b.distance_km),
             "traction_kwh": b.traction_kwh, "auxiliary_kwh": b.auxiliary_kwh, "regen_kwh": b.regen_kwh,
             "braking_kwh": b.braking_kwh, "regen_share": b.regen_kwh / b.braking_kwh if b.braking_kwh > 0 else np.nan,
-            "loss_kwh": b.loss_kwh, "charged_kwh": b.charged_kwh, "unmet_kwh": b.unmet_kwh,
+            "loss_kwh": b.loss_kwh, "charged_kwh": b.charged_kwh,
             "soc_start": b.soc_start, "soc_min": b.soc_min, "soc_end": b.soc_end,
             "stranded": bool(len(st)), "stranded_at_s": float(st["time_s"].iloc[0]) if len(st) else np.nan,
             "stranded_trip": st["trip_id"].iloc[0] if len(st) else "", "reserve_soc": reserve_soc,
@@ -168,3 +219,12 @@ def block_table(buses: pd.DataFrame, trips: pd.DataFrame, blocks: pd.DataFrame, 
                             "full_by_morning": bool(o["full"])})
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def energy_summary(prefix: str, trips: pd.DataFrame, km: float) -> dict:
+    """Needed (the headline ``<prefix>_kwh_per_km``), delivered and unmet energy of some trips."""
+    kwh = {k: float(trips[k].sum()) if len(trips) else 0.0 for k in ("needed_kwh", "delivered_kwh", "unmet_kwh")}
+    per_km = (lambda x: x / km) if km > 0 else (lambda x: math.nan)  # noqa: E731
+    return {f"{prefix}_km": km, **{f"{prefix}_{k}": v for k, v in kwh.items()},
+            f"{prefix}_kwh_per_km": per_km(kwh["needed_kwh"]),
+            f"{prefix}_delivered_kwh_per_km": per_km(kwh["delivered_kwh"])}
