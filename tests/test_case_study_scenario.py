@@ -142,12 +142,50 @@ def test_chargers_json_names_terminal_1(files):
     assert {first[t].split("@")[0] for t in first if t.endswith("_out")} == set(t1["stop_ids"])
 
 
+def _assert_same_table(built: Path, shipped: Path, rel=1e-9, abs_=1e-6):
+    """Same columns, rows and strings; floats within ``rel`` (or ``abs_`` in the file's unit, metres or degrees
+    here, for values near zero). The last digits of a float differ between machines (libm, pyproj builds):
+    ``496.7938876510773`` vs ``496.79388765107745`` is the same stop position, so bytes are not compared."""
+    a = pd.read_csv(built, keep_default_na=False)
+    b = pd.read_csv(shipped, keep_default_na=False)
+    assert list(a.columns) == list(b.columns), built.name
+    assert len(a) == len(b), built.name
+    for col in b.columns:
+        x, y = a[col], b[col]
+        if pd.api.types.is_float_dtype(y) or pd.api.types.is_float_dtype(x):
+            assert x.to_numpy(dtype=float) == pytest.approx(y.to_numpy(dtype=float), rel=rel, abs=abs_), f"{built.name}:{col}"
+        else:
+            assert x.astype(str).tolist() == y.astype(str).tolist(), f"{built.name}:{col}"
+
+
 def test_tool_reproduces_the_shipped_trips(tool, tmp_path):
     tool.build(tmp_path / "cs", run=False)
-    for f in ("trips.csv", "blocks.csv", "stops.csv", "fleet.csv", "chargers.json"):
-        assert (tmp_path / "cs" / f).read_text() == (FOLDER / f).read_text(), f
-    for f in (FOLDER / "gtfs").iterdir():
-        assert (tmp_path / "cs" / "gtfs" / f.name).read_bytes() == f.read_bytes(), f.name
+    for f in ("trips.csv", "blocks.csv", "stops.csv", "fleet.csv"):
+        _assert_same_table(tmp_path / "cs" / f, FOLDER / f)
+    assert json.loads((tmp_path / "cs" / "chargers.json").read_text()) == json.loads((FOLDER / "chargers.json").read_text())
+    shipped = sorted(f.name for f in (FOLDER / "gtfs").iterdir())
+    assert sorted(f.name for f in (tmp_path / "cs" / "gtfs").iterdir()) == shipped
+    for name in shipped:
+        _assert_same_table(tmp_path / "cs" / "gtfs" / name, FOLDER / "gtfs" / name)
+
+
+def test_table_comparison_sees_a_moved_stop_but_not_the_last_digit(tmp_path):
+    """The comparison above must still fail on a real difference (a stop 1 mm further on, a renamed stop)."""
+    b = pd.read_csv(FOLDER / "stops.csv", keep_default_na=False)
+    for change, fails in ((1 + 1e-15, False), (1 + 1e-5, True)):
+        a = b.copy()
+        a["end_pos_m"] = a["end_pos_m"] * change
+        a.to_csv(tmp_path / "a.csv", index=False)
+        if fails:
+            with pytest.raises(AssertionError):
+                _assert_same_table(tmp_path / "a.csv", FOLDER / "stops.csv")
+        else:
+            _assert_same_table(tmp_path / "a.csv", FOLDER / "stops.csv")
+    a = b.copy()
+    a.loc[0, "name"] = "T9"
+    a.to_csv(tmp_path / "a.csv", index=False)
+    with pytest.raises(AssertionError):
+        _assert_same_table(tmp_path / "a.csv", FOLDER / "stops.csv")
 
 
 def test_constants_add_up_to_the_reference(tool):
