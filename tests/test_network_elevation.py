@@ -34,21 +34,33 @@ def plane_points(grade=0.03, z0=100.0):
     return LA.ravel(), LO.ravel(), z0 + grade * east_m(LO.ravel())
 
 
-def test_utm_matches_pyproj_to_a_millimetre():
-    pyproj = pytest.importorskip("pyproj")
+def test_utm_matches_the_hand_written_series_to_a_micrometre():
+    """pyproj (production) against the independent Krueger series (validation.utm_series), over whole zones."""
+    from ebussim.validation.utm_series import KruegerUtm
+
     rng = np.random.default_rng(3)
     for zone, south, lon0 in [(16, False, -87.0), (55, True, 147.0), (36, False, 33.0)]:
-        u = Utm(zone, south)
+        u, k = Utm(zone, south), KruegerUtm(zone, south)
         lon = lon0 + rng.uniform(-3.0, 3.0, 200)
         lat = (-1 if south else 1) * rng.uniform(0.0, 70.0, 200)
-        ref = pyproj.Proj(u.proj_parameter)(lon, lat)
+        ref = k.forward(lon, lat)
         x, y = u.forward(lon, lat)
-        assert np.max(np.hypot(x - ref[0], y - ref[1])) < 1e-3
+        assert np.max(np.hypot(x - ref[0], y - ref[1])) < 1e-6
         back = u.inverse(*ref)
         assert np.max(np.abs(back[0] - lon)) < 1e-9 and np.max(np.abs(back[1] - lat)) < 1e-9
 
 
-def test_utm_round_trip_without_pyproj():
+def test_utm_published_values():
+    """Central meridian: easting 500 km; northing k0 x meridian arc (WGS84 arc to 45 deg: 4,984,944.378 m,
+    e.g. NGA.SIG.0012 / Karney 2011); the south's false northing 10,000 km."""
+    x, y = Utm(31).forward(3.0, 45.0)
+    assert x == pytest.approx(500_000.0, abs=1e-6) and y == pytest.approx(0.9996 * 4_984_944.378, abs=1e-3)
+    x, y = Utm(31, south=True).forward(3.0, -45.0)
+    assert x == pytest.approx(500_000.0, abs=1e-6) and y == pytest.approx(10_000_000.0 - 0.9996 * 4_984_944.378, abs=1e-3)
+    assert Utm(31).forward(3.0, 0.0)[1] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_utm_round_trip():
     u = Utm.for_points([-87.4, -87.3], [39.4, 39.5])
     assert u == Utm(16, False)
     lon, lat = u.inverse(*u.forward(np.array([-87.41, -87.3]), np.array([39.41, 39.52])))

@@ -113,9 +113,7 @@ def test_israel_net_loads_in_sumolib_and_sumo_and_carries_the_projection(israel,
     x, y = proj.to_xy(lon, lat)
     xmin, ymin, xmax, ymax = net.getBoundary()
     assert xmin - 20 <= x.min() and x.max() <= xmax + 20 and ymin - 20 <= y.min() and y.max() <= ymax + 20
-    pyproj = pytest.importorskip("pyproj")  # sumolib's own conversion needs it
-    assert pyproj
-    sx, sy = net.convertLonLat2XY(float(lon[0]), float(lat[0]))
+    sx, sy = net.convertLonLat2XY(float(lon[0]), float(lat[0]))  # sumolib's own conversion (pyproj, a dependency)
     assert math.hypot(sx - x[0], sy - y[0]) < 0.01
 
 
