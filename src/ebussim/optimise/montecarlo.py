@@ -23,6 +23,7 @@ import numpy as np
 
 from ebussim.errors import ParameterError
 from ebussim.optimise.model import REASONS, Model
+from ebussim.progress import Progress
 
 
 @dataclass
@@ -77,16 +78,27 @@ def _chunk(model: Model, seed_seq, n: int, keep: int, max_density: float):
     }
 
 
+_bar = None  # the running search's progress (one search at a time per process)
+
+
 def _progress(done, total, t0, stream=sys.stderr):
+    """The search's progress in ebussim's one style (:mod:`ebussim.progress`); ``stream=None``: quiet.
+
+    Called after every chunk; the first call of a search starts the phase (its clock from ``t0``),
+    the call with ``done == total`` ends it.
+    """
+    global _bar
     if stream is None:
         return
-    frac = done / total
-    bar = "#" * int(30 * frac)
-    rate = done / max(time.perf_counter() - t0, 1e-9)
-    stream.write(f"\rMonte-Carlo [{bar:<30}] {done:,}/{total:,} variants ({rate:,.0f}/s)")
-    if done == total:
-        stream.write("\n")
-    stream.flush()
+    if _bar is not None and (_bar.total != total or (_bar.done is not None and done <= _bar.done)):
+        _bar.close("stopped")  # an earlier search that never reached its total (an exception left it)
+        _bar = None
+    if _bar is None:
+        _bar = Progress("Monte-Carlo", total=total, unit="variants").start(t0)
+    _bar.update(done, note=f"{done / max(time.perf_counter() - t0, 1e-9):,.0f} variants/s")
+    if done >= total:
+        _bar.close()
+        _bar = None
 
 
 def monte_carlo(
