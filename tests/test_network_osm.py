@@ -7,6 +7,8 @@ mid-road U-turns that SUMO can only make at a junction), and route 1960 drives n
 US 150 where the extract has only the southbound carriageway.
 """
 
+import contextlib
+import io
 import math
 import warnings
 from pathlib import Path
@@ -39,9 +41,31 @@ def feed():
 
 
 @pytest.fixture(scope="module")
-def build(feed, tmp_path_factory):
+def build_and_progress(feed, tmp_path_factory):
+    """The build and what it wrote to stderr (its progress lines; module scope, so not capsys)."""
     trips = list(feed.trips.loc[feed.trips["route_id"].isin(ROUTES), "trip_id"])
-    return quiet(network_from_osm, OSM, feed, tmp_path_factory.mktemp("osm"), trip_ids=trips)
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        b = quiet(network_from_osm, OSM, feed, tmp_path_factory.mktemp("osm"), trip_ids=trips)
+    return b, err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def build(build_and_progress):
+    return build_and_progress[0]
+
+
+def test_an_osm_build_shows_its_phases_in_one_style(build_and_progress):
+    build, err = build_and_progress
+    lines = err.splitlines()
+    final = [ln for ln in lines if " | done in " in ln]
+    # stderr is no terminal here: plain lines, and one final line per phase, in the order they ran
+    phases = [ln.split(" | ")[0] for ln in final]
+    assert phases == ["ebussim: netconvert: OSM import and crop", "ebussim: map matching", "ebussim: stop placement"], err
+    n_shapes = build.trips["shape_id"].nunique()
+    assert f"ebussim: map matching | {n_shapes}/{n_shapes} shapes (100 %) | done in" in err
+    assert f"ebussim: stop placement | {len(build.trips)}/{len(build.trips)} trips (100 %) | done in" in err
+    assert all(ln.startswith("ebussim: ") and "\r" not in ln for ln in lines), err
 
 
 def test_three_routes_match_within_five_percent_of_their_shapes(feed, build):
@@ -96,7 +120,7 @@ def _plane_z(lat):
 
 
 @pytest.mark.parametrize("kind", ["points", "geotiff"])
-def test_elevation_reaches_the_osm_nodes(feed, tmp_path, kind):
+def test_elevation_reaches_the_osm_nodes(feed, tmp_path, kind, capsys):
     trips = list(feed.trips.loc[feed.trips["route_id"] == "1958", "trip_id"])
     if kind == "points":  # applied to netconvert's plain output, then a second run
         LA, LO = np.meshgrid(np.linspace(39.30, 39.60, 7), np.linspace(-87.50, -87.30, 7))
@@ -108,6 +132,12 @@ def test_elevation_reaches_the_osm_nodes(feed, tmp_path, kind):
         src = GeoTiffElevation(write_geotiff(tmp_path / "dem.tif", grid, lon_min=-87.50, lat_max=39.60, dlon_deg=d, dlat_deg=d))
         assert src.netconvert_args
     b = quiet(network_from_osm, OSM, feed, tmp_path / "net", trip_ids=trips, elevation=src, margin_m=200.0)
+    err = capsys.readouterr().err
+    if kind == "points":  # two netconvert runs with our heights applied between them, each a phase
+        for phase in ("netconvert: OSM import and crop (plain XML)", "elevation", "netconvert: network with heights"):
+            assert f"ebussim: {phase} | " in err, err
+    else:
+        assert "ebussim: netconvert: OSM import and crop, heights from the GeoTIFF | " in err, err
     assert (b.trips["status"] == "ok").all()
     assert not any("flat" in w for w in b.warnings)
     net = b.net()

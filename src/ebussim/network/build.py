@@ -18,6 +18,7 @@ import pandas as pd
 from ebussim.errors import SumoError
 from ebussim.gtfs.feed import ordered_projection
 from ebussim.network.geo import NetProjection
+from ebussim.progress import Progress
 from ebussim.sumo import run_tool
 
 #: Vehicle class the routes must be open to.
@@ -121,10 +122,14 @@ class Notes:
             )
 
 
-def run_netconvert(args, cwd) -> float:
-    """Run netconvert (SumoError with its stderr tail on failure); return its wall time [s]."""
+def run_netconvert(args, cwd, what: str = "") -> float:
+    """Run netconvert (SumoError with its stderr tail on failure); return its wall time [s].
+
+    ``what`` names the run in its progress line (``netconvert: <what>``); a big extract takes minutes.
+    """
     t0 = time.perf_counter()
-    run_tool("netconvert", args, cwd=cwd)
+    with Progress(f"netconvert: {what}" if what else "netconvert"):
+        run_tool("netconvert", args, cwd=cwd)
     return time.perf_counter() - t0
 
 

@@ -42,6 +42,7 @@ from ebussim.network.build import (
 )
 from ebussim.network.elevation import ElevationSource, GeoTiffElevation, elevation_or_flat
 from ebussim.network.geo import NetProjection
+from ebussim.progress import Progress
 
 _M_PER_DEG = 111_195.0
 #: Stops farther than this from their route are noted [m].
@@ -375,13 +376,16 @@ def network_from_osm(
     netconvert_s = 0.0
     if elevation.is_flat:
         notes.extend(elevation.sample(np.zeros(1), np.zeros(1))[1])
-        netconvert_s += run_netconvert(base + ["--output-file", net_file.name], cwd=out_dir)
+        netconvert_s += run_netconvert(base + ["--output-file", net_file.name], cwd=out_dir, what="OSM import and crop")
     elif isinstance(elevation, GeoTiffElevation) and elevation.netconvert_args:
-        netconvert_s += run_netconvert(base + list(elevation.netconvert_args) + ["--output-file", net_file.name], cwd=out_dir)
+        netconvert_s += run_netconvert(base + list(elevation.netconvert_args) + ["--output-file", net_file.name], cwd=out_dir,
+                                       what="OSM import and crop, heights from the GeoTIFF")
     else:
         prefix = out_dir / f"{name}.plain"
-        netconvert_s += run_netconvert(base + ["--plain-output-prefix", prefix.name], cwd=out_dir)
-        _apply_elevation(prefix, elevation, notes)
+        netconvert_s += run_netconvert(base + ["--plain-output-prefix", prefix.name], cwd=out_dir,
+                                       what="OSM import and crop (plain XML)")
+        with Progress("elevation", note=getattr(elevation, "description", type(elevation).__name__)):
+            _apply_elevation(prefix, elevation, notes)
         p = prefix.name
         args = ["--node-files", p + ".nod.xml", "--edge-files", p + ".edg.xml", "--connection-files", p + ".con.xml",
                 "--offset.disable-normalization", "--output-file", net_file.name, "--no-warnings", "--xml-validation", "never"]
@@ -389,7 +393,7 @@ def network_from_osm(
             args += ["--tllogic-files", p + ".tll.xml"]
         if (out_dir / (p + ".typ.xml")).is_file():
             args += ["--type-files", p + ".typ.xml"]
-        netconvert_s += run_netconvert(args, cwd=out_dir)
+        netconvert_s += run_netconvert(args, cwd=out_dir, what="network with heights")
 
     net = load_net(net_file)
     graph = EdgeGraph(net)
@@ -398,10 +402,12 @@ def network_from_osm(
     proj = NetProjection.from_net(net)
     matcher = MapMatcher(graph, candidate_m=candidate_m, sample_m=sample_m)
     results = {}
-    for key, (lon, lat) in poly.items():
-        x, y = proj.to_xy(lon, lat)
-        res = matcher.match(np.asarray(x), np.asarray(y))
-        results[key] = res
+    with Progress("map matching", total=len(poly), unit="shapes") as bar:
+        for i, (key, (lon, lat)) in enumerate(poly.items()):
+            x, y = proj.to_xy(lon, lat)
+            results[key] = matcher.match(np.asarray(x), np.asarray(y))
+            bar.update(i + 1)
+    for key, res in results.items():
         label = f"shape {key[1]!r}" if key[0] == "shape" else f"stop sequence {key[1][0]!r}..{key[1][-1]!r}"
         if res is None:
             notes.add(f"{label}: no bus edge within {2 * candidate_m:.0f} m of any of its points; not matched")
@@ -418,24 +424,27 @@ def network_from_osm(
     route_edges, stop_frames, trip_rows, broken = {}, [], [], {}
     placer = StopPlacer(feed, graph, proj, notes)
     placer.prepare(trips)
-    for tid in trips:
-        key = key_of[tid]
-        res = results[key]
-        shape_len = length_of[tid]
-        if res is None or res["route"] is None:
-            trip_rows.append((tid, shape_of[tid], shape_len, np.nan, np.nan, np.nan, 0, "not matched"))
-            continue
-        route = res["route"]
-        b = graph.broken_links(route)
-        if b:
-            broken[tid] = b
-            continue
-        length = graph.route_length(route)
-        matched = length - res["start_pos"] - (graph.length[route[-1]] - res["end_pos"])
-        route_edges[tid] = list(route)
-        stop_frames.append(placer.place(tid, key, route))
-        trip_rows.append((tid, shape_of[tid], shape_len, length, matched, matched / shape_len if shape_len > 0 else np.nan,
-                          len(route), "ok"))
+    with Progress("stop placement", total=len(trips), unit="trips") as bar:
+        for n_done, tid in enumerate(trips):
+            bar.update(n_done)
+            key = key_of[tid]
+            res = results[key]
+            shape_len = length_of[tid]
+            if res is None or res["route"] is None:
+                trip_rows.append((tid, shape_of[tid], shape_len, np.nan, np.nan, np.nan, 0, "not matched"))
+                continue
+            route = res["route"]
+            b = graph.broken_links(route)
+            if b:
+                broken[tid] = b
+                continue
+            length = graph.route_length(route)
+            matched = length - res["start_pos"] - (graph.length[route[-1]] - res["end_pos"])
+            route_edges[tid] = list(route)
+            stop_frames.append(placer.place(tid, key, route))
+            trip_rows.append((tid, shape_of[tid], shape_len, length, matched, matched / shape_len if shape_len > 0 else np.nan,
+                              len(route), "ok"))
+        bar.update(len(trips))
     if broken:
         raise_broken(net_file, broken, graph)
     trips_df = pd.DataFrame(trip_rows, columns=TRIP_COLUMNS)

@@ -59,6 +59,7 @@ from ebussim.network.build import (
 )
 from ebussim.network.elevation import ElevationSource, elevation_or_flat
 from ebussim.network.geo import NetProjection, Utm
+from ebussim.progress import Progress
 
 #: A requested traffic light is put on the nearest junction within this distance [m].
 TLS_SNAP_M = 30.0
@@ -533,7 +534,11 @@ def network_from_shapes(
     nx_all, ny_all = nodes.xy()
     ids = np.array(used_nodes)
     lon_n, lat_n = utm.inverse(nx_all[ids] - offset[0], ny_all[ids] - offset[1])
-    z, z_notes = elevation.sample(lon_n, lat_n)
+    if elevation.is_flat:
+        z, z_notes = elevation.sample(lon_n, lat_n)
+    else:  # a DEM or many GPS points: seconds on a city
+        with Progress("elevation", note=f"{len(ids):,} nodes, {getattr(elevation, 'description', type(elevation).__name__)}"):
+            z, z_notes = elevation.sample(lon_n, lat_n)
     notes.extend(z_notes)
     z_of = dict(zip(used_nodes, np.asarray(z, float)))
 
@@ -566,7 +571,7 @@ def network_from_shapes(
     args = ["--node-files", nod_file.name, "--edge-files", edg_file.name, "--output-file", net_file.name,
             "--offset.disable-normalization", "--no-turnarounds.geometry", "false",
             "--geometry.remove", "false", "--no-warnings", "--xml-validation", "never"]
-    netconvert_s = run_netconvert(args, cwd=out_dir)
+    netconvert_s = run_netconvert(args, cwd=out_dir, what="network from shapes")
 
     # routes and stops on the built net
     net = load_net(net_file)

@@ -17,6 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from ebussim.errors import ParameterError
+from ebussim.progress import Progress
 from ebussim.schedule.blocks import chain_trips, check_blocks
 from ebussim.schedule.scenario import Scenario, write_scenario
 from ebussim.schedule.traffic import day_traffic
@@ -106,18 +107,22 @@ def build_gtfs_scenario(
         except ValueError:
             raise ParameterError(f"--date {date!r}: give YYYY-MM-DD") from None
     out = Path(out_dir)
-    feed = read_feed(feed_path, routes=routes, date=date)
-    trips, stop_times = day_trips(feed, date, routes)
+    with Progress("gtfs feed", note=f"{Path(feed_path).name}, {date}"):
+        feed = read_feed(feed_path, routes=routes, date=date)
+        trips, stop_times = day_trips(feed, date, routes)
     base = sorted(trips["base_trip_id"].astype(str).unique())
     elevation = _elevation(dem)
     work = out / "network"
     if osm is not None:
         if extra_roads:
             raise ParameterError("extra_roads: only for networks from shapes; an OSM extract has its own roads")
-        nb = network_from_osm(osm, feed, work, trip_ids=base, elevation=elevation, name=name)
+        with Progress("network", note=f"from OpenStreetMap ({Path(osm).name}), {len(base)} trips"):
+            nb = network_from_osm(osm, feed, work, trip_ids=base, elevation=elevation, name=name)
     else:
-        nb = network_from_shapes(feed, work, trip_ids=base, elevation=elevation, name=name, lanes=lanes, speed_kmh=speed_kmh,
-                                 tls_nodes=tls_lonlat, tls_guess=tls_lonlat is None, extra_roads=extra_roads)
+        with Progress("network", note=f"from the feed's shapes, {len(base)} trips"):
+            nb = network_from_shapes(feed, work, trip_ids=base, elevation=elevation, name=name, lanes=lanes,
+                                     speed_kmh=speed_kmh, tls_nodes=tls_lonlat, tls_guess=tls_lonlat is None,
+                                     extra_roads=extra_roads)
     # Frequency-expanded trips drive their template's route and stops.
     route_edges = {}
     stop_rows = []
@@ -130,8 +135,9 @@ def build_gtfs_scenario(
     mapped = dataclasses.replace(
         nb, route_edges=route_edges, stops=pd.concat(stop_rows, ignore_index=True) if stop_rows else nb.stops.iloc[:0]
     )
-    blocks = chain_trips(trips[trips["trip_id"].astype(str).isin(route_edges)], min_layover_s=min_layover_s,
-                         max_deadhead_m=max_deadhead_m)
+    with Progress("blocks", note=f"{len(route_edges)} trips"):
+        blocks = chain_trips(trips[trips["trip_id"].astype(str).isin(route_edges)], min_layover_s=min_layover_s,
+                             max_deadhead_m=max_deadhead_m)
     problems = check_blocks(blocks, min_layover_s)
     if problems:
         warnings.warn("blocks: " + "; ".join(problems))
@@ -145,7 +151,7 @@ def build_gtfs_scenario(
     if depot_lonlat is not None:
         from ebussim.network import NetProjection
 
-        # Our own projection of the net's geo reference (sumolib's would need pyproj).
+        # Our own projection of the net's geo reference (pyproj on the net's proj string, like sumolib's).
         x, y = NetProjection.from_net(nb.net()).to_xy(float(depot_lonlat[0]), float(depot_lonlat[1]))
         depot_xy = (float(x), float(y))
     from ebussim.validation.sumo_energy import sumo_compatible
@@ -154,6 +160,7 @@ def build_gtfs_scenario(
     veh = get_vehicle(vehicle)
     vtype = sumo_compatible(veh, vtype_id=veh.vehicle_id).vtype.find("vType")
     length = float(veh.values.get("length_m", 12.0))
-    scen = write_scenario(mapped, trips, stop_times, blocks, out, name=name, depot_xy=depot_xy, traffic_file=traffic_file,
-                          vtype=vtype, bus_length_m=length)
+    with Progress("scenario files", note=str(out)):
+        scen = write_scenario(mapped, trips, stop_times, blocks, out, name=name, depot_xy=depot_xy, traffic_file=traffic_file,
+                              vtype=vtype, bus_length_m=length)
     return scen, nb

@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 
 from ebussim.errors import ParameterError, SumoError
+from ebussim.progress import Progress
 
 #: Intensity levels of the CLI's --traffic [vehicles per hour per km of lane].
 LEVELS = {"none": 0.0, "light": 2.0, "heavy": 8.0}
@@ -103,7 +104,9 @@ def background_traffic(
     ]
     env = tool_env()
     env["PATH"] = f"{home / 'bin'}{os.pathsep}{env.get('PATH', '')}"  # randomTrips calls duarouter by name
-    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    hours = (end_s - begin_s) / 3600.0
+    with Progress("traffic", note=f"randomTrips + duarouter, {vehicles_per_hour:,.0f} veh/h over {hours:.1f} h"):
+        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if p.returncode != 0:
         raise SumoError(f"randomTrips.py failed ({p.returncode}): {' '.join(cmd)}\n{p.stderr[-2000:]}")
     n = len(re.findall(r"<vehicle ", out_file.read_text()))
