@@ -1,9 +1,107 @@
+"""Shared fixtures, the ``sumo`` and ``slow`` markers, and skip reasons that say how to get what is missing.
+
+Markers (registered in pyproject.toml) are given here, not in each test file, from two tables:
+
+- ``sumo``: the test starts SUMO, libsumo, netconvert or another SUMO tool. :data:`SUMO_USES` names, per
+  module, the tests that do and the fixtures that do (a test using such a fixture, even through another
+  fixture, is marked too); ``"*"`` marks the whole module. Found by running the suite with a probe on
+  ``subprocess.Popen`` and ``multiprocessing`` starts (which test, or which of its fixtures, started a SUMO
+  binary or the libsumo child).
+- ``slow``: the test takes over ~3 s on its own, or through a module fixture it needs (whichever test
+  comes first pays a module fixture, so the fixture is listed). :data:`SLOW` comes from
+  ``pytest --durations=0`` (setup and call), re-measure when tests change.
+
+Fast subset: ``pytest -m "not slow and not sumo"``. Skips caused by a missing ``../shared`` (the public
+data checkout beside this one) get the fix appended to their reason (:func:`pytest_runtest_makereport`),
+so ``-ra``'s skip list says what is missing and how to get it.
+"""
+
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from ebussim.vehicle import get_vehicle
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED = ROOT.parent / "shared"
+
+#: module -> tests and fixtures that start SUMO / libsumo / netconvert ("*": every test of the module).
+SUMO_USES = {
+    "test_cairns_example.py": {"test_sumo_loads_the_config"},
+    "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
+    "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
+    "test_coupled.py": {"test_coupled_run_on_the_israel_example"},
+    "test_day.py": {"th_morning", "th_traffic", "test_reserve_reached_is_reported_and_the_run_goes_on",
+                    "test_per_trip_energy_matches_sumos_battery_device",
+                    "test_a_parameter_changed_on_our_side_breaks_the_sumo_agreement",
+                    "test_killing_the_simulation_is_a_clear_error_and_flushed_chunks_stay_readable",
+                    "test_cli_simulate_writes_tables_and_the_soc_figures", "test_the_reference_case_study_day_next_to_the_reference",
+                    "test_slopes_come_from_the_heights_on_a_graded_network",
+                    "test_a_second_libsumo_start_in_one_process_is_an_error_not_a_silent_restart",
+                    "test_the_benchmarks_reading_only_floor_reads_and_books_nothing",
+                    "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},
+    "test_network_elevation.py": {"test_geotiff_is_read_bilinear_and_agrees_with_netconvert",
+                                  "test_uniform_three_percent_grade_gives_three_percent_slopes_in_sumo"},
+    "test_network_osm.py": {"build_and_progress", "test_elevation_reaches_the_osm_nodes"},
+    "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
+    "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
+                               "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
+    "test_sumo_crosscheck.py": {"*"},
+    "test_traffic.py": {"grid"},
+}
+
+#: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
+SLOW = {
+    "test_cli.py": {"test_demo_runs"},  # 5.7 s
+    "test_day.py": {"th_traffic",  # 17.3 s
+                    "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
+                    "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s
+    "test_network_osm.py": {"build_and_progress",  # 11.8 s
+                            "test_osm_net_is_cropped_bus_only_and_loads_in_sumo",  # 6.5 s
+                            "test_elevation_reaches_the_osm_nodes"},  # 4.3-4.6 s
+    "test_optimise.py": {"test_exact_optimum_is_never_worse_than_monte_carlo"},  # 4.0 s
+    "test_optimise_exact.py": {"default_case"},  # 3.5 s
+    "test_scenario_build.py": {"terre_haute",  # 14.6 s
+                               "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
+}
+
+#: Appended to the reason of a skip that a missing ../shared caused.
+SHARED_HINT = (f"; needs the public data checkout at {SHARED} (data/gtfs, data/cycles: see its data/README.md): "
+               "clone or link it beside this checkout as ../shared")
+
+
+def _listed(item, table) -> bool:
+    names = table.get(Path(str(item.fspath)).name, set())
+    func = getattr(item, "originalname", None) or item.name.split("[")[0]
+    return "*" in names or func in names or not names.isdisjoint(getattr(item, "fixturenames", ()))
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if _listed(item, SUMO_USES):
+            item.add_marker(pytest.mark.sumo)
+        if _listed(item, SLOW):
+            item.add_marker(pytest.mark.slow)
+
+
+def with_shared_hint(longrepr):
+    """A skip's (path, line, reason) with :data:`SHARED_HINT` appended when ../shared is what it lacks."""
+    if isinstance(longrepr, tuple) and len(longrepr) == 3:
+        path, line, reason = longrepr
+        if ("beside the checkout" in reason or "shared/data" in reason) and SHARED_HINT not in reason:
+            return path, line, reason + SHARED_HINT
+    return longrepr
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    rep = outcome.get_result()
+    if rep.skipped:
+        rep.longrepr = with_shared_hint(rep.longrepr)
+
 
 
 @pytest.fixture(scope="session")

@@ -387,8 +387,23 @@ def test_blast_missing_gives_an_import_error_with_the_fix(monkeypatch):
         blast_cycle_life([0.5, 1.0])
 
 
+def _needs_blast():
+    """BLAST-Lite is optional and CI does not install it. blast-lite 1.1.1 pins numpy<2 (a plain pip install
+    downgraded numpy 2.4 -> 1.26 and dask) and its models call np.trapz, which NumPy 2.4 removed. Checked in a
+    scratch venv: ``pip install --no-deps blast-lite h5pyd h5json geopy geographiclib requests-unixsocket pytz``
+    plus ``h5py`` (``import blast`` reaches h5pyd and geopy through blast.utils; nrel-rex is not needed) imports;
+    both tests pass with NumPy 2.3.5 and fail with 2.4.6 on np.trapz."""
+    reason = ("blast-lite is not installed: it pins numpy<2 and calls np.trapz (removed in NumPy 2.4), so CI does not "
+              "install it; to run this: a venv with numpy<2.4, pip install --no-deps blast-lite h5pyd h5json geopy "
+              "geographiclib requests-unixsocket pytz, pip install h5py")
+    pytest.importorskip("blast", reason=reason)
+    if not hasattr(np, "trapz"):
+        pytest.skip(f"blast-lite is installed but NumPy {np.__version__} has no np.trapz, which blast-lite calls "
+                    "(removed in NumPy 2.4); run it in a venv with numpy<2.4")
+
+
 def test_blast_cycle_life_falls_with_dod_for_an_nmc_cell():
-    pytest.importorskip("blast")
+    _needs_blast()
     d = np.array([0.2, 0.5, 1.0])
     n = blast_cycle_life(d, "Nmc622_Gr_DENSO50Ah_Battery")  # fitted on DoD 0.1-1: no warning
     assert n.shape == (3,)
@@ -399,7 +414,7 @@ def test_blast_cycle_life_falls_with_dod_for_an_nmc_cell():
 
 
 def test_blast_warns_outside_the_fitted_dod_range_and_refuses_unknown_cells():
-    pytest.importorskip("blast")
+    _needs_blast()
     with pytest.warns(UserWarning, match=r"fitted on DoD 0\.8-1"):
         blast_cycle_life([0.3], "Lfp_Gr_250AhPrismatic")
     with pytest.raises(ParameterError, match=r"cell = 'NoSuchCell' is not a BLAST-Lite model; use one of .*Lfp_Gr"):
