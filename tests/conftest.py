@@ -68,8 +68,8 @@ SLOW = {
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.
-SHARED_HINT = (f"; needs the public data checkout at {SHARED} (data/gtfs, data/cycles: see its data/README.md): "
-               "clone or link it beside this checkout as ../shared")
+SHARED_HINT = (f"; get it: the project's public data checkout (data/gtfs, data/cycles, data/README.md) at {SHARED}, "
+               "e.g. ln -s /path/to/shared ../shared")
 
 
 def _listed(item, table) -> bool:

@@ -34,7 +34,7 @@ def test_a_test_is_marked_by_its_name_its_fixtures_or_its_module():
 
 def test_a_skip_for_missing_shared_data_says_how_to_get_it():
     path, line, reason = conftest.with_shared_hint(("t.py", 3, "Skipped: shared/data/gtfs not beside the checkout"))
-    assert reason.startswith("Skipped: shared/data/gtfs not beside the checkout; needs the public data checkout at ")
+    assert reason.startswith("Skipped: shared/data/gtfs not beside the checkout; get it: the project's public data checkout")
     assert str(conftest.SHARED) in reason and "../shared" in reason
     assert conftest.with_shared_hint((path, line, reason)) == (path, line, reason)  # once
     assert conftest.with_shared_hint(("t.py", 3, "Skipped: no GPU")) == ("t.py", 3, "Skipped: no GPU")
