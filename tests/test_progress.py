@@ -116,3 +116,22 @@ def test_monte_carlo_progress_uses_the_style(err):
 
 def test_durations_read_for_people():
     assert [format_duration(s) for s in (4.24, 185.0, 3720.0)] == ["4.2 s", "3 min 05 s", "1 h 02 min"]
+
+
+def test_a_forked_child_starts_with_no_phase_of_its_parent(err):
+    import multiprocessing as mp
+
+    if "fork" not in mp.get_all_start_methods():
+        pytest.skip("no fork on this platform: children do not inherit the parent's phases")
+    ctx = mp.get_context("fork")
+    with Progress("outer", interval_s=1e9):
+        q = ctx.Queue()
+        p = ctx.Process(target=_report_active, args=(q,))
+        p.start()
+        got = q.get(timeout=30)
+        p.join(timeout=30)
+    assert got == 0
+
+
+def _report_active(q):
+    q.put(len(progress._active))

@@ -40,6 +40,18 @@ _lock = threading.RLock()
 _active: list["Progress"] = []
 
 
+def _after_fork_in_child() -> None:
+    """A forked worker (process pool, simulation child) starts with no phase and a free lock: the
+    parent's phases are the parent's, and a lock a ticker thread held at the fork would never be released."""
+    global _lock
+    _lock = threading.RLock()
+    _active.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_after_fork_in_child)
+
+
 def set_quiet(quiet: bool = True) -> None:
     """Switch every phase's progress off (``True``) or back on."""
     global _quiet
