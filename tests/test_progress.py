@@ -69,15 +69,19 @@ def test_a_terminal_line_is_redrawn_in_place_and_ended(monkeypatch):
     assert out.endswith(" | done in " + format_duration(p.elapsed_s) + "\n") and out.count("\n") == 1
 
 
-def test_an_exception_ends_the_phase_as_failed_or_stopped(err):
+def test_a_phase_ended_by_an_error_leaves_the_error_the_only_line(err, monkeypatch):
     with pytest.raises(ValueError), Progress("netconvert"):
         raise ValueError("bad net")
-    with pytest.raises(RunStopped), Progress("simulating", total=10, unit="s"):
+    with pytest.raises(RunStopped), Progress("simulating", total=10, unit="s") as p:
+        p.update(5)
         raise RunStopped("stopped by SIGTERM")
-    lines = err.getvalue().splitlines()
-    assert lines[0].startswith("ebussim: netconvert | failed in ")
-    assert lines[1].startswith("ebussim: simulating | stopped in ")
+    assert err.getvalue() == ""
     assert progress._active == []  # nothing left owning the line
+    tty = Tty()
+    monkeypatch.setattr("sys.stderr", tty)
+    with pytest.raises(KeyboardInterrupt), Progress("map matching", total=3, unit="shapes"):
+        raise KeyboardInterrupt
+    assert tty.getvalue().endswith("\r\x1b[K") and "\n" not in tty.getvalue()  # drawn, then erased
 
 
 def test_nested_phases_each_end_with_their_own_line(err):

@@ -9,8 +9,10 @@ it has run, on stderr::
 
 On a terminal the line is redrawn in place (``\\r``, at most 10 times a second); when stderr is
 not a terminal (CI logs, pipes, files) a plain line is written at most every ``interval_s`` so
-logs stay short. Every phase ends with one final line (``done``, or ``stopped`` when the block
-raised), so a log always shows which phases ran and how long each took. A phase without
+logs stay short. Every phase that completes ends with one final line (``done in``), so a log
+shows which phases ran and how long each took; a phase ended by an exception writes nothing
+more (on a terminal its line is erased), so the error that follows stays the one line a user
+reads (``ebussim: error: ...``, or the stop message). A phase without
 counts (``total=None``, e.g. one netconvert run) still shows its elapsed time: a background
 ticker redraws it while the caller blocks. Nested phases print their own lines; the outer
 phase redraws after the inner one ends.
@@ -25,8 +27,6 @@ import os
 import sys
 import threading
 import time
-
-from ebussim.errors import RunStopped
 
 __all__ = ["Progress", "set_quiet", "format_duration"]
 
@@ -137,13 +137,11 @@ class Progress:
             self._write()
 
     def __exit__(self, exc_type, exc, tb) -> None:
-        if exc_type is None:
-            self.close("done")
-        else:
-            self.close("stopped" if issubclass(exc_type, (KeyboardInterrupt, RunStopped)) else "failed")
+        self.close("done" if exc_type is None else None)
 
-    def close(self, outcome: str = "done") -> None:
-        """End the phase with its final line (``outcome``: done, stopped, failed); a second call does nothing."""
+    def close(self, outcome: str | None = "done") -> None:
+        """End the phase: its final line ``<outcome> in <elapsed>``, or (``None``: ended by an error) no line, the
+        terminal's line erased. A second call does nothing."""
         self._stop.set()
         if self._ticker is not None:
             self._ticker.join()
@@ -153,8 +151,10 @@ class Progress:
                 return
             _active.remove(self)
             self._t_end = time.perf_counter()
-            if self._on:
+            if self._on and outcome is not None:
                 self._emit(self._line(final=outcome), final=True)
+            elif self._on and self._tty:
+                self._emit("", final=False)
             if _active and _active[-1]._on and self._tty:  # the outer phase takes the terminal line back
                 _active[-1]._write(force=True)
 

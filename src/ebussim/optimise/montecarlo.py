@@ -91,7 +91,7 @@ def _progress(done, total, t0, stream=sys.stderr):
     if stream is None:
         return
     if _bar is not None and (_bar.total != total or (_bar.done is not None and done <= _bar.done)):
-        _bar.close("stopped")  # an earlier search that never reached its total (an exception left it)
+        _bar.close(None)  # an earlier search that never reached its total (its error was reported)
         _bar = None
     if _bar is None:
         _bar = Progress("Monte-Carlo", total=total, unit="variants").start(t0)
