@@ -40,7 +40,8 @@ import numpy as np
 
 from ebussim.errors import ParameterError, TrackError
 from ebussim.geodesy import EARTH_RADIUS_M, haversine_m  # noqa: F401 (re-exported)
-from ebussim.trace import Trace
+from ebussim.trace import Trace, check_step_s
+from ebussim.userfile import check_readable, read_text
 
 #: Fixes closer than this to the running mean of a standstill cluster are taken as standing [m].
 #: 4 m keeps 2 m (per axis) white jitter at a stop at zero speed after smoothing, while a bus
@@ -115,6 +116,7 @@ class GpsTrack:
         """
         if not dt_s > 0:
             raise ParameterError(f"dt_s={dt_s!r}: the trace step must be > 0 s")
+        check_step_s(dt_s, self.duration_s, self.name)  # not too many samples either
         t_grid = np.arange(0.0, self.duration_s + 1e-9 * max(1.0, self.duration_s), dt_s) + self.time_s[0]
         if len(t_grid) < 2:
             raise ParameterError(f"{self.name}: dt_s={dt_s:g} s is longer than the track ({self.duration_s:g} s); use a shorter step")
@@ -184,9 +186,7 @@ def read_track(path, *, elevation=None, name: str | None = None, max_speed_mps: 
         raise ParameterError(f"smooth_s={smooth_s!r}: must be >= 0 s (0 = no smoothing)")
     if elevation is not None and not callable(elevation) and not isinstance(elevation, (str, os.PathLike)):
         raise ParameterError(f"elevation={elevation!r}: give None, a callable f(lat_deg, lon_deg) or a CSV path of points")
-    path = Path(path)
-    if not path.is_file():
-        raise TrackError(f"{path}: GPS track file not found")
+    path = check_readable(path, "GPS track file", TrackError, "give a .gpx file or a .csv with time, lat, lon columns")
     suffix = path.suffix.lower()
     if suffix == ".gpx":
         t, lat, lon, ele, label = _read_gpx(path)
@@ -222,10 +222,8 @@ def elevation_from_points(csv_path):
     from scipy.interpolate import LinearNDInterpolator
     from scipy.spatial import QhullError, cKDTree
 
-    path = Path(csv_path)
-    if not path.is_file():
-        raise TrackError(f"{path}: elevation points file not found")
-    header, line, rows = _csv_rows(path)
+    path = check_readable(csv_path, "elevation points file", TrackError, "give a CSV of lat, lon, elevation_m points")
+    header, line, rows = _csv_rows(path, "elevation points file")
     cols = {k: _find_column(path, header, line, aliases, what) for k, aliases, what in (
         ("lat", _LAT_COLUMNS, "latitude"), ("lon", _LON_COLUMNS, "longitude"), ("ele", _ELEVATION_COLUMNS, "elevation"))}
     lat, lon, ele = (np.array([_number(path, ln, r, cols[k], header) for ln, r in rows]) for k in ("lat", "lon", "ele"))
@@ -299,12 +297,9 @@ def _read_gpx(path: Path):
     return np.array(t), np.array(lat), np.array(lon), np.array(ele), label
 
 
-def _csv_rows(path: Path):
+def _csv_rows(path: Path, what: str = "GPS track file"):
     """Header, its line number and ``(line number, fields)`` rows; blank lines skipped."""
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as e:
-        raise TrackError(f"{path}: not a UTF-8 text file ({e}); save the CSV as UTF-8") from None
+    text = read_text(path, what, TrackError)
     lines = text.splitlines()
     first = next((i for i, ln in enumerate(lines) if ln.strip()), None)
     if first is None:

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ebussim.errors import TraceError
+from ebussim.userfile import read_text
 
 _TIME_COLUMNS = ("time_s", "time", "t", "t_s", "seconds")
 _SPEED_UNITS = {"mps": 1.0, "m_s": 1.0, "ms": 1.0, "kmh": 1 / 3.6, "km_h": 1 / 3.6, "kph": 1 / 3.6, "mph": 0.44704}
@@ -36,6 +37,7 @@ CYCLES = {
     "VECTO_URBAN_18M": ("vecto_bus_cycles.csv", "Urban, 18m", "vecto_bus_gradient.csv", "VECTO Urban, 18 m bus, with gradient"),
     "VECTO_COACH_13M": ("vecto_bus_cycles.csv", "Coach, 13m", "vecto_bus_gradient.csv", "VECTO Coach, 13 m, with gradient"),
 }
+_TRACE_HINT = f"give a CSV trace (time_s, speed_mps...) or a shipped cycle: {', '.join(CYCLES)}"
 
 
 @dataclass(frozen=True)
@@ -116,6 +118,7 @@ class Trace:
 
     def resample(self, dt_s: float) -> "Trace":
         """The same trace linearly interpolated to a uniform step (for step-size studies)."""
+        check_step_s(dt_s, self.duration_s, self.name)
         t = np.arange(self.time_s[0], self.time_s[-1] + 1e-9, dt_s)
         kw = {}
         if self.elevation_m is not None:
@@ -123,6 +126,26 @@ class Trace:
         if self.grade is not None:
             kw["grade"] = np.interp(t, self.time_s, self.grade)
         return Trace(t, np.interp(t, self.time_s, self.speed_mps), name=f"{self.name}@{dt_s:g}s", **kw)
+
+
+#: Most samples a resampled trace may have: 10^7 (a day at 0.01 s); more is a typo in the step.
+MAX_SAMPLES = 10_000_000
+
+
+def check_step_s(dt_s, duration_s: float, src: str = "trace") -> float:
+    """A step length [s] for resampling: finite, > 0 and giving at most :data:`MAX_SAMPLES` samples."""
+    try:
+        dt = float(dt_s)
+    except (TypeError, ValueError):
+        raise TraceError(f"{src}: step dt_s = {dt_s!r}: give a number of seconds > 0") from None
+    if not np.isfinite(dt) or dt <= 0:
+        raise TraceError(f"{src}: step dt_s = {dt_s!r}: give a number of seconds > 0 (e.g. 1.0)")
+    if duration_s / dt > MAX_SAMPLES:
+        raise TraceError(
+            f"{src}: step dt_s = {dt:g} s makes {duration_s / dt:,.0f} samples of a {duration_s:,.0f} s trace; "
+            f"at most {MAX_SAMPLES:,}: give a longer step (e.g. 1.0)"
+        )
+    return dt
 
 
 def _check_finite(src, label, arr):
@@ -141,7 +164,7 @@ def _speed_factor(col: str):
 
 
 def _read_table(path: Path):
-    text = path.read_text(encoding="utf-8-sig")
+    text = read_text(path, "trace file", TraceError, _TRACE_HINT)
     lines = [ln for ln in text.splitlines() if ln.strip()]
     if not lines:
         raise TraceError(f"{path}: empty file; a trace needs a header (e.g. time_s,speed_mps) and rows")
@@ -178,15 +201,13 @@ def read_trace(path, column: str | None = None, grade_file=None, name: str | Non
     ``column`` holds the grade (fraction) aligned row by row, as VECTO ships it.
     """
     path = Path(path)
-    if not path.is_file():
-        raise TraceError(f"{path}: trace file not found (give a CSV path or a shipped cycle: {', '.join(CYCLES)})")
     header, body = _read_table(path)
     label = name or (f"{path.name}:{column}" if column else path.name)
     lower = {h.lower(): h for h in header}
     tcol = next((lower[c] for c in _TIME_COLUMNS if c in lower), None)
     if tcol is None:
         raise TraceError(f"{path}: no time column; found {header}, expected one of {', '.join(_TIME_COLUMNS)}")
-    vecto = tcol == "Time" and path.read_text(encoding="utf-8-sig").splitlines()[0].count(";") > 0
+    vecto = tcol == "Time" and read_text(path, "trace file", TraceError).splitlines()[0].count(";") > 0
     candidates = [h for h in header if h != tcol and (_speed_factor(h) is not None or "speed" in h.lower())]
     if vecto:
         candidates = [h for h in header if h != tcol]

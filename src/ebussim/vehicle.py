@@ -10,6 +10,7 @@ row overrides a catalogue row of the same vehicle and parameter.
 from __future__ import annotations
 
 import csv
+import io
 import math
 from dataclasses import dataclass, field
 from importlib import resources
@@ -21,6 +22,7 @@ from ebussim.constants import J_PER_KWH
 from ebussim.energy import BusParameters, EfficiencyMap, ocv_table_v
 from ebussim.energy.battery import OCV_SHAPES
 from ebussim.errors import VehicleError
+from ebussim.userfile import read_text
 
 # parameter -> (unit, kind, lower bound, upper bound, description). kind: "float", "int" or "str".
 PARAMETERS: dict[str, tuple[str, str, float | None, float | None, str]] = {
@@ -183,9 +185,10 @@ def bus_parameters(vehicles, passengers=None, efficiency_map=None) -> BusParamet
 
 def _read_rows(path, required):
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise VehicleError(f"vehicle file {path}: not found; give the path of a CSV with columns {', '.join(required)}")
-    with path.open(newline="", encoding="utf-8") as fh:
+    text = read_text(path, "vehicle file", VehicleError, f"give a CSV with columns {', '.join(required)}", encoding="utf-8")
+    with io.StringIO(text) as fh:
         reader = csv.DictReader(fh)
         cols = reader.fieldnames or []
         missing = [c for c in required if c not in cols]

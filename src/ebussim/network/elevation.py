@@ -38,6 +38,7 @@ import pandas as pd
 
 from ebussim.errors import ParameterError
 from ebussim.geodesy import EARTH_RADIUS_M
+from ebussim.userfile import check_readable, read_text
 
 #: Column names accepted for points (the same as :func:`ebussim.gps.read_track`'s CSV).
 LAT_COLUMNS = ("lat", "latitude", "lat_deg", "stop_lat", "shape_pt_lat")
@@ -123,6 +124,21 @@ def _find(columns, aliases, what, label):
     )
 
 
+def _read_points_csv(path: Path) -> pd.DataFrame:
+    """A points CSV as a table (``,``, ``;`` or tab separated); a typed error for anything unreadable."""
+    import csv
+    import io
+
+    hint = "give a CSV with lat, lon, elevation_m"
+    text = read_text(path, "elevation points file", ParameterError, hint)
+    if not text.strip():
+        raise ParameterError(f"{path}: empty file; {hint} (a header and at least 3 rows)")
+    try:
+        return pd.read_csv(io.StringIO(text), sep=None, engine="python")
+    except (csv.Error, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+        raise ParameterError(f"{path}: not a readable CSV ({e}); {hint}, one point per row") from None
+
+
 class PointsElevation(ElevationSource):
     """Scattered elevation points: linear on their Delaunay triangulation, nearest outside.
 
@@ -139,9 +155,7 @@ class PointsElevation(ElevationSource):
 
         if isinstance(points, (str, Path)):
             path = Path(points)
-            if not path.is_file():
-                raise ParameterError(f"{path}: elevation points file not found; give a CSV with lat, lon, elevation_m")
-            df = pd.read_csv(path, sep=None, engine="python")
+            df = _read_points_csv(path)
             label = str(path)
         elif isinstance(points, pd.DataFrame):
             df, label = points, "elevation points"
@@ -290,9 +304,7 @@ class GeoTiffElevation(ElevationSource):
     def __init__(self, path):
         from PIL import Image
 
-        self.path = Path(path)
-        if not self.path.is_file():
-            raise ParameterError(f"{self.path}: GeoTIFF not found")
+        self.path = check_readable(path, "GeoTIFF", ParameterError, "give a single-band GeoTIFF DEM")
         try:
             with Image.open(self.path) as im:
                 tags = dict(im.tag_v2)

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from ebussim.errors import NetworkError
+from ebussim.userfile import read_text
 
 
 @dataclass(frozen=True)
@@ -231,7 +232,7 @@ def read_network(path) -> Network:
     if not path.is_file():
         raise NetworkError(f"{path}: network file not found")
     try:
-        d = json.loads(path.read_text(encoding="utf-8"))
+        d = json.loads(read_text(path, "network file", NetworkError, encoding="utf-8"))
     except json.JSONDecodeError as e:
         raise NetworkError(f"{path}: not valid JSON ({e}); write it with Network.to_json or `ebussim optimise --save-network`") from None
     return network_from_dict(d, str(path))

@@ -40,6 +40,7 @@ from pathlib import Path
 import pandas as pd
 
 from ebussim.errors import ParameterError
+from ebussim.userfile import read_text
 
 DEFAULT_DEPOT_POWER_KW = 50.0
 DEFAULT_EFFICIENCY = 0.95
@@ -90,10 +91,10 @@ def read_chargers(path, stops: pd.DataFrame | None = None) -> list[Charger]:
     (unknown stop, missing power, a busStop claimed by two chargers, ...).
     """
     path = Path(path)
+    if not path.exists():
+        raise ParameterError(f"{path}: no such chargers file")
     try:
-        doc = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise ParameterError(f"{path}: no such chargers file") from None
+        doc = json.loads(read_text(path, "chargers file", ParameterError, encoding="utf-8"))
     except json.JSONDecodeError as e:
         raise ParameterError(f"{path}: not valid JSON (line {e.lineno}, column {e.colno}: {e.msg})") from None
     items = doc.get("chargers") if isinstance(doc, dict) else None
