@@ -6,11 +6,164 @@ The argparse Namespace stops here: commands call the library with plain argument
 from __future__ import annotations
 
 import argparse
+import errno
+import math
+import os
+import re
 import sys
+import tempfile
+import time
+import traceback
 import warnings
 from pathlib import Path
 
-from ebussim.errors import EbussimError
+from ebussim.errors import EbussimError, InternalError, ParameterError, RunStopped
+
+#: Seeds are whole numbers SUMO (a C int) and numpy both take.
+MAX_SEED = 2**31 - 1
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with its usage errors on one line, like every other error of the command line."""
+
+    def error(self, message):
+        self.exit(2, f"ebussim: error: {message} (see `{self.prog} --help`)\n")
+
+
+def _number(lo=None, hi=None, *, lo_open=False, hi_open=False, integer=False, unit=""):
+    """An argparse type: a finite number (a whole one with ``integer``) in the range given.
+
+    The error names the value and the range; argparse adds the option's name.
+    """
+    def fmt(x):
+        return str(int(x)) if float(x).is_integer() else f"{x:g}"
+
+    left = "(" if lo_open else "["
+    right = ")" if hi_open else "]"
+    if lo is not None and hi is not None:
+        span = f"{left}{fmt(lo)}, {fmt(hi)}{right}"
+    elif lo is not None:
+        span = f"{'>' if lo_open else '>='} {fmt(lo)}"
+    else:
+        span = f"{'<' if hi_open else '<='} {fmt(hi)}"
+    kind = "a whole number" if integer else "a number"
+
+    def parse(text):
+        try:
+            x = int(text) if integer else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {kind}; give {kind} {span}{unit}") from None
+        ok = math.isfinite(x)
+        ok = ok and (lo is None or (x > lo if lo_open else x >= lo)) and (hi is None or (x < hi if hi_open else x <= hi))
+        if not ok:
+            raise argparse.ArgumentTypeError(f"{text} is out of range; give {kind} {span}{unit}")
+        return x
+
+    parse.__name__ = "whole number" if integer else "number"
+    return parse
+
+
+def _checked(check):
+    """An argparse type from a library check ``check(float) -> None`` that raises ParameterError."""
+
+    def parse(text):
+        try:
+            x = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        try:
+            check(x)
+        except ParameterError as e:
+            raise argparse.ArgumentTypeError(str(e)) from None
+        return x
+
+    return parse
+
+
+def _soc_start(x):
+    from ebussim.cycle import check_operating_point
+
+    check_operating_point(soc_start=x)
+
+
+def _ambient_c(x):
+    from ebussim.energy.auxiliary import check_ambient_c
+
+    check_ambient_c(x)
+
+
+def _headwind(x):
+    from ebussim.cycle import check_operating_point
+
+    check_operating_point(headwind_mps=x)
+
+
+_SEED = _number(0, MAX_SEED, integer=True)
+
+
+def _lat_lon(option: str, text: str) -> tuple[float, float]:
+    """``LAT,LON`` in WGS84 degrees -> ``(lon, lat)``, range-checked."""
+    example = "e.g. 39.4667,-87.4139 or -16.92,145.78"
+    parts = text.split(",")
+    try:
+        lat, lon = (float(x) for x in parts)
+    except ValueError:
+        raise ParameterError(f"{option} {text!r}: give LAT,LON in degrees, {example}") from None
+    if not (math.isfinite(lat) and -90 <= lat <= 90):
+        swapped = " (latitude comes first: did you mean {lon:g},{lat:g}?)" if -90 <= lon <= 90 and -180 <= lat <= 180 else ""
+        raise ParameterError(f"{option} {text!r}: latitude {lat:g} is outside [-90, 90]{swapped.format(lon=lon, lat=lat)}; "
+                             f"give LAT,LON in degrees, {example}")
+    if not (math.isfinite(lon) and -180 <= lon <= 180):
+        raise ParameterError(f"{option} {text!r}: longitude {lon:g} is outside [-180, 180]; give LAT,LON in degrees, {example}")
+    return lon, lat
+
+
+# --- output paths: checked before any computing starts ------------------------------------
+
+
+def _check_writable(option: str, target: Path, folder: Path) -> None:
+    """The nearest existing folder of ``folder`` (itself or an ancestor) must take new files."""
+    near = folder
+    while not near.exists() and near != near.parent:
+        near = near.parent
+    if near.exists() and not near.is_dir():
+        raise ParameterError(f"{option} {target}: {near} is a file, not a folder; choose a path in a folder")
+    try:
+        with tempfile.NamedTemporaryFile(dir=near, prefix=".ebussim-write-test-"):
+            pass
+    except OSError as e:
+        raise ParameterError(
+            f"{option} {target}: cannot write in {near} ({e.strerror or e}); choose a folder you can write"
+        ) from None
+
+
+def _check_out_file(option: str, path, suffixes=(".parquet", ".csv"), what="file") -> Path:
+    """An output file: the right suffix, not an existing folder, in a folder that can be written."""
+    p = Path(path)
+    if suffixes and p.suffix.lower() not in suffixes:
+        raise ParameterError(f"{option} {p}: use a {' or '.join(suffixes)} file name for the {what}")
+    if p.is_dir():
+        raise ParameterError(f"{option} {p}: is a folder; give a file name, e.g. {p / ('out' + (suffixes or ('.png',))[0])}")
+    _check_writable(option, p, p.parent)
+    return p
+
+
+def _check_out_folder(option: str, path) -> Path:
+    """An output folder: not an existing file, and writable (or creatable where it will be)."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise ParameterError(f"{option} {p}: is a file, not a folder; give a folder (it is created if missing)")
+    _check_writable(option, p, p)
+    return p
+
+
+def _check_vehicle(vehicle_id, vehicle_files=()):
+    """Resolve a vehicle early, so an unknown id is named before anything runs."""
+    if vehicle_id:
+        from ebussim.vehicle import get_vehicle
+
+        return get_vehicle(vehicle_id, vehicle_files or ())
+    return None
 
 
 def _fmt_summary(s) -> str:
@@ -66,8 +219,11 @@ def cmd_cycle(args) -> int:
     from ebussim.trace import resolve_trace
     from ebussim.vehicle import get_vehicle
 
-    trace = resolve_trace(args.trace, column=args.column)
+    out = _check_out_file("--out", args.out, what="per-step table") if args.out else None
+    if args.plot:
+        _check_out_file("--plot", args.plot, suffixes=(), what="figure")
     vehicle = get_vehicle(args.vehicle, args.vehicle_file or ())
+    trace = resolve_trace(args.trace, column=args.column)
     options = KernelOptions(speed_dependent_rolling=args.speed_dependent_rolling)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -78,15 +234,8 @@ def cmd_cycle(args) -> int:
     print(_fmt_summary(result.summary))
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
-    if args.out:
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        if out.suffix == ".parquet":
-            result.steps.to_parquet(out, index=False)
-        elif out.suffix == ".csv":
-            result.steps.to_csv(out, index=False)
-        else:
-            raise EbussimError(f"--out {out}: use a .parquet or .csv file name")
+    if out:
+        _write_table(result.steps, out, "per-step table")
         summary_path = out.with_name(out.stem + "_summary.csv")
         result.summary.to_frame("value").to_csv(summary_path)
         print(f"\nper-step table ({len(result.steps)} rows) -> {out}; summary -> {summary_path}")
@@ -104,16 +253,19 @@ def _is_gps(path: str) -> bool:
         return True
     if p.suffix.lower() != ".csv" or not p.is_file():
         return False
-    with open(p, encoding="utf-8-sig") as f:
-        header = {h.strip().lower() for h in f.readline().split(",")}
+    try:
+        with open(p, encoding="utf-8-sig") as f:
+            header = {h.strip().lower() for h in f.readline().split(",")}
+    except (OSError, UnicodeDecodeError):
+        return False  # not readable as text: the trace reader names the problem
     return bool(header & {"lat", "latitude"}) and bool(header & {"lon", "lng", "longitude"})
 
 
 def _write_table(df, out: Path, what: str) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix == ".parquet":
+    if out.suffix.lower() == ".parquet":
         df.to_parquet(out, index=False)
-    elif out.suffix == ".csv":
+    elif out.suffix.lower() == ".csv":
         df.to_csv(out, index=False)
     else:
         raise EbussimError(f"--out {out}: use a .parquet or .csv file name for the {what}")
@@ -125,12 +277,19 @@ def cmd_drive(args) -> int:
     from ebussim.trace import resolve_trace
     from ebussim.vehicle import get_vehicle
 
+    out = _check_out_file("--out", args.out, what="per-step table") if args.out else None
+    if args.plot:
+        _check_out_file("--plot", args.plot, suffixes=(), what="figure")
     vehicle = get_vehicle(args.vehicle, args.vehicle_file or ())
+    is_gps = _is_gps(args.trace)
+    if args.elevation and not is_gps:
+        raise ParameterError(f"--elevation {args.elevation}: only GPS tracks (.gpx, or a CSV with lat and lon) take it; "
+                             "a speed trace carries its own elevation_m or grade column")
     settings = DriverSettings(kp=args.kp, ki=args.ki, feedforward=not args.no_feedforward, brake_decel_mps2=args.brake_decel_mps2)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         gps = None
-        if _is_gps(args.trace):
+        if is_gps:
             from ebussim.gps import read_track
 
             gps = read_track(args.trace, elevation=args.elevation)
@@ -149,8 +308,7 @@ def cmd_drive(args) -> int:
     print(f"{'RMS / max speed error':<27}  {s['rms_speed_error_mps']:>7.3f} / {s['max_speed_error_mps']:.2f} m/s")
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
-    if args.out:
-        out = Path(args.out)
+    if out:
         _write_table(result.steps, out, "per-step table")
         summary_path = out.with_name(out.stem + "_summary.csv")
         s.to_frame("value").to_csv(summary_path)
@@ -171,6 +329,10 @@ def cmd_profile(args) -> int:
     from ebussim.gtfs import read_feed
     from ebussim.profile import ExtraStops, trip_profile
 
+    out = _check_out_file("--out", args.out, what="profile") if args.out else None
+    if args.plot:
+        _check_out_file("--plot", args.plot, suffixes=(), what="figure")
+    _check_vehicle(args.vehicle, args.vehicle_file)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         feed = read_feed(args.feed)
@@ -196,10 +358,9 @@ def cmd_profile(args) -> int:
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
     trace = prof.to_trace()
-    if args.out:
+    if out:
         import pandas as pd
 
-        out = Path(args.out)
         _write_table(pd.DataFrame({"time_s": trace.time_s, "speed_mps": trace.speed_mps, "distance_m": prof.distance_m}), out, "profile")
         print(f"profile ({len(trace.time_s)} samples) -> {out}; drive it with `ebussim drive {out} --vehicle ...`")
     if args.vehicle:
@@ -252,6 +413,7 @@ def cmd_optimise(args) -> int:
     from ebussim.optimise.network import resolve_network
     from ebussim.report import optimise_figures as F
 
+    _check_vehicle(args.vehicle)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     with warnings.catch_warnings(record=True) as caught:
@@ -353,19 +515,14 @@ def cmd_gtfs_inspect(args) -> int:
 def cmd_gtfs_build(args) -> int:
     from ebussim.schedule.build import build_gtfs_scenario
 
-    depot = None
-    if args.depot:
-        try:
-            lat, lon = (float(x) for x in args.depot.split(","))
-        except ValueError:
-            raise EbussimError(f"--depot {args.depot!r}: give LAT,LON in degrees, e.g. 39.4667,-87.4139") from None
-        depot = (lon, lat)
+    _check_out_folder("--out", args.out)
+    _check_vehicle(args.vehicle)
+    depot = _lat_lon("--depot", args.depot) if args.depot else None
     tls = None
     if args.tls:
-        try:
-            tls = [(float(p.split(",")[1]), float(p.split(",")[0])) for p in args.tls.split(";") if p.strip()]
-        except (ValueError, IndexError):
-            raise EbussimError(f"--tls {args.tls!r}: give LAT,LON;LAT,LON;... of the junctions to signalise") from None
+        tls = [_lat_lon("--tls", p.strip()) for p in args.tls.split(";") if p.strip()]
+        if not tls:
+            raise ParameterError(f"--tls {args.tls!r}: give LAT,LON;LAT,LON;... of the junctions to signalise")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         scen, nb = build_gtfs_scenario(
@@ -409,6 +566,10 @@ def cmd_simulate(args) -> int:
     from ebussim.report.day_figure import write_soc_figures
     from ebussim.simulation.coupled import read_series
 
+    _check_vehicle(args.vehicle)  # an unknown --vehicle is named as such, not as the scenario's vType
+    if args.reserve_soc >= args.soc_start:
+        raise ParameterError(f"--reserve-soc {args.reserve_soc:g} is not below --soc-start {args.soc_start:g}: "
+                             "every bus would start stranded; give a reserve below the SOC at pull-out")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic, traffic_seed=args.traffic_seed,
@@ -449,6 +610,8 @@ def cmd_demo(args) -> int:
     from ebussim.trace import load_cycle
     from ebussim.vehicle import get_vehicle
 
+    if args.out:
+        _check_out_folder("--out", args.out)
     vehicle = get_vehicle("solaris_urbino12_platon")
     rows = []
     with warnings.catch_warnings():
@@ -507,14 +670,14 @@ def _add_run_options(p) -> None:
     p.add_argument("--vehicle", required=True, help="vehicle id (see `ebussim vehicles`)")
     p.add_argument("--vehicle-file", action="append", metavar="CSV", help="add vehicles from a CSV")
     p.add_argument("--column", help="speed column of a trace file with several")
-    p.add_argument("--passengers", type=float, default=None, help="passengers on board (default: fully loaded)")
-    p.add_argument("--ambient-c", type=float, default=20.0, help="ambient temperature for HVAC [degC] (default 20)")
-    p.add_argument("--headwind-mps", type=float, default=0.0, help="constant headwind [m/s] (default 0)")
-    p.add_argument("--soc-start", type=float, default=0.9, help="initial state of charge (default 0.9)")
+    p.add_argument("--passengers", type=_number(0), default=None, help="passengers on board (default: fully loaded)")
+    p.add_argument("--ambient-c", type=_checked(_ambient_c), default=20.0, help="ambient temperature for HVAC [degC] (default 20)")
+    p.add_argument("--headwind-mps", type=_checked(_headwind), default=0.0, help="constant headwind [m/s] (default 0)")
+    p.add_argument("--soc-start", type=_checked(_soc_start), default=0.9, help="initial state of charge (default 0.9)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="ebussim", description="Electric bus energy, battery and charging simulation")
+    p = _Parser(prog="ebussim", description="Electric bus energy, battery and charging simulation")
     p.add_argument("--version", action="version", version=f"ebussim {__import__('ebussim').__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -540,11 +703,11 @@ def build_parser() -> argparse.ArgumentParser:
     dr = sub.add_parser("drive", help="drive a speed trace or GPS track with the PI driver model, then its energy")
     dr.add_argument("trace", help="a shipped cycle, a trace CSV, a GPX file or a CSV with time, lat, lon [, elevation]")
     _add_run_options(dr)
-    dr.add_argument("--kp", type=float, default=0.15, help="proportional gain [1 per m/s] (default 0.15, the reference's)")
-    dr.add_argument("--ki", type=float, default=0.01, help="integral gain [1 per m] (default 0.01, the reference's)")
+    dr.add_argument("--kp", type=_number(0, 10), default=0.15, help="proportional gain [1 per m/s] (default 0.15, the reference's)")
+    dr.add_argument("--ki", type=_number(0, 10), default=0.01, help="integral gain [1 per m] (default 0.01, the reference's)")
     dr.add_argument("--no-feedforward", action="store_true", help="the reference's pure PI, without the anticipating pedal")
-    dr.add_argument("--brake-decel-mps2", type=float, default=1.0, help="full-brake deceleration (default 1.0, SORT comfort)")
-    dr.add_argument("--dt", type=float, default=None, help="step length [s] (default: the trace's; GPS tracks 1 s)")
+    dr.add_argument("--brake-decel-mps2", type=_number(0, 10, lo_open=True, unit=" m/s2"), default=1.0, help="full-brake deceleration (default 1.0, SORT comfort)")
+    dr.add_argument("--dt", type=_number(0, 60, lo_open=True, unit=" s"), default=None, help="step length [s] (default: the trace's; GPS tracks 1 s)")
     dr.add_argument("--elevation", metavar="CSV", help="GPS tracks: elevation from a CSV of lat,lon,elevation_m points")
     dr.add_argument("--out", help="write the per-step table (.parquet or .csv) and a summary CSV beside it")
     dr.add_argument("--plot", metavar="PNG", help="the reference's Figure 5: speeds, omega and torque, current, SOC")
@@ -553,13 +716,13 @@ def build_parser() -> argparse.ArgumentParser:
     pr = sub.add_parser("profile", help="synthetic desired-speed profile of a GTFS trip from its timetable")
     pr.add_argument("feed", help="GTFS feed: a .zip or a folder of .txt files")
     pr.add_argument("--trip", required=True, help="trip_id")
-    pr.add_argument("--max-speed-kmh", type=float, default=50.0, help="speed limit on the route (default 50)")
-    pr.add_argument("--accel-mps2", type=float, default=1.0, help="comfort acceleration (default 1.0)")
-    pr.add_argument("--decel-mps2", type=float, default=1.0, help="comfort deceleration (default 1.0)")
-    pr.add_argument("--dwell-s", type=float, default=20.0, help="dwell where the timetable gives none (default 20)")
-    pr.add_argument("--extra-stops-per-km", type=float, default=0.0, help="random extra stops (signals, congestion) per km")
-    pr.add_argument("--extra-stop-s", type=float, default=15.0, help="mean duration of an extra stop [s] (default 15)")
-    pr.add_argument("--seed", type=int, default=0, help="seed of the extra stops (default 0)")
+    pr.add_argument("--max-speed-kmh", type=_number(0, 130, lo_open=True, unit=" km/h"), default=50.0, help="speed limit on the route (default 50)")
+    pr.add_argument("--accel-mps2", type=_number(0, 5, lo_open=True, unit=" m/s2"), default=1.0, help="comfort acceleration (default 1.0)")
+    pr.add_argument("--decel-mps2", type=_number(0, 10, lo_open=True, unit=" m/s2"), default=1.0, help="comfort deceleration (default 1.0)")
+    pr.add_argument("--dwell-s", type=_number(0, 3600, unit=" s"), default=20.0, help="dwell where the timetable gives none (default 20)")
+    pr.add_argument("--extra-stops-per-km", type=_number(0, 50), default=0.0, help="random extra stops (signals, congestion) per km")
+    pr.add_argument("--extra-stop-s", type=_number(0, 3600, unit=" s"), default=15.0, help="mean duration of an extra stop [s] (default 15)")
+    pr.add_argument("--seed", type=_SEED, default=0, help="seed of the extra stops (default 0)")
     pr.add_argument("--vehicle", help="also drive the profile with this vehicle and report its energy")
     pr.add_argument("--vehicle-file", action="append", metavar="CSV", help="add vehicles from a CSV")
     pr.add_argument("--out", help="write the profile as a trace (.csv or .parquet)")
@@ -569,18 +732,18 @@ def build_parser() -> argparse.ArgumentParser:
     op = sub.add_parser("optimise", help="cheapest charging infrastructure: Monte-Carlo search and exact optimum")
     op.add_argument("network", help="virtual[:SEED] (a Figure 13-like grid), a network .json, or a GTFS feed (.zip or folder)")
     op.add_argument("--out", required=True, help="folder for tables, figures and summary.json")
-    op.add_argument("--variants", type=int, default=1_000_000, help="Monte-Carlo variants (default 1,000,000)")
-    op.add_argument("--seed", type=int, default=0, help="random seed (default 0); same seed, same result")
-    op.add_argument("--chunk", type=int, default=100_000, help="variants per chunk (default 100,000)")
-    op.add_argument("--workers", type=int, default=None, help="local processes (default: all CPUs; 1 = this process)")
+    op.add_argument("--variants", type=_number(1, 10**10, integer=True), default=1_000_000, help="Monte-Carlo variants (default 1,000,000)")
+    op.add_argument("--seed", type=_SEED, default=0, help="random seed (default 0); same seed, same result")
+    op.add_argument("--chunk", type=_number(1, 10**8, integer=True), default=100_000, help="variants per chunk (default 100,000)")
+    op.add_argument("--workers", type=_number(1, 1024, integer=True), default=None, help="local processes (default: all CPUs; 1 = this process)")
     op.add_argument("--scheduler", help="Dask scheduler address (tcp://host:8786): run the chunks on that cluster")
     op.add_argument("--exact", action="store_true", help="also solve the exact optimum (MILP with HiGHS) and report the gap")
-    op.add_argument("--exact-time-limit-s", type=float, default=120.0, help="time limit of each MILP (default 120 s)")
+    op.add_argument("--exact-time-limit-s", type=_number(0, 86400, lo_open=True, unit=" s"), default=120.0, help="time limit of each MILP (default 120 s)")
     op.add_argument("--vary", action="store_true", help="let variants choose DoD and charging time from a grid")
-    op.add_argument("--dod", type=float, default=0.3, help="depth of discharge without --vary (default 0.3)")
-    op.add_argument("--charge-time-s", type=float, default=300.0, help="charging time per stop without --vary (default 300)")
-    op.add_argument("--max-pole-power-kw", type=float, default=600.0, help="largest pole power (default 600 kW)")
-    op.add_argument("--max-battery-kwh", type=float, default=500.0, help="largest battery a bus can carry (default 500 kWh)")
+    op.add_argument("--dod", type=_number(0, 1, lo_open=True), default=0.3, help="depth of discharge without --vary (default 0.3)")
+    op.add_argument("--charge-time-s", type=_number(0, 7200, lo_open=True, unit=" s"), default=300.0, help="charging time per stop without --vary (default 300)")
+    op.add_argument("--max-pole-power-kw", type=_number(0, 10_000, lo_open=True, unit=" kW"), default=600.0, help="largest pole power (default 600 kW)")
+    op.add_argument("--max-battery-kwh", type=_number(0, 5_000, lo_open=True, unit=" kWh"), default=500.0, help="largest battery a bus can carry (default 500 kWh)")
     op.add_argument("--vehicle", help="consumption from this catalogue bus (default: the Table 2 bus; a .json keeps its own)")
     op.add_argument("--cycle", default="SORT2", help="cycle for the consumption (default SORT2)")
     op.add_argument("--no-mass-feedback", action="store_true", help="battery mass does not raise the consumption")
@@ -592,8 +755,8 @@ def build_parser() -> argparse.ArgumentParser:
     gsub = gt.add_subparsers(dest="gtfs_command", required=True)
     gi = gsub.add_parser("inspect", help="routes, service days, trips per day, shape coverage and every problem")
     gi.add_argument("feed", help="GTFS feed: a .zip or a folder of .txt files")
-    gi.add_argument("--max-routes", type=int, default=40, help="routes listed (default 40)")
-    gi.add_argument("--max-problems", type=int, default=25, help="problems listed (default 25)")
+    gi.add_argument("--max-routes", type=_number(0, integer=True), default=40, help="routes listed (default 40)")
+    gi.add_argument("--max-problems", type=_number(0, integer=True), default=25, help="problems listed (default 25)")
     gi.set_defaults(func=cmd_gtfs_inspect)
     gb = gsub.add_parser("build", help="a SUMO scenario for one service day: network, bus stops, buses in blocks, traffic")
     gb.add_argument("feed", help="GTFS feed: a .zip or a folder of .txt files")
@@ -604,13 +767,13 @@ def build_parser() -> argparse.ArgumentParser:
     gb.add_argument("--dem", help="elevation: a GeoTIFF, a CSV of lat,lon,elevation_m points or a GPX track (default: flat, with a notice)")
     gb.add_argument("--depot", help="depot location LAT,LON (default: each bus starts at its first terminal)")
     gb.add_argument("--traffic", default="none", help="background traffic: none, light, heavy or vehicles per hour (default none)")
-    gb.add_argument("--seed", type=int, default=0, help="seed of the background traffic (default 0)")
-    gb.add_argument("--min-layover-s", type=float, default=300.0, help="shortest layover between two trips of a bus (default 300)")
-    gb.add_argument("--max-deadhead-m", type=float, default=1000.0,
+    gb.add_argument("--seed", type=_SEED, default=0, help="seed of the background traffic (default 0)")
+    gb.add_argument("--min-layover-s", type=_number(0, 86400, unit=" s"), default=300.0, help="shortest layover between two trips of a bus (default 300)")
+    gb.add_argument("--max-deadhead-m", type=_number(0, 100_000, unit=" m"), default=1000.0,
                     help="a bus may start its next trip at another stop this close to where it ended (default 1000 m)")
     gb.add_argument("--name", default="scenario", help="file name stem (default scenario)")
-    gb.add_argument("--lanes", type=int, default=1, help="networks from shapes: lanes per direction (default 1)")
-    gb.add_argument("--speed-kmh", type=float, default=50.0, help="networks from shapes: speed limit (default 50)")
+    gb.add_argument("--lanes", type=_number(1, 8, integer=True), default=1, help="networks from shapes: lanes per direction (default 1)")
+    gb.add_argument("--speed-kmh", type=_number(0, 130, lo_open=True, unit=" km/h"), default=50.0, help="networks from shapes: speed limit (default 50)")
     gb.add_argument("--tls", help="networks from shapes: signalised junctions LAT,LON;LAT,LON (default: junctions of 4+ arms)")
     gb.add_argument("--vehicle", default="solaris_urbino12_platon", help="catalogue bus of the fleet (default: the Table 2 bus)")
     gb.add_argument("--run", action="store_true", help="then run the day in libsumo and count the stops reached and teleports")
@@ -620,28 +783,161 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("scenario", help="scenario folder of `ebussim gtfs build` (or its .sumocfg)")
     sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures")
     sm.add_argument("--traffic", help="background traffic: none, light, heavy or vehicles per hour (default: as built)")
-    sm.add_argument("--traffic-seed", type=int, default=None, help="seed of regenerated traffic (default: --seed)")
+    sm.add_argument("--traffic-seed", type=_SEED, default=None, help="seed of regenerated traffic (default: --seed)")
     sm.add_argument("--chargers", metavar="JSON", help="chargers at stops and the depot (default: none at stops; "
                     "a 50 kW depot point per bus)")
     sm.add_argument("--vehicle", help="catalogue bus for every bus (default: the scenario's vType)")
-    sm.add_argument("--soc-start", type=float, default=1.0, help="SOC at pull-out (default 1.0)")
-    sm.add_argument("--reserve-soc", type=float, default=0.2, help="a bus below this SOC is reported stranded (default 0.2)")
-    sm.add_argument("--ambient-c", type=float, default=20.0, help="ambient temperature for HVAC [degC] (default 20)")
-    sm.add_argument("--seed", type=int, default=42, help="SUMO's random seed (default 42); same seed, same result")
-    sm.add_argument("--end-s", type=float, default=None, help="stop at this simulation time [s] (default: all buses home)")
+    sm.add_argument("--soc-start", type=_checked(_soc_start), default=1.0, help="SOC at pull-out (default 1.0)")
+    sm.add_argument("--reserve-soc", type=_number(0, 1, hi_open=True), default=0.2, help="a bus below this SOC is reported stranded (default 0.2)")
+    sm.add_argument("--ambient-c", type=_checked(_ambient_c), default=20.0, help="ambient temperature for HVAC [degC] (default 20)")
+    sm.add_argument("--seed", type=_SEED, default=42, help="SUMO's random seed (default 42); same seed, same result")
+    sm.add_argument("--end-s", type=_number(0, 7 * 86400, lo_open=True, unit=" s"), default=None, help="stop at this simulation time [s] (default: all buses home)")
     sm.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
     sm.add_argument("--quiet", action="store_true", help="no progress bar")
     sm.set_defaults(func=cmd_simulate)
     return p
 
 
+#: A value that argparse would take for an option because it starts with '-': a negative
+#: number or a coordinate list such as ``-16.92,145.78``.
+_NEGATIVE_VALUE = re.compile(r"^-\.?\d")
+
+
+def _one_value_options(parser) -> set[str]:
+    """Option strings, of every subcommand, that take exactly one value."""
+    found = set()
+    for a in parser._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            for sp in a.choices.values():
+                found |= _one_value_options(sp)
+        elif a.option_strings and a.nargs is None:
+            found.update(a.option_strings)
+    return found
+
+
+def _attach_negative_values(argv: list[str], parser) -> list[str]:
+    """``--depot -16.92,145.78`` -> ``--depot=-16.92,145.78``: argparse takes a value that starts
+    with '-' (and is not a plain negative number) for an option and refuses it otherwise."""
+    options = _one_value_options(parser)
+    out, i = [], 0
+    while i < len(argv):
+        a = argv[i]
+        if a in options and i + 1 < len(argv) and _NEGATIVE_VALUE.match(argv[i + 1]):
+            out.append(f"{a}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """Warnings reach the user as ``warning: ...`` lines, never with a source line."""
+    print(f"warning: {message}", file=sys.stderr)
+
+
+def _one_line(text: str) -> str:
+    """A message as one headline plus indented lines: a file with several problems keeps one line per problem."""
+    lines = [ln.rstrip() for ln in str(text).strip().splitlines() if ln.strip()] or [""]
+    return "\n".join([lines[0]] + [ln if ln[:1].isspace() else "  " + ln for ln in lines[1:]])
+
+
+#: What to do about an operating-system error on a path, by errno.
+_OS_ADVICE = {
+    errno.EACCES: "permission denied; choose a place you can write, or change its permissions",
+    errno.EPERM: "operation not permitted; choose a place you can write",
+    errno.EISDIR: "is a folder; give a file name",
+    errno.ENOTDIR: "a part of the path is a file, not a folder; choose another path",
+    errno.EEXIST: "exists already (a file where a folder is needed?); choose another path",
+    errno.ENOSPC: "no space left on the device; free some space or write to another disk",
+    errno.EDQUOT: "disk quota exceeded; free some space or write to another disk",
+    errno.EROFS: "the file system is read-only; choose another place",
+    errno.ENOENT: "no such file or folder; check the path (a folder of /proc or /sys cannot take files)",
+    errno.ENAMETOOLONG: "the name is too long; choose a shorter path",
+}
+
+
+def _os_error_message(e: OSError) -> str:
+    path = e.filename if e.filename2 is None else f"{e.filename} -> {e.filename2}"
+    advice = _OS_ADVICE.get(e.errno, f"{e.strerror or e}; check the path and the disk")
+    return f"{path}: {advice}"
+
+
+def _log_folder(args) -> Path | None:
+    out = getattr(args, "out", None)
+    if out and Path(out).is_dir():
+        return Path(out)
+    return None
+
+
+def _write_log(args, argv, exc: BaseException) -> Path | None:
+    """Keep the full traceback in a log: in the command's --out folder if it is one, else in the temp dir."""
+    import ebussim
+
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    name = f"ebussim-{stamp}-{os.getpid()}.log"
+    text = (f"ebussim {ebussim.__version__}, python {sys.version.split()[0]}, {time.strftime('%Y-%m-%d %H:%M:%S %z')}\n"
+            f"command: ebussim {' '.join(argv)}\n\n" + "".join(traceback.format_exception(type(exc), exc, exc.__traceback__)))
+    places = [d for d in (_log_folder(args), Path(tempfile.gettempdir())) if d is not None]
+    for folder in places:
+        try:
+            path = folder / name
+            path.write_text(text)
+            return path
+        except OSError:
+            continue
+    return None
+
+
+def _internal(args, argv, exc: BaseException, message: str) -> int:
+    log = getattr(exc, "log_path", None) or _write_log(args, argv, exc)
+    where = f" (full traceback in {log})" if log and str(log) not in message else ""
+    print(f"ebussim: internal error: {_one_line(message).splitlines()[0]}{where}", file=sys.stderr)
+    return 1
+
+
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
+    """Run one command; every failure ends in one line on stderr and an exit code.
+
+    2: bad input (an :class:`~ebussim.errors.EbussimError`, an unusable path, a usage error);
+    1: an internal failure, its traceback kept in a log file the line names; 130: stopped.
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
     try:
-        return args.func(args)
-    except EbussimError as e:
-        print(f"ebussim: error: {e}", file=sys.stderr)
-        return 2
+        args = parser.parse_args(_attach_negative_values(argv, parser))
+    except SystemExit as e:  # --help / --version (0) or a usage error, already printed on one line
+        return e.code if isinstance(e.code, int) else 0 if e.code is None else 2
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_warning
+        try:
+            return args.func(args)
+        except RunStopped as e:
+            print(f"ebussim: {_one_line(e) if str(e) else 'stopped'}", file=sys.stderr)
+            return 130
+        except KeyboardInterrupt:
+            print("ebussim: stopped", file=sys.stderr)
+            return 130
+        except EbussimError as e:
+            print(f"ebussim: error: {_one_line(e)}", file=sys.stderr)
+            return 2
+        except InternalError as e:
+            return _internal(args, argv, e, str(e))
+        except BrokenPipeError:
+            # stdout closed early (`ebussim ... | head`): nothing left to say; keep the interpreter's
+            # final flush from raising again (the recipe of Python's signal documentation)
+            try:
+                os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            except (OSError, ValueError):
+                pass
+            return 1
+        except OSError as e:
+            if e.filename is None:
+                return _internal(args, argv, e, f"{type(e).__name__}: {e}")
+            print(f"ebussim: error: {_os_error_message(e)}", file=sys.stderr)
+            return 2
+        except Exception as e:  # a bug: one line for the user, the traceback in a log
+            return _internal(args, argv, e, f"{type(e).__name__}: {e}")
 
 
 if __name__ == "__main__":

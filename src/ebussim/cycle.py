@@ -8,6 +8,7 @@ once, the battery step by step) and books every energy flow, so that the summary
 
 from __future__ import annotations
 
+import numbers
 import warnings
 from dataclasses import dataclass, field
 
@@ -17,6 +18,7 @@ import pandas as pd
 from ebussim.constants import J_PER_KWH
 from ebussim.dutycycle import duty_cycle_metrics
 from ebussim.energy import KernelOptions, run_trace
+from ebussim.energy.auxiliary import check_ambient_c
 from ebussim.errors import ParameterError
 from ebussim.trace import Trace
 from ebussim.vehicle import Vehicle
@@ -40,6 +42,25 @@ class CycleResult:
     warnings: list = field(default_factory=list)
 
 
+#: Largest headwind taken [m/s]. Chosen: hurricane force starts at 32.7 m/s (Beaufort 12).
+MAX_HEADWIND_MPS = 40.0
+
+
+def check_operating_point(*, soc_start=0.9, ambient_c=20.0, headwind_mps=0.0) -> None:
+    """Refuse a start SOC outside (0, 1], an ambient temperature outside
+    :data:`~ebussim.energy.auxiliary.AMBIENT_RANGE_C` or a headwind beyond
+    :data:`MAX_HEADWIND_MPS` (either way), with a :class:`ParameterError` naming the value."""
+    if not (isinstance(soc_start, numbers.Real) and 0.0 < soc_start <= 1.0):
+        raise ParameterError(f"soc_start = {soc_start!r}: must be in (0, 1], the state of charge as a fraction (0.9 = 90 %)")
+    check_ambient_c(ambient_c)
+    wind = np.asarray(headwind_mps, dtype=float) if isinstance(headwind_mps, (numbers.Real, np.ndarray)) else np.nan
+    if not np.all(np.abs(wind) <= MAX_HEADWIND_MPS):  # NaN fails too
+        raise ParameterError(
+            f"headwind_mps = {headwind_mps!r}: give a wind speed in [-{MAX_HEADWIND_MPS:g}, {MAX_HEADWIND_MPS:g}] m/s "
+            "(> 0 against the bus)"
+        )
+
+
 def run_cycle(
     trace: Trace,
     vehicle: Vehicle,
@@ -61,10 +82,7 @@ def run_cycle(
     soc_start : SOC at the start [-]. The default 0.9 leaves room for regeneration; a full
         battery (1.0) refuses it and the friction brakes take all braking.
     """
-    if not (0.0 <= soc_start <= 1.0):
-        raise ParameterError(f"soc_start = {soc_start!r}: must be in [0, 1]")
-    if not np.isfinite(ambient_c) or not -60 <= ambient_c <= 60:
-        raise ParameterError(f"ambient_c = {ambient_c!r} degC: give an air temperature in [-60, 60]")
+    check_operating_point(soc_start=soc_start, ambient_c=ambient_c, headwind_mps=headwind_mps)
     params = vehicle.bus_parameters(passengers, efficiency_map=efficiency_map)
     slope = trace.step_slope_rad()
     dt = trace.dt_s

@@ -31,10 +31,10 @@ import numpy as np
 import pandas as pd
 
 from ebussim.constants import AIR_DENSITY_KG_PER_M3, GRAVITY_MPS2
-from ebussim.cycle import run_cycle
+from ebussim.cycle import check_operating_point, run_cycle
 from ebussim.energy import BusParameters, KernelOptions, run_trace, speed_dependent_rolling_coefficient
 from ebussim.errors import ParameterError
-from ebussim.trace import Trace
+from ebussim.trace import Trace, check_step_s
 from ebussim.vehicle import Vehicle
 
 
@@ -323,6 +323,9 @@ def drive_trace(
     desired trace's, in time (the driven position differs from the desired one by the tracking
     error only).
     """
+    check_operating_point(soc_start=soc_start, ambient_c=ambient_c, headwind_mps=headwind_mps)  # before the loop runs
+    if dt_s is not None:
+        check_step_s(dt_s, trace.duration_s, trace.name)
     notes = []
     dt = trace.dt_s
     if dt_s is None and not np.allclose(dt, dt[0], rtol=1e-9, atol=1e-9):

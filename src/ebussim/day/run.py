@@ -26,6 +26,7 @@ from lxml import etree
 
 from ebussim.day.overnight import overnight_charging
 from ebussim.day.tables import SeriesIndex, block_table, energy_closure, trip_table
+from ebussim.energy.auxiliary import check_ambient_c
 from ebussim.errors import ParameterError, SumoError
 from ebussim.simulation.chargers import Charger, default_depot, read_chargers
 from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled
@@ -121,6 +122,7 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
     closure : also compute the battery energy from the SOC path for the energy closure
         (reads the whole series back).
     """
+    check_ambient_c(ambient_c)
     cfg = scenario_config(scenario)
     folder = cfg.parent
     for need in ("trips.csv", "blocks.csv", "stops.csv"):

@@ -72,3 +72,29 @@ def auxiliary_power_w(
     )
     hvac = np.where(q >= 0.0, q / heating_cop, -q / cooling_cop)
     return base_power_w + hvac
+
+
+#: Air temperatures the HVAC model takes [degC]. Chosen, not sourced from a standard: wider
+#: than the weather buses run in almost anywhere (record highs of inhabited places ~ 54 degC,
+#: winter lows of the coldest cities with bus service ~ -50 degC), narrow enough to catch a
+#: value in the wrong unit (500 meant as K/10, 68 meant as degF is still accepted: checked
+#: values are plausible, not certain).
+AMBIENT_RANGE_C = (-60.0, 60.0)
+
+
+def check_ambient_c(ambient_c, where: str = "ambient_c") -> float:
+    """``ambient_c`` as a float if it is a finite air temperature in :data:`AMBIENT_RANGE_C`.
+
+    Raises :class:`~ebussim.errors.ParameterError` naming ``where``, the value and the range;
+    every entry point that takes an ambient temperature (cycles, the driver, the day) calls it.
+    """
+    from ebussim.errors import ParameterError
+
+    lo, hi = AMBIENT_RANGE_C
+    try:
+        t = float(ambient_c)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{where} = {ambient_c!r}: give an air temperature in degC, in [{lo:g}, {hi:g}]") from None
+    if not (np.isfinite(t) and lo <= t <= hi):
+        raise ParameterError(f"{where} = {ambient_c!r} degC: give an air temperature in [{lo:g}, {hi:g}]")
+    return t
