@@ -234,7 +234,7 @@ def read_network(path) -> Network:
     try:
         d = json.loads(read_text(path, "network file", NetworkError, encoding="utf-8"))
     except json.JSONDecodeError as e:
-        raise NetworkError(f"{path}: not valid JSON ({e}); write it with Network.to_json or `ebussim optimise --save-network`") from None
+        raise NetworkError(f"{path}: not valid JSON ({e}); write it with Network.to_json (every `ebussim optimise` run writes its network.json)") from None
     return network_from_dict(d, str(path))
 
 
