@@ -226,7 +226,7 @@ def test_coordinates_out_of_range_are_named(text, words):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["drive", "SORT2", "--vehicle", "byd_k9", "--dt", "-1"], "argument --dt: -1 is out of range; give a number (0, 60] s"),
+    (["drive", "SORT2", "--vehicle", "byd_k9", "--dt", "-1"], "argument --dt: -1 is out of range; give a number [0.001, 60] s"),
     (["cycle", "SORT2", "--vehicle", "byd_k9", "--passengers", "nan"], "argument --passengers: nan is out of range"),
     (["cycle", "SORT2", "--vehicle", "byd_k9", "--headwind-mps", "90"], "headwind_mps = 90.0"),
     (["simulate", "x", "--out", "o", "--soc-start", "0"], "soc_start = 0.0: must be in (0, 1]"),

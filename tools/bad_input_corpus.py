@@ -81,6 +81,7 @@ CASES = [
     _c("cycle", "out of range", "SORT2", "--vehicle", "byd_k9", "--soc-start", "0"),
     _c("cycle", "malformed value", "SORT2", "--vehicle", "byd_k9", "--passengers", "many"),
     _c("cycle", "unknown id", "SORT2", "--vehicle", "nobus"),
+    _c("cycle", "unknown id", "SORT2", "--vehicle", "byd_k9", "--column", "speed_kmh", note="a shipped cycle has one"),
     # drive
     _c("drive", "missing file", "{tmp}/nope.gpx", "--vehicle", "byd_k9"),
     _c("drive", "empty file", "{tmp}/empty.gpx", "--vehicle", "byd_k9"),
@@ -112,6 +113,7 @@ CASES = [
     _c("optimise", "out of range", "virtual", "--out", "{tmp}/opt", "--workers", "0"),
     _c("optimise", "malformed value", "virtual", "--out", "{tmp}/opt", "--dod", "lots"),
     _c("optimise", "unknown id", "virtual", "--out", "{tmp}/opt", "--vehicle", "nobus"),
+    _c("optimise", "unknown id", "virtual", "--out", "{tmp}/opt", "--routes", "R1", note="virtual has no GTFS routes"),
     # gtfs inspect (prints a report; the feed problems' exit code is the GTFS part of issue 10)
     _c("gtfs inspect", "missing file", "{tmp}/nope.zip", owner=_GTFS_INSPECT),
     _c("gtfs inspect", "empty file", "{tmp}/empty.zip", owner=_GTFS_INSPECT),
@@ -124,8 +126,10 @@ CASES = [
     _c("gtfs build", "missing file", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--dem", "{tmp}/nope.csv"),
     _c("gtfs build", "empty file", "{tmp}/empty.zip", "--date", _DATE, "--out", "{tmp}/scen"),
     _c("gtfs build", "empty file", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--dem", "{tmp}/empty.csv"),
+    _c("gtfs build", "empty file", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--osm", "{tmp}/empty.gpx"),
     _c("gtfs build", "binary file", "{tmp}/binary.zip", "--date", _DATE, "--out", "{tmp}/scen"),
     _c("gtfs build", "binary file", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--dem", "{tmp}/binary.csv"),
+    _c("gtfs build", "binary file", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--osm", "{tmp}/binary.csv"),
     _c("gtfs build", "directory", "{tmp}/folder", "--date", _DATE, "--out", "{tmp}/scen"),
     _c("gtfs build", "unwritable --out", _FEED, "--date", _DATE, "--out", "{tmp}/afile", note="an existing file"),
     _c("gtfs build", "unwritable --out", _FEED, "--date", _DATE, "--out", "{tmp}/afile/scen", note="under a file"),
@@ -134,6 +138,7 @@ CASES = [
     _c("gtfs build", "out of range", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--lanes", "0"),
     _c("gtfs build", "malformed value", _FEED, "--date", "2018-13-45", "--out", "{tmp}/scen"),
     _c("gtfs build", "malformed value", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--depot", "north"),
+    _c("gtfs build", "malformed value", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--name", "../up"),
     _c("gtfs build", "unknown id", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--routes", "NOPE"),
     _c("gtfs build", "unknown id", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--vehicle", "nobus"),
     # simulate: argument validation only (the run folder and signals are the run part of issue 10)

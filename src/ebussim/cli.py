@@ -157,6 +157,26 @@ def _check_out_folder(option: str, path) -> Path:
     return p
 
 
+def _check_osm(path) -> None:
+    """An OSM extract must be XML or gzip: anything else would only fail inside netconvert, minutes later."""
+    from ebussim.userfile import check_readable
+
+    hint = "give an OpenStreetMap XML extract (.osm, .osm.xml, optionally .gz)"
+    p = check_readable(path, "OSM file", ParameterError, hint)
+    with open(p, "rb") as f:
+        head = f.read(512)
+    if not head.strip():
+        raise ParameterError(f"--osm {p}: empty file; {hint}")
+    if head[:2] == b"\x1f\x8b" or head.lstrip(b"\xef\xbb\xbf \t\r\n").startswith(b"<"):
+        return
+    pbf = " (a .pbf: convert it with `osmium cat FILE.osm.pbf -o FILE.osm.gz`)" if b"OSMHeader" in head else ""
+    raise ParameterError(f"--osm {p}: not OSM XML (it starts neither with '<' nor as gzip){pbf}; {hint}")
+
+
+#: A scenario's file name stem: it names files inside --out, so no folders and no leading dot.
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+
+
 def _check_vehicle(vehicle_id, vehicle_files=()):
     """Resolve a vehicle early, so an unknown id is named before anything runs."""
     if vehicle_id:
@@ -414,6 +434,10 @@ def cmd_optimise(args) -> int:
     from ebussim.report import optimise_figures as F
 
     _check_vehicle(args.vehicle)
+    scenario = Path(args.network).is_dir() and any(Path(args.network).glob("*.sumocfg"))
+    if args.routes and (args.network.startswith("virtual") or args.network.lower().endswith(".json") or scenario):
+        raise ParameterError(f"--routes {' '.join(args.routes)}: only a GTFS feed has route ids to choose from; "
+                             f"{args.network} is taken whole")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     with warnings.catch_warnings(record=True) as caught:
@@ -516,6 +540,10 @@ def cmd_gtfs_build(args) -> int:
     from ebussim.schedule.build import build_gtfs_scenario
 
     _check_out_folder("--out", args.out)
+    if not _NAME.match(args.name):
+        raise ParameterError(f"--name {args.name!r}: give a plain file name stem (letters, digits, _ . -), e.g. scenario")
+    if args.osm:
+        _check_osm(args.osm)
     _check_vehicle(args.vehicle)
     depot = _lat_lon("--depot", args.depot) if args.depot else None
     tls = None
@@ -707,7 +735,7 @@ def build_parser() -> argparse.ArgumentParser:
     dr.add_argument("--ki", type=_number(0, 10), default=0.01, help="integral gain [1 per m] (default 0.01, the reference's)")
     dr.add_argument("--no-feedforward", action="store_true", help="the reference's pure PI, without the anticipating pedal")
     dr.add_argument("--brake-decel-mps2", type=_number(0, 10, lo_open=True, unit=" m/s2"), default=1.0, help="full-brake deceleration (default 1.0, SORT comfort)")
-    dr.add_argument("--dt", type=_number(0, 60, lo_open=True, unit=" s"), default=None, help="step length [s] (default: the trace's; GPS tracks 1 s)")
+    dr.add_argument("--dt", type=_number(0.001, 60, unit=" s"), default=None, help="step length [s] (default: the trace's; GPS tracks 1 s)")
     dr.add_argument("--elevation", metavar="CSV", help="GPS tracks: elevation from a CSV of lat,lon,elevation_m points")
     dr.add_argument("--out", help="write the per-step table (.parquet or .csv) and a summary CSV beside it")
     dr.add_argument("--plot", metavar="PNG", help="the reference's Figure 5: speeds, omega and torque, current, SOC")

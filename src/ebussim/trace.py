@@ -295,6 +295,9 @@ def load_cycle(name: str) -> Trace:
 def resolve_trace(spec: str, column: str | None = None) -> Trace:
     """A CLI trace argument: a shipped cycle name, a file path, or ``path:column``."""
     if spec.upper() in CYCLES and not Path(spec).exists():
+        if column is not None:
+            raise TraceError(f"column {column!r}: {spec} is a shipped cycle with its own speed column; "
+                             "--column chooses among the columns of a trace file")
         return load_cycle(spec)
     if column is None and ":" in spec and not Path(spec).exists():
         spec, column = spec.rsplit(":", 1)
