@@ -327,3 +327,17 @@ def test_readers_name_unusable_files(tmp_path):
 def test_all_typed_errors_stay_input_errors():
     assert issubclass(TraceError, EbussimError) and not issubclass(InternalError, EbussimError)
     assert np.isfinite(cli.MAX_SEED)
+
+
+def test_a_write_failing_without_a_file_name_still_names_the_output(monkeypatch, tmp_path, capsys):
+    """pyarrow's OSErrors carry no file name; the command names its output and exits 2."""
+    import pandas as pd
+
+    def full(self, *a, **k):
+        raise OSError(errno.ENOSPC, "IOError: No space left on device")
+
+    monkeypatch.setattr(pd.DataFrame, "to_parquet", full)
+    out = tmp_path / "steps.parquet"
+    assert cli.main(["cycle", "SORT1", "--vehicle", "byd_k9", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"ebussim: error: {out}: no space left on the device; free some space or write to another disk\n"

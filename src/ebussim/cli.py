@@ -6,6 +6,7 @@ The argparse Namespace stops here: commands call the library with plain argument
 from __future__ import annotations
 
 import argparse
+import contextlib
 import errno
 import math
 import os
@@ -144,6 +145,8 @@ def _check_out_file(option: str, path, suffixes=(".parquet", ".csv"), what="file
         raise ParameterError(f"{option} {p}: use a {' or '.join(suffixes)} file name for the {what}")
     if p.is_dir():
         raise ParameterError(f"{option} {p}: is a folder; give a file name, e.g. {p / ('out' + (suffixes or ('.png',))[0])}")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise ParameterError(f"{option} {p}: exists and cannot be overwritten (permission denied); choose another name")
     _check_writable(option, p, p.parent)
     return p
 
@@ -262,7 +265,8 @@ def cmd_cycle(args) -> int:
     if args.plot:
         from ebussim.report.cycle_figure import plot_cycle
 
-        print(f"figure -> {plot_cycle(result, args.plot)}")
+        with _writing(args.plot):
+            print(f"figure -> {plot_cycle(result, args.plot)}")
     return 0
 
 
@@ -281,14 +285,27 @@ def _is_gps(path: str) -> bool:
     return bool(header & {"lat", "latitude"}) and bool(header & {"lon", "lng", "longitude"})
 
 
+@contextlib.contextmanager
+def _writing(path):
+    """Name ``path`` in an OSError that does not (pyarrow's and matplotlib's often do not), so
+    the user sees which output failed, not an internal error."""
+    try:
+        yield
+    except OSError as e:
+        if e.filename is None:
+            raise OSError(e.errno, e.strerror or str(e), str(path)) from e
+        raise
+
+
 def _write_table(df, out: Path, what: str) -> None:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix.lower() == ".parquet":
-        df.to_parquet(out, index=False)
-    elif out.suffix.lower() == ".csv":
-        df.to_csv(out, index=False)
-    else:
-        raise EbussimError(f"--out {out}: use a .parquet or .csv file name for the {what}")
+    with _writing(out):
+        out.parent.mkdir(parents=True, exist_ok=True)
+        if out.suffix.lower() == ".parquet":
+            df.to_parquet(out, index=False)
+        elif out.suffix.lower() == ".csv":
+            df.to_csv(out, index=False)
+        else:
+            raise EbussimError(f"--out {out}: use a .parquet or .csv file name for the {what}")
 
 
 def cmd_drive(args) -> int:
@@ -336,11 +353,13 @@ def cmd_drive(args) -> int:
     if args.plot:
         from ebussim.report.drive_figure import plot_drive, plot_speed_comparison
 
-        print(f"figure -> {plot_drive(result, args.plot, planned_label=label)}")
+        with _writing(args.plot):
+            print(f"figure -> {plot_drive(result, args.plot, planned_label=label)}")
         if gps is not None:
             st = result.steps
             cmp_path = Path(args.plot).with_name(Path(args.plot).stem + "_speed.png")
-            plot_speed_comparison(st["time_s"], st["desired_speed_mps"], st["speed_mps"], cmp_path, reference_label="GPS")
+            with _writing(cmp_path):
+                plot_speed_comparison(st["time_s"], st["desired_speed_mps"], st["speed_mps"], cmp_path, reference_label="GPS")
             print(f"figure -> {cmp_path}")
     return 0
 
@@ -398,7 +417,8 @@ def cmd_profile(args) -> int:
         if args.plot:
             from ebussim.report.drive_figure import plot_drive
 
-            print(f"figure -> {plot_drive(result, args.plot, planned_label='timetable profile')}")
+            with _writing(args.plot):
+                print(f"figure -> {plot_drive(result, args.plot, planned_label='timetable profile')}")
     elif args.plot:
         import matplotlib
 
@@ -414,7 +434,8 @@ def cmd_profile(args) -> int:
         ax.set_title(f"trip {args.trip}: synthetic speed profile from the timetable ({km:.2f} km, {duration / 60:.1f} min)")
         ax.grid(alpha=0.3)
         Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(args.plot, dpi=110)
+        with _writing(args.plot):
+            fig.savefig(args.plot, dpi=110)
         plt.close(fig)
         print(f"figure -> {args.plot}")
     return 0
@@ -917,6 +938,10 @@ def _write_log(args, argv, exc: BaseException) -> Path | None:
     return None
 
 
+def _describe(e: BaseException) -> str:
+    return f"{type(e).__name__}: {e}" if str(e) else type(e).__name__
+
+
 def _internal(args, argv, exc: BaseException, message: str) -> int:
     log = getattr(exc, "log_path", None) or _write_log(args, argv, exc)
     where = f" (full traceback in {log})" if log and str(log) not in message else ""
@@ -961,11 +986,11 @@ def main(argv=None) -> int:
             return 1
         except OSError as e:
             if e.filename is None:
-                return _internal(args, argv, e, f"{type(e).__name__}: {e}")
+                return _internal(args, argv, e, _describe(e))
             print(f"ebussim: error: {_os_error_message(e)}", file=sys.stderr)
             return 2
         except Exception as e:  # a bug: one line for the user, the traceback in a log
-            return _internal(args, argv, e, f"{type(e).__name__}: {e}")
+            return _internal(args, argv, e, _describe(e))
 
 
 if __name__ == "__main__":
