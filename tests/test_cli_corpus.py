@@ -341,3 +341,17 @@ def test_a_write_failing_without_a_file_name_still_names_the_output(monkeypatch,
     assert cli.main(["cycle", "SORT1", "--vehicle", "byd_k9", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert err == f"ebussim: error: {out}: no space left on the device; free some space or write to another disk\n"
+
+
+def test_an_unknown_vehicle_for_the_day_is_named_as_such():
+    import pandas as pd
+
+    from ebussim.errors import VehicleError
+    from ebussim.simulation.coupled import catalogue_params
+
+    buses = pd.DataFrame({"vtype": ["solaris_urbino12_platon", "solaris_urbino12_platon"]})
+    assert catalogue_params(buses).n_buses == 2
+    with pytest.raises(VehicleError, match="unknown vehicle 'nobus'"):
+        catalogue_params(buses, vehicle_id="nobus")
+    with pytest.raises(VehicleError, match="bus vType 'mystery' is not in the vehicle catalogue"):
+        catalogue_params(pd.DataFrame({"vtype": ["mystery"]}))

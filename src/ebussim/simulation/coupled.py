@@ -733,6 +733,8 @@ def catalogue_params(first: pd.DataFrame, vehicle_id=None):
             try:
                 cache[key] = get_vehicle(key)
             except VehicleError:
+                if vehicle_id:
+                    raise  # the id asked for is unknown, not the scenario's vType
                 raise VehicleError(f"bus vType {vt!r} is not in the vehicle catalogue; give vehicle_id (--vehicle) "
                                    "with a catalogue bus, see `ebussim vehicles`") from None
         chosen.append(cache[key])
