@@ -355,3 +355,46 @@ def test_an_unknown_vehicle_for_the_day_is_named_as_such():
         catalogue_params(buses, vehicle_id="nobus")
     with pytest.raises(VehicleError, match="bus vType 'mystery' is not in the vehicle catalogue"):
         catalogue_params(pd.DataFrame({"vtype": ["mystery"]}))
+
+
+# --- the readers of user files, fuzzed: a typed error or a result, never anything else -----
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_CELLS = st.sampled_from(["0", "1", "2.5", "-1", "1e308", "nan", "inf", "", " ", '"', "x", "1,5", "90", "181", "-91",
+                          "2020-01-01T00:00:00Z", "\x00", "é", "1e-9", "3600"])
+_HEADERS = {"trace": "time_s,speed_mps", "gps": "time_s,lat,lon,elevation_m", "points": "lat,lon,elevation_m",
+            "vehicle": "vehicle,parameter,value,unit,source"}
+
+
+@st.composite
+def _user_csv(draw):
+    kind = draw(st.sampled_from(sorted(_HEADERS)))
+    sep = draw(st.sampled_from([",", ";", "\t"]))
+    header = draw(st.sampled_from([_HEADERS[kind].replace(",", sep)] * 6 + [_HEADERS[kind], "", "a,b"]))
+    width = len(header.split(sep))  # rows mostly as wide as the header, so the values themselves get read
+    row = st.one_of(st.lists(_CELLS, min_size=width, max_size=width), st.lists(_CELLS, max_size=6))
+    rows = draw(st.lists(row.map(sep.join), max_size=8))
+    newline = draw(st.sampled_from(["\n", "\r\n"]))
+    return kind, newline.join([header, *rows])
+
+
+@settings(max_examples=200, derandomize=True, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(case=_user_csv())
+def test_readers_never_raise_an_untyped_error(case, tmp_path):
+    from ebussim.gps import read_track
+    from ebussim.network.elevation import PointsElevation
+    from ebussim.trace import read_trace
+    from ebussim.vehicle import load_catalogue
+
+    kind, text = case
+    path = tmp_path / "input.csv"
+    path.write_text(text, encoding="utf-8")
+    read = {"trace": read_trace, "gps": read_track, "points": PointsElevation, "vehicle": lambda p: load_catalogue([p])}[kind]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            read(path)
+        except EbussimError:
+            pass
