@@ -180,6 +180,22 @@ def test_usage_errors_are_one_line(capsys):
     assert cli.main(["--help"]) == 0
 
 
+def test_an_output_never_overwrites_an_input(tmp_path, capsys):
+    trace = tmp_path / "mine.csv"
+    text = "time_s,speed_mps\n0,0\n1,1\n2,0\n"
+    trace.write_text(text)
+    for argv in (["cycle", str(trace), "--vehicle", "byd_k9", "--out", str(trace)],
+                 ["drive", str(trace), "--vehicle", "byd_k9", "--plot", str(tmp_path / "." / "mine.csv")],
+                 ["cycle", str(tmp_path / "mine.csv"), "--vehicle", "byd_k9", "--out", str(tmp_path / "mine.csv")]):
+        assert cli.main(argv) == 2
+        assert "is the input" in capsys.readouterr().err
+    summary_named = tmp_path / "run_summary.csv"
+    summary_named.write_text(text)
+    assert cli.main(["cycle", str(summary_named), "--vehicle", "byd_k9", "--out", str(tmp_path / "run.parquet")]) == 2
+    assert "its summary" in capsys.readouterr().err
+    assert trace.read_text() == text and summary_named.read_text() == text
+
+
 def test_output_paths_are_checked_before_anything_runs(tmp_path, capsys):
     (tmp_path / "afile").write_text("x")
     assert cli.main(["cycle", "SORT2", "--vehicle", "byd_k9", "--out", str(tmp_path / "afile" / "s.csv")]) == 2

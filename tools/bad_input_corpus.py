@@ -76,6 +76,7 @@ CASES = [
     _c("cycle", "unwritable --out", "SORT2", "--vehicle", "byd_k9", "--out", "/proc/steps.csv", note="a folder without files"),
     _c("cycle", "unwritable --out", "SORT2", "--vehicle", "byd_k9", "--out", "{tmp}/table.csv", note="an existing folder"),
     _c("cycle", "unwritable --out", "SORT2", "--vehicle", "byd_k9", "--plot", "{tmp}/afile/fig.png"),
+    _c("cycle", "unwritable --out", "{tmp}/trace.csv", "--vehicle", "byd_k9", "--out", "{tmp}/trace.csv", note="the input itself"),
     _c("cycle", "out of range", "SORT2", "--vehicle", "byd_k9", "--ambient-c", "500"),
     _c("cycle", "out of range", "SORT2", "--vehicle", "byd_k9", "--passengers", "-3"),
     _c("cycle", "out of range", "SORT2", "--vehicle", "byd_k9", "--soc-start", "0"),
@@ -134,6 +135,7 @@ CASES = [
     _c("gtfs build", "unwritable --out", _FEED, "--date", _DATE, "--out", "{tmp}/afile", note="an existing file"),
     _c("gtfs build", "unwritable --out", _FEED, "--date", _DATE, "--out", "{tmp}/afile/scen", note="under a file"),
     _c("gtfs build", "unwritable --out", _FEED, "--date", _DATE, "--out", "/proc/scen", note="a folder without files"),
+    _c("gtfs build", "unwritable --out", _FEED, "--date", _DATE, "--out", _FEED, note="the feed's own folder"),
     _c("gtfs build", "out of range", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--depot", "95,200"),
     _c("gtfs build", "out of range", _FEED, "--date", _DATE, "--out", "{tmp}/scen", "--lanes", "0"),
     _c("gtfs build", "malformed value", _FEED, "--date", "2018-13-45", "--out", "{tmp}/scen"),
@@ -178,6 +180,7 @@ def make_files(tmp) -> Path:
     (tmp / "folder").mkdir(exist_ok=True)
     (tmp / "table.csv").mkdir(exist_ok=True)
     (tmp / "afile").write_text("a plain file where a folder is expected\n")
+    (tmp / "trace.csv").write_text("time_s,speed_mps\n0,0\n1,1\n2,0\n")
     head = "vehicle,parameter,value,unit,source\n"
     (tmp / "mass_negative.csv").write_text(head + "mybus,empty_mass_kg,-5,kg,datasheet\n")
     (tmp / "mass_text.csv").write_text(head + "mybus,empty_mass_kg,heavy,kg,datasheet\n")

@@ -151,6 +151,14 @@ def _check_out_file(option: str, path, suffixes=(".parquet", ".csv"), what="file
     return p
 
 
+def _not_an_input(option: str, out: Path, inputs, given=None) -> None:
+    """Refuse an output that would overwrite one of the command's own input files."""
+    for name in inputs:
+        if name and Path(name).exists() and out.resolve() == Path(name).resolve():
+            what = f"{given}: its summary {out}" if given else f"{out}:"
+            raise ParameterError(f"{option} {what} is the input {name} itself; writing would overwrite it: give another name")
+
+
 def _check_out_folder(option: str, path) -> Path:
     """An output folder: not an existing file, and writable (or creatable where it will be)."""
     p = Path(path)
@@ -178,6 +186,16 @@ def _check_osm(path) -> None:
 
 #: A scenario's file name stem: it names files inside --out, so no folders and no leading dot.
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+
+
+def _check_outputs_spare_inputs(args, inputs) -> None:
+    """--out (and the summary CSV beside it) and --plot of a one-trace command are none of its inputs."""
+    if args.out:
+        out = Path(args.out)
+        _not_an_input("--out", out, inputs)
+        _not_an_input("--out", out.with_name(out.stem + "_summary.csv"), inputs, given=out)
+    if args.plot:
+        _not_an_input("--plot", Path(args.plot), inputs)
 
 
 def _check_vehicle(vehicle_id, vehicle_files=()):
@@ -245,6 +263,7 @@ def cmd_cycle(args) -> int:
     out = _check_out_file("--out", args.out, what="per-step table") if args.out else None
     if args.plot:
         _check_out_file("--plot", args.plot, suffixes=(), what="figure")
+    _check_outputs_spare_inputs(args, [args.trace, *(args.vehicle_file or ())])
     vehicle = get_vehicle(args.vehicle, args.vehicle_file or ())
     trace = resolve_trace(args.trace, column=args.column)
     options = KernelOptions(speed_dependent_rolling=args.speed_dependent_rolling)
@@ -317,6 +336,7 @@ def cmd_drive(args) -> int:
     out = _check_out_file("--out", args.out, what="per-step table") if args.out else None
     if args.plot:
         _check_out_file("--plot", args.plot, suffixes=(), what="figure")
+    _check_outputs_spare_inputs(args, [args.trace, args.elevation, *(args.vehicle_file or ())])
     vehicle = get_vehicle(args.vehicle, args.vehicle_file or ())
     is_gps = _is_gps(args.trace)
     if args.elevation and not is_gps:
@@ -371,6 +391,7 @@ def cmd_profile(args) -> int:
     out = _check_out_file("--out", args.out, what="profile") if args.out else None
     if args.plot:
         _check_out_file("--plot", args.plot, suffixes=(), what="figure")
+    _check_outputs_spare_inputs(args, [args.feed, *(args.vehicle_file or ())])
     _check_vehicle(args.vehicle, args.vehicle_file)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -561,6 +582,9 @@ def cmd_gtfs_build(args) -> int:
     from ebussim.schedule.build import build_gtfs_scenario
 
     _check_out_folder("--out", args.out)
+    feed = Path(args.feed)
+    if feed.is_dir() and Path(args.out).resolve() == feed.resolve():
+        raise ParameterError(f"--out {args.out}: is the GTFS feed's own folder; give a separate scenario folder")
     if not _NAME.match(args.name):
         raise ParameterError(f"--name {args.name!r}: give a plain file name stem (letters, digits, _ . -), e.g. scenario")
     if args.osm:
