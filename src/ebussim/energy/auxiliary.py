@@ -74,11 +74,11 @@ def auxiliary_power_w(
     return base_power_w + hvac
 
 
-#: Air temperatures the HVAC model takes [degC]. Chosen, not sourced from a standard: wider
-#: than the weather buses run in almost anywhere (record highs of inhabited places ~ 54 degC,
-#: winter lows of the coldest cities with bus service ~ -50 degC), narrow enough to catch a
-#: value in the wrong unit (500 meant as K/10, 68 meant as degF is still accepted: checked
-#: values are plausible, not certain).
+#: Air temperatures the HVAC model takes [degC]. Chosen, not taken from a standard: it spans
+#: the weather buses run in (the coldest cities with buses, e.g. Yakutsk, seldom fall below
+#: -55 degC; the hottest inhabited places reach about 54 degC) and refuses values in a wrong
+#: unit such as kelvin (293). A plausible value in degF (68) still passes: the check catches
+#: the impossible, not every mistake.
 AMBIENT_RANGE_C = (-60.0, 60.0)
 
 
