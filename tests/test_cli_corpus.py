@@ -147,6 +147,17 @@ def test_an_os_error_without_a_path_is_internal(monkeypatch, tmp_path, capsys):
     assert capsys.readouterr().err.startswith("ebussim: internal error: OSError: socket closed")
 
 
+def test_an_unreachable_scheduler_is_named(monkeypatch, tmp_path, capsys):
+    def unreachable(*a, **k):
+        raise TimeoutError("Timed out trying to connect to tcp://10.9.9.9:8786 after 30 s")
+
+    monkeypatch.setattr("ebussim.optimise.montecarlo.monte_carlo", unreachable)
+    for address in ("tcp://10.9.9.9:8786", "10.9.9.9:8786", "tls://[::1]:8786"):
+        assert cli.main(["optimise", "virtual", "--out", str(tmp_path), "--scheduler", address, "--quiet"]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(f"ebussim: error: --scheduler {address}: Timed out") and "leave --scheduler out" in err
+
+
 def test_stopping(monkeypatch, capsys):
     _failing(monkeypatch, KeyboardInterrupt())
     assert cli.main(["vehicles"]) == 130

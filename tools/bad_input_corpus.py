@@ -113,6 +113,7 @@ CASES = [
     _c("optimise", "out of range", "virtual", "--out", "{tmp}/opt", "--variants", "0"),
     _c("optimise", "out of range", "virtual", "--out", "{tmp}/opt", "--workers", "0"),
     _c("optimise", "malformed value", "virtual", "--out", "{tmp}/opt", "--dod", "lots"),
+    _c("optimise", "malformed value", "virtual", "--out", "{tmp}/opt", "--scheduler", "cluster"),
     _c("optimise", "unknown id", "virtual", "--out", "{tmp}/opt", "--vehicle", "nobus"),
     _c("optimise", "unknown id", "virtual", "--out", "{tmp}/opt", "--routes", "R1", note="virtual has no GTFS routes"),
     # gtfs inspect (prints a report; the feed problems' exit code is the GTFS part of issue 10)

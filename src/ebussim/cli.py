@@ -184,6 +184,10 @@ def _check_osm(path) -> None:
     raise ParameterError(f"--osm {p}: not OSM XML (it starts neither with '<' nor as gzip){pbf}; {hint}")
 
 
+#: A Dask scheduler address: [tcp://]host:port (tls://, ws://, ucx://... alike; host may be [IPv6]).
+_SCHEDULER = re.compile(r"^([a-z][a-z0-9+]*://)?(\[[0-9a-fA-F:.]+\]|[^\s:/\[\]]+):\d{1,5}$")
+
+
 #: A scenario's file name stem: it names files inside --out, so no folders and no leading dot.
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
@@ -476,6 +480,9 @@ def cmd_optimise(args) -> int:
     from ebussim.report import optimise_figures as F
 
     _check_vehicle(args.vehicle)
+    if args.scheduler and not _SCHEDULER.match(args.scheduler):
+        raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address [PROTOCOL://]HOST:PORT, "
+                             "e.g. tcp://10.0.0.5:8786")
     scenario = Path(args.network).is_dir() and any(Path(args.network).glob("*.sumocfg"))
     if args.routes and (args.network.startswith("virtual") or args.network.lower().endswith(".json") or scenario):
         raise ParameterError(f"--routes {' '.join(args.routes)}: only a GTFS feed has route ids to choose from; "
@@ -501,8 +508,15 @@ def cmd_optimise(args) -> int:
           f"{f' + {net.energy_kwh_per_km_per_kwh * 1000:.2f} Wh/km per kWh of battery' if net.energy_kwh_per_km_per_kwh else ''}; "
           f"DoD {list(space.dod_options)}, charging {list(space.charge_time_s_options)} s")
     net.to_json(out / "network.json")
-    mc = monte_carlo(model, args.variants, seed=args.seed, chunk=args.chunk, workers=args.workers, scheduler=args.scheduler,
-                     progress=not args.quiet)
+    try:
+        mc = monte_carlo(model, args.variants, seed=args.seed, chunk=args.chunk, workers=args.workers,
+                         scheduler=args.scheduler, progress=not args.quiet)
+    except OSError as e:
+        if not args.scheduler or e.filename is not None:
+            raise
+        # dask's connection errors (refused, timed out) name no file: they are about the address
+        raise ParameterError(f"--scheduler {args.scheduler}: {e}; check that a Dask scheduler runs there "
+                             "(`dask scheduler`) and is reachable, or leave --scheduler out to use local processes") from e
     per_1e5 = mc.wall_s / mc.n_variants * 1e5
     print(f"Monte-Carlo: {mc.n_variants:,} variants in {mc.wall_s:.2f} s ({per_1e5:.3f} s per 100,000), "
           f"{mc.n_feasible:,} feasible; seed {args.seed}")
