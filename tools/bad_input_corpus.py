@@ -188,6 +188,10 @@ def make_files(tmp) -> Path:
     return tmp
 
 
+def _is_progress(line: str) -> bool:
+    return line.startswith("ebussim: ") and " | " in line and not line.startswith(("ebussim: error:", "ebussim: internal error:"))
+
+
 def check(rc: int, err: str, expect: int = 2) -> list[str]:
     """What is wrong with one run's outcome (empty: it failed as it should)."""
     problems = []
@@ -195,7 +199,9 @@ def check(rc: int, err: str, expect: int = 2) -> list[str]:
         problems.append(f"exit code {rc}, expected {expect}")
     if "Traceback" in err:
         problems.append("a traceback on stderr")
-    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("warning:")]
+    # Warnings and the progress lines of phases that finished before the error (ebussim.progress:
+    # "ebussim: <phase> | ...") may come first; the error itself must be one line.
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("warning:") and not _is_progress(ln)]
     if not lines:
         problems.append("no error message on stderr")
     else:
