@@ -466,18 +466,46 @@ def cmd_profile(args) -> int:
     return 0
 
 
+def _optimise_settings(args):
+    """``ebussim optimise``'s options as :class:`~ebussim.optimise.study.OptimiseSettings`."""
+    from ebussim.optimise.study import OptimiseSettings
+
+    return OptimiseSettings(
+        variants=args.variants, seed=args.seed, chunk=args.chunk, workers=args.workers, scheduler=args.scheduler,
+        exact=args.exact, exact_time_limit_s=args.exact_time_limit_s, vary=args.vary, dod=args.dod,
+        charge_time_s=args.charge_time_s, max_pole_power_kw=args.max_pole_power_kw, max_battery_kwh=args.max_battery_kwh,
+        vehicle=args.vehicle, cycle=args.cycle, mass_feedback=not args.no_mass_feedback,
+        routes=tuple(args.routes) if args.routes else None, progress=not args.quiet,
+    )
+
+
+def _print_optimise_stage(stage: str, r) -> None:
+    """What ``ebussim optimise`` prints as each stage of the study ends (numbers from the study only)."""
+    net, space, mc = r.network, r.space, r.mc
+    if stage == "model":
+        per_kwh = net.energy_kwh_per_km_per_kwh
+        print(f"{net.name}: {len(net.lines)} lines, {r.model.n_stations} candidate stations, consumption {net.energy_kwh_per_km:.3f} kWh/km"
+              f"{f' + {per_kwh * 1000:.2f} Wh/km per kWh of battery' if per_kwh else ''}; "
+              f"DoD {list(space.dod_options)}, charging {list(space.charge_time_s_options)} s")
+    elif stage == "montecarlo":
+        print(f"Monte-Carlo: {mc.n_variants:,} variants in {mc.wall_s:.2f} s ({r.s_per_1e5_variants:.3f} s per 100,000), "
+              f"{mc.n_feasible:,} feasible; seed {r.settings.seed}")
+        for reason, n in mc.reason_counts.items():
+            if n:
+                print(f"  infeasible: {n:,} variants: {reason}")
+        if r.feasible:
+            print(f"best variant: {mc.best_cost_eur_per_year:,.0f} EUR/year, {int(r.best_built.sum())} stations "
+                  f"{r.summary['mc_best_stations']}, DoD {r.best_dod:.0%}, {r.best_charge_time_s:.0f} s charging")
+    elif stage == "exact":
+        s = r.summary
+        print(f"exact optimum (MILP, HiGHS): {s['exact_eur_per_year']:,.0f} EUR/year, stations {s['exact_stations']}, "
+              f"DoD {s['exact_dod']:.0%}, {s['exact_charge_time_s']:.0f} s ({s['exact_wall_s']:.1f} s); "
+              f"Monte-Carlo best is {100 * s['mc_gap_to_exact']:.2f} % above it")
+
+
 def cmd_optimise(args) -> int:
-    import dataclasses
-    import json
-
-    import numpy as np
-    import pandas as pd
-
-    from ebussim.optimise import cost as C
-    from ebussim.optimise.model import SearchSpace, build_model, consumption_from_energy_core
-    from ebussim.optimise.montecarlo import monte_carlo
-    from ebussim.optimise.network import resolve_network
-    from ebussim.report import optimise_figures as F
+    from ebussim.optimise.study import RESULT_FILES, optimise_network
+    from ebussim.report.optimise_figures import write_optimise_figures
 
     _check_vehicle(args.vehicle)
     if args.scheduler and not _SCHEDULER.match(args.scheduler):
@@ -488,97 +516,29 @@ def cmd_optimise(args) -> int:
         raise ParameterError(f"--routes {' '.join(args.routes)}: only a GTFS feed has route ids to choose from; "
                              f"{args.network} is taken whole")
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        net = resolve_network(args.network, routes=args.routes)
-    for w in caught:
-        print(f"warning: {w.message}", file=sys.stderr)
-    if args.vehicle or not args.network.endswith(".json"):
-        e0, beta = consumption_from_energy_core(args.vehicle or "solaris_urbino12_platon", args.cycle)
-        net = dataclasses.replace(net, energy_kwh_per_km=e0, energy_kwh_per_km_per_kwh=0.0 if args.no_mass_feedback else beta)
-    if args.vary:
-        space = SearchSpace(dod_options=(0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8), charge_time_s_options=(120.0, 180.0, 300.0, 450.0, 600.0))
-    else:
-        space = SearchSpace(dod_options=(args.dod,), charge_time_s_options=(args.charge_time_s,))
-    space = dataclasses.replace(space, max_pole_power_kw=args.max_pole_power_kw, max_battery_kwh=args.max_battery_kwh)
-    model = build_model(net, space)
-    n_lines = len(net.lines)
-    print(f"{net.name}: {n_lines} lines, {model.n_stations} candidate stations, consumption {net.energy_kwh_per_km:.3f} kWh/km"
-          f"{f' + {net.energy_kwh_per_km_per_kwh * 1000:.2f} Wh/km per kWh of battery' if net.energy_kwh_per_km_per_kwh else ''}; "
-          f"DoD {list(space.dod_options)}, charging {list(space.charge_time_s_options)} s")
-    net.to_json(out / "network.json")
-    try:
-        mc = monte_carlo(model, args.variants, seed=args.seed, chunk=args.chunk, workers=args.workers,
-                         scheduler=args.scheduler, progress=not args.quiet)
-    except OSError as e:
-        if not args.scheduler or e.filename is not None:
-            raise
-        # dask's connection errors (refused, timed out) name no file: they are about the address
-        raise ParameterError(f"--scheduler {args.scheduler}: {e}; check that a Dask scheduler runs there "
-                             "(`dask scheduler`) and is reachable, or leave --scheduler out to use local processes") from e
-    per_1e5 = mc.wall_s / mc.n_variants * 1e5
-    print(f"Monte-Carlo: {mc.n_variants:,} variants in {mc.wall_s:.2f} s ({per_1e5:.3f} s per 100,000), "
-          f"{mc.n_feasible:,} feasible; seed {args.seed}")
-    for reason, n in mc.reason_counts.items():
-        if n:
-            print(f"  infeasible: {n:,} variants: {reason}")
-    if not len(mc.cost_eur_per_year):
+        warnings.simplefilter("always")  # every problem of the network, each once
+
+        def flush():
+            for w in caught:
+                print(f"warning: {w.message}", file=sys.stderr)
+            caught.clear()
+
+        def report(stage, r):
+            flush()
+            _print_optimise_stage(stage, r)
+
+        try:
+            r = optimise_network(args.network, _optimise_settings(args), out, on_stage=report)
+        finally:
+            flush()
+    if not r.feasible:
         print("no feasible variant: raise --max-battery-kwh / --max-pole-power-kw, or --vary DoD and charging time")
         return 1
-    best = mc.built[0]
-    d0, t0 = int(mc.dod_index[0]), int(mc.time_index[0])
-    summary = {
-        "network": net.name, "variants": mc.n_variants, "seed": args.seed, "feasible": mc.n_feasible,
-        "mc_best_eur_per_year": mc.best_cost_eur_per_year, "mc_best_stations": [s for s, b in zip(model.stations, best) if b],
-        "mc_best_dod": space.dod_options[d0], "mc_best_charge_time_s": space.charge_time_s_options[t0],
-        "mc_wall_s": mc.wall_s, "mc_s_per_1e5_variants": per_1e5,
-    }
-    print(f"best variant: {mc.best_cost_eur_per_year:,.0f} EUR/year, {int(best.sum())} stations {summary['mc_best_stations']}, "
-          f"DoD {space.dod_options[d0]:.0%}, {space.charge_time_s_options[t0]:.0f} s charging")
-    exact_cost = None
-    if args.exact:
-        from ebussim.optimise.exact import exact_optimum
-
-        ex = exact_optimum(model, time_limit_s=args.exact_time_limit_s)
-        exact_cost = ex.cost_eur_per_year
-        gap = (mc.best_cost_eur_per_year - exact_cost) / exact_cost if exact_cost and np.isfinite(exact_cost) else float("nan")
-        summary.update({
-            "exact_eur_per_year": exact_cost, "exact_stations": [s for s, b in zip(model.stations, ex.built) if b],
-            "exact_dod": space.dod_options[ex.dod_index], "exact_charge_time_s": space.charge_time_s_options[ex.time_index],
-            "exact_wall_s": ex.wall_time_s, "mc_gap_to_exact": gap,
-        })
-        print(f"exact optimum (MILP, HiGHS): {exact_cost:,.0f} EUR/year, stations {summary['exact_stations']}, "
-              f"DoD {summary['exact_dod']:.0%}, {summary['exact_charge_time_s']:.0f} s ({ex.wall_time_s:.1f} s); "
-              f"Monte-Carlo best is {100 * gap:.2f} % above it")
-    lines, stations = model.breakdown(best, d0, t0)
-    lines.to_csv(out / "best_lines.csv", index=False)
-    stations.to_csv(out / "best_stations.csv", index=False)
-    top = pd.DataFrame({
-        "rank": np.arange(1, len(mc.cost_eur_per_year) + 1), "cost_eur_per_year": mc.cost_eur_per_year,
-        "dod": np.asarray(space.dod_options)[mc.dod_index], "charge_time_s": np.asarray(space.charge_time_s_options)[mc.time_index],
-        "stations": [" ".join(s for s, b in zip(model.stations, row) if b) for row in mc.built[:10_000]]
-        + [""] * max(0, len(mc.cost_eur_per_year) - 10_000),
-    })
-    top.to_parquet(out / "best_variants.parquet", index=False)
-    print(lines[["line", "buses", "charging_stops", "battery_kwh", "power_kw", "c_rate", "battery_life_years", "cost_eur_per_year"]]
-          .round(2).to_string(index=False))
-    F.plot_sorted_costs(mc, out / "sorted_costs.png", exact_cost)
-    F.plot_network_map(model, best, out / "network_map.png", dod=space.dod_options[d0], charge_time_s=space.charge_time_s_options[t0])
-    F.plot_convergence([(f"seed {args.seed}", mc.best_so_far)], out / "convergence.png", exact_cost)
-    # Figure 10: cost against DoD for the lines with the shortest and the longest stretch.
-    li = lines.sort_values("max_gap_km")
-    curves = []
-    for _, row in li.iloc[[0, -1]].drop_duplicates("line").iterrows():
-        line = next(ln for ln in net.lines if ln.name == row["line"])
-        trip = net.consumption_kwh_per_km(line) * row["max_gap_km"]
-        c = C.optimal_dod_curve(trip, space.charge_time_s_options[t0] / 3600, line.tour_time_h / row["charges_per_round_trip"],
-                                n_buses=int(row["buses"]))
-        curves.append((f"line {row['line']}: {row['max_gap_km']:.1f} km between charges", c))
-    F.plot_dod_curves(curves, out / "dod_curves.png")
-    (out / "summary.json").write_text(json.dumps(summary, indent=1, default=float))
-    print(f"results -> {out}/ (summary.json, best_lines.csv, best_stations.csv, best_variants.parquet, "
-          "sorted_costs.png, network_map.png, convergence.png, dod_curves.png, network.json)")
+    print(r.lines[["line", "buses", "charging_stops", "battery_kwh", "power_kw", "c_rate", "battery_life_years",
+                   "cost_eur_per_year"]].round(2).to_string(index=False))
+    write_optimise_figures(r, out)
+    print(f"results -> {out}/ ({', '.join(RESULT_FILES)})")
     return 0
 
 

@@ -99,3 +99,18 @@ def plot_convergence(curves, path, exact_eur_per_year=None) -> Path:
     ax.legend()
     ax.set_title("Monte-Carlo convergence towards the exact optimum")
     return _save(fig, plt, path)
+
+
+def write_optimise_figures(result, out_dir=None) -> list[Path]:
+    """The four figures of a feasible optimiser study (an :class:`~ebussim.optimise.study.OptimiseResult`)
+    into ``out_dir`` (default: the study's folder): ``sorted_costs.png``, ``network_map.png``,
+    ``convergence.png`` and ``dod_curves.png``. Returns their paths."""
+    out = Path(out_dir if out_dir is not None else result.folder)
+    mc, exact_cost = result.mc, result.exact_eur_per_year
+    return [
+        plot_sorted_costs(mc, out / "sorted_costs.png", exact_cost),
+        plot_network_map(result.model, result.best_built, out / "network_map.png", dod=result.best_dod,
+                         charge_time_s=result.best_charge_time_s),
+        plot_convergence([(f"seed {result.settings.seed}", mc.best_so_far)], out / "convergence.png", exact_cost),
+        plot_dod_curves(result.dod_curves, out / "dod_curves.png"),
+    ]
