@@ -88,9 +88,9 @@ def _soc_start(x):
 
 
 def _ambient_c(x):
-    from ebussim.energy.auxiliary import check_ambient_c
+    from ebussim.cycle import check_operating_point
 
-    check_ambient_c(x)
+    check_operating_point(ambient_c=x)
 
 
 def _headwind(x):
@@ -260,7 +260,6 @@ def cmd_vehicles(args) -> int:
 
 def cmd_cycle(args) -> int:
     from ebussim.cycle import run_cycle
-    from ebussim.energy import KernelOptions
     from ebussim.trace import resolve_trace
     from ebussim.vehicle import get_vehicle
 
@@ -270,12 +269,11 @@ def cmd_cycle(args) -> int:
     _check_outputs_spare_inputs(args, [args.trace, *(args.vehicle_file or ())])
     vehicle = get_vehicle(args.vehicle, args.vehicle_file or ())
     trace = resolve_trace(args.trace, column=args.column)
-    options = KernelOptions(speed_dependent_rolling=args.speed_dependent_rolling)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         result = run_cycle(
             trace, vehicle, passengers=args.passengers, ambient_c=args.ambient_c,
-            headwind_mps=args.headwind_mps, soc_start=args.soc_start, options=options,
+            headwind_mps=args.headwind_mps, soc_start=args.soc_start, speed_dependent_rolling=args.speed_dependent_rolling,
         )
     print(_fmt_summary(result.summary))
     for w in caught:
@@ -333,7 +331,6 @@ def _write_table(df, out: Path, what: str) -> None:
 
 def cmd_drive(args) -> int:
     from ebussim.driver import DriverSettings, drive_trace
-    from ebussim.energy import KernelOptions
     from ebussim.trace import resolve_trace
     from ebussim.vehicle import get_vehicle
 
@@ -361,7 +358,7 @@ def cmd_drive(args) -> int:
             label = "planned"
         result = drive_trace(
             trace, vehicle, passengers=args.passengers, ambient_c=args.ambient_c, headwind_mps=args.headwind_mps,
-            soc_start=args.soc_start, settings=settings, options=KernelOptions(), dt_s=args.dt if gps is None else None,
+            soc_start=args.soc_start, settings=settings, dt_s=args.dt if gps is None else None,
         )
     s = result.summary
     print(_fmt_summary(s))
@@ -596,13 +593,11 @@ def cmd_gtfs_build(args) -> int:
     print(scen.fleet.rename(columns={"blocks": "buses"}).to_string(index=False))
     print(f"\nscenario -> {scen.folder}/  (sumo -c {scen.sumocfg.name}; sumo-gui opens it as is)")
     if args.run:
-        from ebussim.schedule.scenario import stops_reached
-        from ebussim.simulation.session import run_day
+        from ebussim.day.dry_run import dry_run
 
-        day = run_day(scen.sumocfg, progress=True)
-        r = stops_reached(scen.folder)
-        print(f"whole day in libsumo: {int(r['stops_reached'].sum())} of {int(r['stops'].sum())} stops reached, "
-              f"{(r['stops_reached'] < r['stops']).sum()} trips short; {day.teleports} teleports; "
+        day = dry_run(scen.sumocfg, progress=True)
+        print(f"whole day in libsumo: {day.stops_reached} of {day.stops} stops reached, "
+              f"{day.trips_short} trips short; {day.teleports} teleports; "
               f"{day.steps:,} steps in {day.wall_s:.1f} s")
     return 0
 
@@ -610,8 +605,7 @@ def cmd_gtfs_build(args) -> int:
 def cmd_simulate(args) -> int:
     """A whole day in traffic with the energy plugin, charging, tables and the SOC figures."""
     from ebussim.day import simulate_day
-    from ebussim.report.day_figure import write_soc_figures
-    from ebussim.simulation.coupled import read_series
+    from ebussim.report.day_figure import write_day_figures
 
     _check_vehicle(args.vehicle)  # an unknown --vehicle is named as such, not as the scenario's vType
     if args.reserve_soc >= args.soc_start:
@@ -627,9 +621,7 @@ def cmd_simulate(args) -> int:
     s = r.summary
     figs = []
     if not args.no_figures:
-        series = read_series(r.folder)
-        figs = write_soc_figures(series, Path(r.folder) / "figures", trips=r.trips, overnight=r.overnight_soc,
-                                 reserve_soc=args.reserve_soc, stranded=r.stranded if len(r.stranded) else None)
+        figs = write_day_figures(r, reserve_soc=args.reserve_soc)
     print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
     print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_needed_kwh']:.1f} kWh needed, "
@@ -653,29 +645,20 @@ def cmd_simulate(args) -> int:
 
 def cmd_demo(args) -> int:
     """The Table 2 bus, fully loaded, on the standard bus cycles; then the case study's day in SUMO."""
-    import pandas as pd
-
-    from ebussim.cycle import run_cycle
-    from ebussim.trace import load_cycle
+    from ebussim.cycle import cycle_table
     from ebussim.vehicle import get_vehicle
 
     if args.out:
         _check_out_folder("--out", args.out)
     vehicle = get_vehicle("solaris_urbino12_platon")
-    rows = []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        for name in ("SORT1", "SORT2", "SORT3", "MANHATTAN", "OCC", "VECTO_URBAN_13M"):
-            s = run_cycle(load_cycle(name), vehicle).summary
-            rows.append(
-                {
-                    "cycle": name, "km": round(s.distance_km, 3), "kWh": round(s.energy_kwh, 3),
-                    "kWh/km": round(s.kwh_per_km, 3), "regen %": round(100 * s.regen_share_of_braking, 1),
-                    "min SOC %": round(100 * s.min_soc, 2), "KI 1/km": round(s.kinetic_intensity_per_km, 3),
-                }
-            )
+        table = cycle_table(vehicle)
+    shown = {"distance_km": ("km", 3), "energy_kwh": ("kWh", 3), "kwh_per_km": ("kWh/km", 3), "regen_share_pct": ("regen %", 1),
+             "min_soc_pct": ("min SOC %", 2), "kinetic_intensity_per_km": ("KI 1/km", 3)}
+    table = table.round({k: digits for k, (_, digits) in shown.items()}).rename(columns={k: name for k, (name, _) in shown.items()})
     print(f"{vehicle.name}, fully loaded ({vehicle.mass_kg():,.0f} kg), 20 degC, start SOC 90 %\n")
-    print(pd.DataFrame(rows).to_string(index=False))
+    print(table.to_string(index=False))
     print("\nReference (PLATON D4.2, 5.7): 1.18 kWh/km; published 12 m e-buses: 1.0-1.35 kWh/km.")
     if not args.no_day:
         _demo_day(args.out)
@@ -702,10 +685,9 @@ def _demo_day(out) -> None:
             warnings.simplefilter("ignore")
             table, r = run_case_study(folder)
         if out:
-            from ebussim.report.day_figure import write_soc_figures
-            from ebussim.simulation.coupled import read_series
+            from ebussim.report.day_figure import write_day_figures
 
-            write_soc_figures(read_series(folder), folder / "figures", trips=r.trips, overnight=r.overnight_soc)
+            write_day_figures(r)
     s = r.summary
     print(f"{s['trips_complete']} of {s['trips']} trips, {s['revenue_km']:.0f} km, {s['stranded']} stranded; "
           f"{s['steps']:,} SUMO steps with the energy core on every bus in {s['wall_s']:.1f} s")

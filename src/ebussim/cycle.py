@@ -8,6 +8,7 @@ once, the battery step by step) and books every energy flow, so that the summary
 
 from __future__ import annotations
 
+import dataclasses
 import numbers
 import warnings
 from dataclasses import dataclass, field
@@ -71,6 +72,7 @@ def run_cycle(
     soc_start: float = 0.9,
     options: KernelOptions = KernelOptions(),
     efficiency_map=None,
+    speed_dependent_rolling: bool | None = None,
 ) -> CycleResult:
     """Energy of ``vehicle`` driving ``trace``.
 
@@ -81,8 +83,12 @@ def run_cycle(
     headwind_mps : constant wind against the direction of travel [m/s].
     soc_start : SOC at the start [-]. The default 0.9 leaves room for regeneration; a full
         battery (1.0) refuses it and the friction brakes take all braking.
+    speed_dependent_rolling : if given, overrides ``options.speed_dependent_rolling`` (rolling
+        resistance from eq. 1.2 instead of constant), so a caller needs no kernel options.
     """
     check_operating_point(soc_start=soc_start, ambient_c=ambient_c, headwind_mps=headwind_mps)
+    if speed_dependent_rolling is not None:
+        options = dataclasses.replace(options, speed_dependent_rolling=bool(speed_dependent_rolling))
     params = vehicle.bus_parameters(passengers, efficiency_map=efficiency_map)
     slope = trace.step_slope_rad()
     dt = trace.dt_s
@@ -108,6 +114,27 @@ def run_cycle(
     for n in notes:
         warnings.warn(n)
     return CycleResult(steps, summary, notes)
+
+
+#: The standard bus cycles of ``ebussim demo``.
+DEMO_CYCLES = ("SORT1", "SORT2", "SORT3", "MANHATTAN", "OCC", "VECTO_URBAN_13M")
+
+
+def cycle_table(vehicle: Vehicle, cycles=DEMO_CYCLES, **kw) -> pd.DataFrame:
+    """One row per shipped cycle (by name) that ``vehicle`` drives with :func:`run_cycle` (``kw``
+    passed on): distance, battery energy, consumption, regeneration share of braking [%], minimum
+    SOC [%] and kinetic intensity."""
+    from ebussim.trace import load_cycle
+
+    rows = []
+    for name in cycles:
+        s = run_cycle(load_cycle(name), vehicle, **kw).summary
+        rows.append({
+            "cycle": name, "distance_km": s.distance_km, "energy_kwh": s.energy_kwh, "kwh_per_km": s.kwh_per_km,
+            "regen_share_pct": 100 * s.regen_share_of_braking, "min_soc_pct": 100 * s.min_soc,
+            "kinetic_intensity_per_km": s.kinetic_intensity_per_km,
+        })
+    return pd.DataFrame(rows)
 
 
 def summarise(steps: pd.DataFrame, trace: Trace, vehicle: Vehicle, soc_start: float = 1.0, mass_kg: float = np.nan):

@@ -613,3 +613,15 @@ def write_soc_figures(series, out_dir, *, trips=None, overnight=None, reserve_so
     paths.append(_save(fig, out / "soc_fleet.png"))
     fig.clear()
     return paths
+
+
+def write_day_figures(result, out_dir=None, *, reserve_soc=None) -> list[Path]:
+    """The SOC figures of a simulated day (a :class:`~ebussim.day.DayResult`): its series read back
+    from the run folder, its trips, overnight charge and stranded buses, into ``out_dir`` (default:
+    ``figures/`` in the run folder); ``reserve_soc`` draws the reserve line. See :func:`write_soc_figures`."""
+    from ebussim.simulation.coupled import read_series  # the run folder's series, written by the simulation
+
+    folder = Path(result.folder)
+    stranded = result.stranded if result.stranded is not None and len(result.stranded) else None
+    return write_soc_figures(read_series(folder), Path(out_dir) if out_dir is not None else folder / "figures",
+                             trips=result.trips, overnight=result.overnight_soc, reserve_soc=reserve_soc, stranded=stranded)
