@@ -404,11 +404,8 @@ def cmd_profile(args) -> int:
             feed, args.trip, max_speed_mps=args.max_speed_kmh / 3.6, accel_mps2=args.accel_mps2, decel_mps2=args.decel_mps2,
             default_dwell_s=args.dwell_s, extra_stops=extra,
         )
-    scheduled = float(prof.scheduled_arrival_s[-1] - prof.scheduled_departure_s[0])
-    duration = prof.duration_s
-    km = float(prof.stop_distance_m[-1]) / 1000
-    print(f"trip {args.trip}: {len(prof.stop_distance_m)} stops, {km:.3f} km, scheduled {scheduled / 60:.1f} min, "
-          f"profile {duration / 60:.1f} min ({100 * (duration / scheduled - 1) if scheduled > 0 else float('nan'):+.1f} %)")
+    print(f"trip {args.trip}: {len(prof.stop_distance_m)} stops, {prof.length_km:.3f} km, scheduled {prof.scheduled_s / 60:.1f} min, "
+          f"profile {prof.duration_s / 60:.1f} min ({100 * prof.duration_vs_schedule:+.1f} %)")
     if prof.late_legs:
         print(f"{len(prof.late_legs)} legs cannot keep their own scheduled time at {args.max_speed_kmh:g} km/h "
               f"(often minute-rounded timetables); the bus catches up where later legs allow: "
@@ -442,23 +439,10 @@ def cmd_profile(args) -> int:
             with _writing(args.plot):
                 print(f"figure -> {plot_drive(result, args.plot, planned_label='timetable profile')}")
     elif args.plot:
-        import matplotlib
+        from ebussim.report.drive_figure import plot_profile
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig, ax = plt.subplots(figsize=(10, 3.5), constrained_layout=True)
-        ax.plot(trace.time_s, trace.speed_mps * 3.6, color="black", lw=1.0)
-        for t in prof.stop_time_s:
-            ax.axvline(t, color="tab:blue", lw=0.4, alpha=0.5)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("desired speed [km/h]")
-        ax.set_title(f"trip {args.trip}: synthetic speed profile from the timetable ({km:.2f} km, {duration / 60:.1f} min)")
-        ax.grid(alpha=0.3)
-        Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
         with _writing(args.plot):
-            fig.savefig(args.plot, dpi=110)
-        plt.close(fig)
+            plot_profile(prof, args.plot, args.trip)
         print(f"figure -> {args.plot}")
     return 0
 

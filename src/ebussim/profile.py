@@ -140,6 +140,21 @@ class Profile:
         return float(self.stop_time_s[-1])
 
     @property
+    def scheduled_s(self) -> float:
+        """Scheduled departure from the first stop to scheduled arrival at the last [s]."""
+        return float(self.scheduled_arrival_s[-1] - self.scheduled_departure_s[0])
+
+    @property
+    def length_km(self) -> float:
+        """First stop to last [km]."""
+        return float(self.stop_distance_m[-1]) / 1000
+
+    @property
+    def duration_vs_schedule(self) -> float:
+        """How much longer (> 0) or shorter the profile takes than the timetable, a fraction (nan without a scheduled time)."""
+        return self.duration_s / self.scheduled_s - 1 if self.scheduled_s > 0 else float("nan")
+
+    @property
     def end_late_s(self) -> float:
         """Arrival at the last stop after its scheduled time [s] (0 when on time)."""
         late_s = float(self.stop_time_s[-1] - self.scheduled_arrival_s[-1])

@@ -78,3 +78,18 @@ def plot_speed_comparison(time_s, reference_mps, simulated_mps, path, reference_
     rms = float(np.sqrt(np.mean(diff ** 2)))
     fig.suptitle(title or f"{reference_label} vs simulated speed: RMS difference {rms:.2f} m/s")
     return _save(fig, plt, path)
+
+
+def plot_profile(profile, path, trip_id: str) -> Path:
+    """A timetable profile's desired speed with its stop times (an :class:`ebussim.profile.Profile`)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(10, 3.5), constrained_layout=True)
+    ax.plot(profile.time_s, profile.speed_mps * 3.6, color="black", lw=1.0)
+    for t in profile.stop_time_s:
+        ax.axvline(t, color="tab:blue", lw=0.4, alpha=0.5)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("desired speed [km/h]")
+    ax.set_title(f"trip {trip_id}: synthetic speed profile from the timetable "
+                 f"({profile.length_km:.2f} km, {profile.duration_s / 60:.1f} min)")
+    ax.grid(alpha=0.3)
+    return _save(fig, plt, path)
