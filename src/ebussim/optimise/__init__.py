@@ -8,8 +8,9 @@ Monte-Carlo search can evaluate 10^6 variants in one call. The optional :func:`b
 
 :mod:`~ebussim.optimise.network` holds the bus networks, :mod:`~ebussim.optimise.model` the
 variant model (tables over each line's charging patterns), :mod:`~ebussim.optimise.montecarlo`
-the seeded Monte-Carlo search (local pool or Dask) and :mod:`~ebussim.optimise.exact` the
-exact optimum as a MILP.
+the seeded Monte-Carlo search (local pool or Dask), :mod:`~ebussim.optimise.exact` the
+exact optimum as a MILP, and :mod:`~ebussim.optimise.study` one whole study as ``ebussim
+optimise`` runs it (:func:`~ebussim.optimise.study.optimise_network`).
 """
 
 from ebussim.optimise.cost import (

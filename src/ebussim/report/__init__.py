@@ -1,4 +1,6 @@
 """Figures and reports (downstream of every simulation layer).
 
-day_figure: the SOC over a full day per block (the reference's Figure 6), :func:`~ebussim.report.day_figure.write_soc_figures`.
+day_figure: the SOC over a full day per block (the reference's Figure 6), :func:`~ebussim.report.day_figure.write_soc_figures`
+(from a day's result: :func:`~ebussim.report.day_figure.write_day_figures`).
+optimise_figures: the optimiser's Figures 10, 13, 14 and convergence, :func:`~ebussim.report.optimise_figures.write_optimise_figures`.
 """
