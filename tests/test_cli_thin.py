@@ -90,6 +90,15 @@ def test_optimise_settings_defaults_are_the_cli_defaults():
     assert (built.vary, built.mass_feedback, built.routes, built.progress, built.seed) == (True, False, ("1", "2"), False, 5)
 
 
+@pytest.mark.parametrize("bad", [{"variants": 0}, {"chunk": 2.5}, {"seed": -1}, {"workers": 0}, {"exact_time_limit_s": 0.0},
+                                 {"dod": 1.5}, {"max_battery_kwh": -1.0}])
+def test_optimise_settings_refuse_bad_values(bad):
+    from ebussim.errors import ParameterError
+
+    with pytest.raises(ParameterError, match=next(iter(bad))):
+        OptimiseSettings(**bad)
+
+
 def test_optimise_network_gives_the_cli_summary(tmp_path, capsys):
     argv = ["optimise", "virtual:2", "--variants", "20000", "--chunk", "10000", "--workers", "1", "--quiet", "--exact"]
     assert cli.main([*argv, "--out", str(tmp_path / "cli")]) == 0

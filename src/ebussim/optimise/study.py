@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -75,6 +76,18 @@ class OptimiseSettings:
     mass_feedback: bool = True
     routes: tuple | None = None
     progress: bool = True
+
+    def __post_init__(self):
+        # the CLI checks these ranges at parsing; a library caller gets the same refusal here, before any work
+        for name, lo in (("variants", 1), ("chunk", 1), ("seed", 0)):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= lo):
+                raise ParameterError(f"OptimiseSettings.{name} = {v!r}: give a whole number >= {lo}")
+        if self.workers is not None and not (isinstance(self.workers, (int, np.integer)) and self.workers >= 1):
+            raise ParameterError(f"OptimiseSettings.workers = {self.workers!r}: give a whole number >= 1, or None for all CPUs")
+        if not (self.exact_time_limit_s > 0 and math.isfinite(self.exact_time_limit_s)):
+            raise ParameterError(f"OptimiseSettings.exact_time_limit_s = {self.exact_time_limit_s!r}: give a time limit > 0 s")
+        self.search_space()  # DoD, charging time and limits: SearchSpace refuses bad ones with their names
 
     def search_space(self) -> SearchSpace:
         if self.vary:
