@@ -167,8 +167,10 @@ def test_killing_the_simulation_is_a_clear_error_and_flushed_chunks_stay_readabl
     deadline = time.time() + 120
     while time.time() < deadline and len(list(out.glob("series_*.parquet"))) < 2:
         time.sleep(0.2)
-    pid = int((out / "simulation.pid").read_text())
-    os.kill(pid, signal.SIGKILL)
+    import multiprocessing
+
+    (child,) = multiprocessing.active_children()  # the simulation process (no pid file any more)
+    os.kill(child.pid, signal.SIGKILL)
     th.join(timeout=60)
     assert "error" in result, "a killed simulation must raise"
     msg = str(result["error"])

@@ -10,7 +10,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from ebussim.errors import EbussimError
+from ebussim.errors import EbussimError, InternalError, RunStopped
 
 
 def _fmt_summary(s) -> str:
@@ -240,6 +240,14 @@ def cmd_profile(args) -> int:
 
 
 def cmd_optimise(args) -> int:
+    from ebussim.runfolder import RunFolder
+
+    rf = RunFolder.claim(args.out, "optimise", overwrite=args.overwrite)
+    with rf.running():
+        return _optimise(args, rf.path)
+
+
+def _optimise(args, out: Path) -> int:
     import dataclasses
     import json
 
@@ -252,8 +260,6 @@ def cmd_optimise(args) -> int:
     from ebussim.optimise.network import resolve_network
     from ebussim.report import optimise_figures as F
 
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         net = resolve_network(args.network, routes=args.routes)
@@ -411,11 +417,14 @@ def cmd_simulate(args) -> int:
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic, traffic_seed=args.traffic_seed,
-                         vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
-                         ambient_c=args.ambient_c, progress=not args.quiet, end_s=args.end_s)
-    for w in caught:
-        print(f"warning: {w.message}", file=sys.stderr)
+        try:
+            r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic,
+                             traffic_seed=args.traffic_seed, vehicle_id=args.vehicle, soc_start=args.soc_start,
+                             reserve_soc=args.reserve_soc, seed=args.seed, ambient_c=args.ambient_c,
+                             progress=not args.quiet, end_s=args.end_s, overwrite=args.overwrite)
+        finally:  # a stopped or failed run's warnings (a jam) still reach the user
+            for w in caught:
+                print(f"warning: {w.message}", file=sys.stderr)
     s = r.summary
     figs = []
     if not args.no_figures:
@@ -568,7 +577,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     op = sub.add_parser("optimise", help="cheapest charging infrastructure: Monte-Carlo search and exact optimum")
     op.add_argument("network", help="virtual[:SEED] (a Figure 13-like grid), a network .json, or a GTFS feed (.zip or folder)")
-    op.add_argument("--out", required=True, help="folder for tables, figures and summary.json")
+    op.add_argument("--out", required=True, help="folder for tables, figures and summary.json (new or empty)")
+    op.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
     op.add_argument("--variants", type=int, default=1_000_000, help="Monte-Carlo variants (default 1,000,000)")
     op.add_argument("--seed", type=int, default=0, help="random seed (default 0); same seed, same result")
     op.add_argument("--chunk", type=int, default=100_000, help="variants per chunk (default 100,000)")
@@ -618,7 +628,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     sm = sub.add_parser("simulate", help="a whole day in SUMO traffic: energy every step, charging, stranded buses, tables")
     sm.add_argument("scenario", help="scenario folder of `ebussim gtfs build` (or its .sumocfg)")
-    sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures")
+    sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures "
+                    "(new or empty)")
+    sm.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
     sm.add_argument("--traffic", help="background traffic: none, light, heavy or vehicles per hour (default: as built)")
     sm.add_argument("--traffic-seed", type=int, default=None, help="seed of regenerated traffic (default: --seed)")
     sm.add_argument("--chargers", metavar="JSON", help="chargers at stops and the depot (default: none at stops; "
@@ -642,6 +654,12 @@ def main(argv=None) -> int:
     except EbussimError as e:
         print(f"ebussim: error: {e}", file=sys.stderr)
         return 2
+    except RunStopped as e:  # (engineer "cli" owns main(); the minimum the run-folder work needs)
+        print(f"ebussim: {e}", file=sys.stderr)
+        return 130
+    except InternalError as e:
+        print(f"ebussim: internal error: {e}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

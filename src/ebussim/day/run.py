@@ -111,7 +111,7 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
                  vehicle_id: str | None = None, params=None, options=None, soc_start: float = 1.0,
                  reserve_soc: float = 0.2, seed: int = 42, ambient_c: float = 20.0, sumo_energy: bool = False,
                  closure: bool = True, progress: bool = False, end_s: float | None = None, chunk_steps: int = 3600,
-                 timeout_s: float = 7200.0) -> DayResult:
+                 timeout_s: float = 7200.0, overwrite: bool = False, jam_watch: bool | dict = True) -> DayResult:
     """Run a scenario's day in traffic with charging; write and return the tables.
 
     chargers : a chargers JSON file, a list of :class:`~ebussim.simulation.chargers.Charger`,
@@ -120,14 +120,32 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
     seed : SUMO's seed; ``traffic_seed`` (default: ``seed``) seeds regenerated traffic.
     closure : also compute the battery energy from the SOC path for the energy closure
         (reads the whole series back).
+    overwrite : ``out_dir`` may hold an earlier run (it carries ``run_status.json``), which is
+        cleared first; a folder with anything else in it, or the scenario's own, is always refused
+        (:class:`ebussim.runfolder.RunFolder`). The marker says ``running`` until the day ends as
+        ``complete``, ``stopped`` (SIGINT/SIGTERM: :class:`~ebussim.errors.RunStopped`) or ``failed``.
+    jam_watch : see :func:`~ebussim.simulation.coupled.run_coupled`.
     """
+    from ebussim.runfolder import RunFolder
+
+
     cfg = scenario_config(scenario)
     folder = cfg.parent
     for need in ("trips.csv", "blocks.csv", "stops.csv"):
         if not (folder / need).is_file():
             raise ParameterError(f"{folder}: {need} is missing; simulate a scenario written by `ebussim gtfs build`")
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    rf = RunFolder.claim(out_dir, "simulate", overwrite=overwrite, protect=(folder,))
+    with rf.running():
+        return _simulate_day(cfg, folder, rf.path, chargers=chargers, traffic=traffic, traffic_seed=traffic_seed,
+                             vehicle_id=vehicle_id, params=params, options=options, soc_start=soc_start,
+                             reserve_soc=reserve_soc, seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy,
+                             closure=closure, progress=progress, end_s=end_s, chunk_steps=chunk_steps,
+                             timeout_s=timeout_s, jam_watch=jam_watch)
+
+
+def _simulate_day(cfg, folder, out, *, chargers, traffic, traffic_seed, vehicle_id, params, options, soc_start,
+                  reserve_soc, seed, ambient_c, sumo_energy, closure, progress, end_s, chunk_steps, timeout_s,
+                  jam_watch) -> DayResult:
     trips = pd.read_csv(folder / "trips.csv", dtype={"trip_id": str, "bus": str, "block": str, "route_id": str})
     blocks = pd.read_csv(folder / "blocks.csv", dtype={"bus": str, "block": str})
     stops = pd.read_csv(folder / "stops.csv", dtype={"stop_id": str, "bus_stop": str})
@@ -136,7 +154,7 @@ def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed
     run = run_coupled(run_cfg, out, vehicle_id=vehicle_id, params=params, options=options,
                       chargers=[c for c in charger_list if not c.depot], soc_start=soc_start, reserve_soc=reserve_soc,
                       seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy, chunk_steps=chunk_steps, end_s=end_s,
-                      progress=progress, timeout_s=timeout_s)
+                      progress=progress, timeout_s=timeout_s, jam_watch=jam_watch)
     buses = run.buses
     params = run.params
     names = list(buses["bus"])

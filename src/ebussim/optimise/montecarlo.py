@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ebussim.errors import ParameterError
+from ebussim.errors import ParameterError, RunStopped
 from ebussim.optimise.model import REASONS, Model
 
 
@@ -140,24 +140,66 @@ def monte_carlo(
                 client.close()
     else:
         workers = workers or os.cpu_count() or 1
-        if workers <= 1 or len(sizes) == 1:
-            for i, (s, n) in enumerate(zip(seeds, sizes)):
-                results[i] = _chunk(model, s, n, keep, max_density)
-                done += n
-                _progress(done, n_variants, t0, stream)
-        else:
-            import concurrent.futures as cf
-            import multiprocessing as mp
-
-            ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
-            with cf.ProcessPoolExecutor(max_workers=min(workers, len(sizes)), mp_context=ctx) as pool:
-                futs = {pool.submit(_chunk, model, s, n, keep, max_density): i for i, (s, n) in enumerate(zip(seeds, sizes))}
-                for f in cf.as_completed(futs):
-                    i = futs[f]
-                    results[i] = f.result()
-                    done += sizes[i]
+        try:
+            if workers <= 1 or len(sizes) == 1:
+                for i, (s, n) in enumerate(zip(seeds, sizes)):
+                    results[i] = _chunk(model, s, n, keep, max_density)
+                    done += n
                     _progress(done, n_variants, t0, stream)
+            else:
+                chunks = _pool_chunks(model, seeds, sizes, keep, max_density, min(workers, len(sizes)))
+                try:
+                    for i, r in chunks:
+                        results[i] = r
+                        done += sizes[i]
+                        _progress(done, n_variants, t0, stream)
+                finally:
+                    chunks.close()  # an interrupt between two chunks stops the pool here, not at garbage collection
+        except KeyboardInterrupt:  # SIGINT, or SIGTERM under ebussim.runfolder.stop_signals: the pool is gone by now
+            if stream is not None:
+                stream.write("\n")
+            raise RunStopped(f"Monte-Carlo search stopped after {done:,} of {n_variants:,} variants; "
+                             "no result written") from None
     return _merge(model, results, keep, seed, chunk, time.perf_counter() - t0)
+
+
+def _worker_start():
+    """A pool worker: SIGINT ignored (a Ctrl-C reaches the whole process group; the parent
+    stops the pool), SIGTERM ends it, and so does its parent's death."""
+    from ebussim.runfolder import child_signals, die_with_parent
+
+    child_signals()
+    die_with_parent()
+
+
+def _pool_chunks(model, seeds, sizes, keep, max_density, workers):
+    """(index, result) of every chunk as it completes on a local process pool. When the caller
+    is interrupted (KeyboardInterrupt) the queued chunks are cancelled and the workers are
+    terminated before the interrupt goes on: no worker outlives the search."""
+    import concurrent.futures as cf
+    import multiprocessing as mp
+
+    from ebussim.runfolder import signals_blocked
+
+    ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
+    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_start)
+    try:
+        with signals_blocked():  # the workers start (fork) on the first submit; they take over the signals
+            futs = {pool.submit(_chunk, model, s, n, keep, max_density): i for i, (s, n) in enumerate(zip(seeds, sizes))}
+        for f in cf.as_completed(futs):
+            yield futs[f], f.result()
+    except BaseException:
+        procs = list((getattr(pool, "_processes", None) or {}).values())  # no public handle on the workers
+        pool.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            p.join(timeout=5)
+            if p.is_alive():
+                p.kill()
+        raise
+    else:
+        pool.shutdown(wait=True)
 
 
 def _merge(model, results, keep, seed, chunk, wall_s) -> MonteCarloResult:

@@ -45,7 +45,8 @@ import numpy as np
 import pandas as pd
 from lxml import etree
 
-from ebussim.errors import ParameterError, SumoError
+from ebussim.errors import ParameterError, RunStopped, SumoError
+from ebussim.simulation.session import child_failure, child_start, clock, raise_child_failure, start_child
 from ebussim.simulation.session import wait_for_child as _wait
 
 INVALID = -1073741824.0
@@ -541,12 +542,14 @@ def _progress(t: float, begin: float, end: float, on_road: int, soc_min: float, 
 
 
 def _child(cfg: dict, queue):
+    stop = child_start(cfg["parent_pid"])  # SIGINT ignored, SIGTERM sets the flag read every step
+    plugin = None
     try:
+        from ebussim.simulation.jam import JamWatch
         from ebussim.simulation.session import start_libsumo
 
         out = Path(cfg["out_dir"])
         out.mkdir(parents=True, exist_ok=True)
-        (out / "simulation.pid").write_text(str(os.getpid()))
         # SUMO's own messages (loading, statistics) go to sumo.log; stderr keeps the progress bar.
         log = os.open(str(out / "sumo.log"), os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
         sys.stdout.flush()
@@ -568,6 +571,11 @@ def _child(cfg: dict, queue):
         if plugin is not None:
             plugin.dt = dt
         bus_vehicles = set(cfg["bus_of_vehicle"])
+        watch = None
+        if cfg["jam_watch"] is not None:
+            names = cfg["bus_names"]
+            watch = JamWatch(ls, {v: names[b] for v, b in cfg["bus_of_vehicle"].items()}, **cfg["jam_watch"])
+        teleports = 0
         left = len(bus_vehicles)
         steps = 0
         kernel_s = 0.0
@@ -585,6 +593,14 @@ def _child(cfg: dict, queue):
             arr = ls.simulation.getArrivedIDList()  # the run ends when every bus is home
             if arr:
                 left -= sum(1 for v in arr if v in bus_vehicles)
+            if stop.set or (steps % 50 == 0 and stop.check_parent()):
+                break
+            if watch is not None:
+                teleports += ls.simulation.getStartingTeleportNumber()
+                if t >= watch.next_s:
+                    w = watch.check(t, teleports)
+                    if w:
+                        queue.put(("warning", w))
             if plugin is None:
                 continue
             k0 = time.perf_counter()
@@ -597,6 +613,17 @@ def _child(cfg: dict, queue):
                 _progress(t, begin, progress_end, len(plugin.active), low, len(plugin.stranded))
             kernel_s += time.perf_counter() - k0
         wall = time.perf_counter() - t0
+        if stop.set:  # asked to stop (or the parent died): keep what is computed, then say where it stopped
+            if plugin is not None:
+                plugin.flush()
+            ls.close()
+            if cfg["progress"]:
+                sys.stderr.write("\n")
+            if stop.parent_gone:
+                queue.cancel_join_thread()  # nobody reads any more: exit now
+                return
+            queue.put(("stopped", {"time_s": t, "chunks": len(plugin.series_files) if plugin else 0}))
+            return
         ls.close()
         if plugin is None:
             queue.put(("ok", (None, None, None, None, [], steps, begin, t, wall, 0.0, dt, sumo_s)))
@@ -610,15 +637,22 @@ def _child(cfg: dict, queue):
         chargers = plugin.bank.table(t - begin)
         queue.put(("ok", (buses, events, chargers, stranded, plugin.series_files, steps, begin, t, wall, kernel_s, dt,
                           sumo_s)))
-    except Exception as e:  # handed to the parent, which raises it as a typed error
-        queue.put(("error", f"{type(e).__name__}: {e}"))
+    except Exception as e:  # handed to the parent: the same input error, or an InternalError with the traceback
+        if isinstance(e, SumoError) and plugin is not None:  # the jam watch gave up: keep what is computed
+            try:
+                plugin.flush()
+            except Exception:
+                pass
+        if cfg["progress"]:
+            sys.stderr.write("\n")
+        queue.put(child_failure(e))
 
 
 def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None, options=None, chargers=(),
                 soc_start: float = 1.0, reserve_soc: float = 0.2, seed: int | None = 42, ambient_c: float = 20.0,
                 sumo_energy: bool = False, chunk_steps: int = 3600, plugin: bool | str = True, end_s: float | None = None,
                 progress: bool = False, sumo_options: dict | None = None, batch_steps: int = 60,
-                timeout_s: float = 7200.0) -> CoupledRun:
+                timeout_s: float = 7200.0, jam_watch: bool | dict = True) -> CoupledRun:
     """Run a scenario with the energy plugin on every bus every step.
 
     vehicle_id : catalogue bus for every bus; default: the bus's SUMO vType id if the catalogue
@@ -636,6 +670,14 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     batch_steps : the kernel runs on blocks of at most this many buffered steps (identical
         numbers; a block also ends when a bus joins or leaves the road or a charger's offer
         changes, and near the reserve SOC every step is its own block). 1 = a kernel call per step.
+    jam_watch : watch for gridlock (:class:`~ebussim.simulation.jam.JamWatch`; a dict gives its
+        bounds): warnings come here as Python warnings, a bus that cannot finish its block
+        stops the run with a SumoError. False: no watch.
+
+    SIGINT/SIGTERM in this process (see :func:`ebussim.runfolder.stop_signals`) stop the child
+    too: it flushes its series, and :class:`~ebussim.errors.RunStopped` says where it stopped.
+    A failure inside the child that is not an input error is an InternalError whose log
+    (``out_dir/error.log``) keeps the child's traceback.
     """
     from ebussim.energy.kernel import BusParameters, KernelOptions
 
@@ -676,11 +718,11 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
         reserve_soc=float(reserve_soc), seed=seed, ambient_c=float(ambient_c), sumo_energy=bool(sumo_energy),
         chunk_steps=chunk_steps, plugin=plugin if plugin == "read" else bool(plugin), end_s=end_s, progress=bool(progress), progress_end_s=progress_end,
         sumo_options=dict(sumo_options or {}), batch_steps=batch_steps, elevation=net_has_elevation(cfg),
+        parent_pid=os.getpid(), jam_watch=None if jam_watch is False else dict(jam_watch if isinstance(jam_watch, dict) else {}),
     )
     ctx = mp.get_context("spawn")
     q = ctx.Queue()
-    proc = ctx.Process(target=_child, args=(child_cfg, q), daemon=True)
-    proc.start()
+    proc = start_child(ctx, _child, (child_cfg, q))
     try:
         status, payload = _wait(q, proc, timeout_s, cfg)
     except SumoError as e:
@@ -688,8 +730,12 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
         raise SumoError(f"{e}; {len(done)} series chunk(s) in {out} are complete and readable "
                         "(ebussim.simulation.coupled.read_series)") from None
     proc.join(timeout=30)
+    if status == "stopped":
+        done = sorted(out.glob("series_*.parquet"))
+        raise RunStopped(f"simulation stopped at {clock(payload.get('time_s'))} simulated; {len(done)} series chunks "
+                         f"kept in {out}")
     if status != "ok":
-        raise SumoError(f"{cfg}: the coupled run failed: {payload}")
+        raise_child_failure(payload, cfg, out)
     buses, events, chargers_t, stranded, series, steps, begin, end, wall, kernel_s, dt, sumo_s = payload
     if buses is not None:
         buses.insert(1, "soc_start", float(soc_start))

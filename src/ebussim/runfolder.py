@@ -1,0 +1,249 @@
+"""Run folders: one folder holds one run, and says in ``run_status.json`` how that run ended.
+
+``simulate`` and ``optimise`` write into an output folder. :class:`RunFolder` claims it:
+
+* a new or empty folder is fine;
+* a folder with the marker of an earlier run is refused unless ``overwrite``, which clears it
+  first (it holds nothing but that run's files);
+* a folder that is not empty and has no marker is never written into, with or without
+  ``overwrite`` (it may be a scenario, or anyone's files); a scenario folder (a ``.sumocfg``
+  or ``trips.csv`` of ``ebussim gtfs build``) never is, marker or not.
+
+While the run lasts the marker says ``running``; it ends as ``complete``, ``stopped`` (SIGINT,
+SIGTERM: :class:`ebussim.errors.RunStopped`) or ``failed`` (an error, with its message). The
+marker is a JSON object so later work can record more about a run in it (:meth:`RunFolder.update`).
+
+:func:`stop_signals` turns SIGINT and SIGTERM into :class:`Interrupted` (a ``KeyboardInterrupt``)
+for the duration of a run, so the code that supervises child processes stops them and flushes
+what is computed instead of dying with a traceback or leaving them orphaned.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import datetime as dt
+import json
+import os
+import shutil
+import signal
+import threading
+from pathlib import Path
+
+from ebussim.errors import ParameterError, RunStopped
+
+MARKER = "run_status.json"
+STATUSES = ("running", "complete", "stopped", "failed")
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM arrived during a run (``signum`` says which)."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def _now() -> str:
+    return dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds").replace("+00:00", "Z")
+
+
+def read_status(folder) -> dict | None:
+    """The run marker of ``folder`` (a dict with at least ``status``), or None if it has none."""
+    p = Path(folder) / MARKER
+    if not p.is_file():
+        return None
+    try:
+        d = json.loads(p.read_text())
+    except (OSError, ValueError):
+        return {"status": "unreadable"}
+    return d if isinstance(d, dict) else {"status": "unreadable"}
+
+
+def is_scenario_folder(folder) -> bool:
+    """A folder of ``ebussim gtfs build`` (or any SUMO scenario): a ``.sumocfg`` other than a run's
+    ``run.sumocfg``, or a timetable ``trips.csv`` next to a ``.sumocfg``/``.net.xml``."""
+    f = Path(folder)
+    if not f.is_dir():
+        return False
+    cfgs = [p for p in f.glob("*.sumocfg") if p.name != "run.sumocfg"]
+    return bool(cfgs) or ((f / "trips.csv").is_file() and read_status(f) is None
+                          and any(f.glob("*.net.xml*")))
+
+
+def _alive(pid) -> bool:
+    if not isinstance(pid, int) or pid <= 0 or pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+class RunFolder:
+    """An output folder claimed for one run; see the module docs. Use :meth:`claim`."""
+
+    def __init__(self, path: Path, command: str):
+        self.path = path
+        self.command = command
+        self.status: dict = {}
+
+    @classmethod
+    def claim(cls, out, command: str, *, overwrite: bool = False, protect=()) -> "RunFolder":
+        """Check ``out`` for ``command`` (refusing with an :class:`EbussimError` that says why and
+        what to do), clear it if ``overwrite`` and it carries a run marker, create it, and mark it
+        ``running``. ``protect``: folders (e.g. the scenario being run) ``out`` must not be."""
+        out = Path(out)
+        flag = "--overwrite"
+        if out.exists() and not out.is_dir():
+            raise ParameterError(f"--out {out}: is a file, not a folder; give a new or empty folder")
+        try:
+            res = out.resolve()
+        except OSError as e:
+            raise ParameterError(f"--out {out}: cannot be used ({e.strerror}); give a new or empty folder") from None
+        for p in protect:
+            p = Path(p).resolve()
+            if res == p or res in p.parents:
+                raise ParameterError(f"--out {out}: is the scenario folder {p} (or holds it); a run would overwrite "
+                                     "the scenario's files; give another --out")
+        if is_scenario_folder(out):
+            raise ParameterError(f"--out {out}: is a scenario folder (it has a .sumocfg or trips.csv); a run would "
+                                 "overwrite its files; give another --out")
+        if out.is_dir() and any(out.iterdir()):
+            st = read_status(out)
+            if st is None:
+                raise ParameterError(f"--out {out}: is not empty and holds no ebussim run ({MARKER} is missing); "
+                                     f"{flag} clears only a run folder: give a new or empty --out")
+            if not overwrite:
+                raise ParameterError(f"--out {out}: holds another run ({st.get('command', '?')}, status "
+                                     f"{st.get('status', '?')}); pass {flag} to replace it, or give another --out")
+            if st.get("status") == "running" and _alive(st.get("pid")):
+                raise ParameterError(f"--out {out}: a run (pid {st['pid']}) is still writing it; stop it first, "
+                                     "or give another --out")
+            _clear(out)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise ParameterError(f"--out {out}: cannot create the folder ({e.strerror}); give a writable folder") from None
+        rf = cls(out, command)
+        rf.status = {"status": "running", "command": command, "start_utc": _now(), "end_utc": None, "message": "",
+                     "pid": os.getpid()}
+        try:
+            rf._write()
+        except OSError as e:
+            raise ParameterError(f"--out {out}: cannot write into the folder ({e.strerror}); give a writable folder") from None
+        return rf
+
+    def update(self, **fields) -> None:
+        """Record more about the run in the marker (kept on every later status change)."""
+        self.status.update(fields)
+        self._write()
+
+    def finish(self, status: str, message: str = "") -> None:
+        if status not in STATUSES:
+            raise ValueError(f"status {status!r}: one of {STATUSES}")
+        self.status.update(status=status, end_utc=_now(), message=message)
+        self.status.pop("pid", None)
+        try:
+            self._write()
+        except OSError:  # the folder went away: the error that ends the run matters more
+            if status == "complete":
+                raise
+
+    def _write(self) -> None:
+        tmp = self.path / (MARKER + ".part")
+        tmp.write_text(json.dumps(self.status, indent=1, default=str))
+        os.replace(tmp, self.path / MARKER)  # never a half-written marker
+
+    @contextlib.contextmanager
+    def running(self):
+        """The run's body: signals stop it (status ``stopped``, :class:`RunStopped`), an error
+        marks it ``failed`` and propagates, a normal end marks it ``complete``."""
+        try:
+            with stop_signals():
+                yield self
+        except RunStopped as e:
+            self.finish("stopped", str(e))
+            raise
+        except KeyboardInterrupt as e:
+            name = e.args[0] if isinstance(e, Interrupted) else "SIGINT"
+            msg = f"{self.command} stopped by {name}; what was written is in {self.path}; status: stopped"
+            self.finish("stopped", msg)
+            raise RunStopped(msg) from None
+        except BaseException as e:
+            self.finish("failed", f"{type(e).__name__}: {e}")
+            raise
+        else:
+            self.finish("complete")
+
+
+def _clear(out: Path) -> None:
+    """Empty a run folder (only called on one that carries a run marker)."""
+    for p in out.iterdir():
+        if p.is_dir() and not p.is_symlink():
+            shutil.rmtree(p)
+        else:
+            p.unlink()
+
+
+@contextlib.contextmanager
+def stop_signals():
+    """For the body: SIGINT and SIGTERM raise :class:`Interrupted` (once; a second signal while
+    stopping is ignored); the old handlers come back after. Outside the main thread (where
+    Python cannot install handlers) it does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    state = {"fired": False}
+
+    def handler(signum, frame):
+        if state["fired"]:
+            return  # already stopping: let the cleanup finish
+        state["fired"] = True
+        raise Interrupted(signum)
+
+    old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+@contextlib.contextmanager
+def signals_blocked():
+    """Hold SIGINT and SIGTERM while child processes start: they inherit the mask and take over
+    the signals themselves (a child ignores SIGINT: the parent stops it), so a Ctrl-C in the
+    terminal cannot hit a child half-way through its start. Pending signals arrive after."""
+    sigs = {signal.SIGINT, signal.SIGTERM}
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, sigs)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def child_signals(on_term=None) -> None:
+    """First thing in a child process: SIGINT ignored (the terminal's Ctrl-C reaches the whole
+    process group; the parent decides), SIGTERM calls ``on_term`` (or ends the process), then the
+    signals the parent blocked while starting it are let through."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, (lambda s, f: on_term()) if on_term else signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+
+
+def die_with_parent(sig: int = signal.SIGTERM) -> None:
+    """Ask Linux to send ``sig`` to this process when its parent dies (best effort; elsewhere a no-op)."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(sig), 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+__all__ = ["MARKER", "STATUSES", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
+           "signals_blocked", "child_signals", "die_with_parent"]
