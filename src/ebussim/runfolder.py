@@ -165,8 +165,9 @@ class RunFolder:
             with stop_signals():
                 yield self
         except RunStopped as e:
-            self.finish("stopped", str(e))
-            raise
+            msg = str(e) if "status: stopped" in str(e) else f"{e}; status: stopped"
+            self.finish("stopped", msg)
+            raise RunStopped(msg) from None
         except KeyboardInterrupt as e:
             name = e.args[0] if isinstance(e, Interrupted) else "SIGINT"
             msg = f"{self.command} stopped by {name}; what was written is in {self.path}; status: stopped"

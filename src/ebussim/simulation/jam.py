@@ -11,8 +11,9 @@ simulated seconds (not every step: a check reads every vehicle once) and
 * counts the buses more than ``late_s`` behind the timetabled departure of their next stop;
 
 and returns a warning when one of these escalates (first at ``min_stuck`` stuck vehicles,
-``min_teleports`` teleports or one late bus, then each time a count doubles): one warning per
-escalation, not one per check. A bus standing still for ``abort_s`` or that far behind its
+``min_teleports`` teleports or ``min_late`` late buses, then each time a count doubles): one
+warning per escalation, not one per check (one late bus alone is a timetable tight for the
+network, as on Terre Haute's shapes network; the trip table shows its delay). A bus standing still for ``abort_s`` or that far behind its
 timetable cannot finish its block: :meth:`check` then raises a :class:`~ebussim.errors.SumoError`.
 """
 
@@ -36,6 +37,10 @@ def _clock(t: float) -> str:
     return f"{int(t // 3600):02d}:{int(t % 3600 // 60):02d}"
 
 
+def _span(s: float) -> str:
+    return f"{s / 60:g} min" if s >= 60 and s % 60 == 0 else f"{s:g} s"
+
+
 def _level(n: int, first: int) -> int:
     """0 below ``first``, then 1, 2, 3... each time ``n`` doubles."""
     return 0 if n < first else 1 + int(math.floor(math.log2(n / first)))
@@ -45,7 +50,7 @@ class JamWatch:
     """Watches one libsumo run (``ls``); ``buses`` maps SUMO vehicle ids to bus names."""
 
     def __init__(self, ls, buses: dict, *, every_s: float = EVERY_S, stuck_s: float = STUCK_S, late_s: float = LATE_S,
-                 abort_s: float = ABORT_S, min_stuck: int = 25, min_teleports: int = 25):
+                 abort_s: float = ABORT_S, min_stuck: int = 25, min_teleports: int = 25, min_late: int = 3):
         self.ls = ls
         self.buses = buses
         self.every_s = float(every_s)
@@ -54,6 +59,7 @@ class JamWatch:
         self.abort_s = float(abort_s)
         self.min_stuck = int(min_stuck)
         self.min_teleports = int(min_teleports)
+        self.min_late = int(min_late)
         self.next_s = -math.inf
         self.levels = (0, 0, 0)  # stuck, teleports, late buses: the highest warned
         self.worst_stuck = 0
@@ -90,17 +96,26 @@ class JamWatch:
                                 f"{behind / 60:.0f} min behind its timetable and cannot finish its block; "
                                 f"{len(stuck):,} vehicles stuck, {teleports:,} teleports: the network cannot carry this "
                                 "traffic (give less, e.g. --traffic none or a number of vehicles per hour)")
-        levels = (_level(len(stuck), self.min_stuck), _level(teleports, self.min_teleports), _level(len(late), 1))
+        levels = (_level(len(stuck), self.min_stuck), _level(teleports, self.min_teleports), _level(len(late), self.min_late))
         if not any(a > b for a, b in zip(levels, self.levels)):
             return None
         self.levels = tuple(max(a, b) for a, b in zip(levels, self.levels))
-        if edges:
-            edge, n = edges.most_common(1)[0]
-            worst = f" (worst edge {edge}, {n:,} vehicles)"
+        parts = []
+        if stuck or teleports:
+            head = f"traffic jam at {_clock(t)}: {len(stuck):,} vehicles stuck for over {_span(self.stuck_s)}"
+            if edges:
+                edge, n = edges.most_common(1)[0]
+                head += f" (worst edge {edge}, {n:,} vehicles)"
+            parts += [head, f"{teleports:,} teleports so far"]
         else:
-            worst = ""
-        return (f"traffic jam at {_clock(t)}: {len(stuck):,} vehicles stuck over {self.stuck_s / 60:.0f} min{worst}; "
-                f"{teleports:,} teleports so far; {len(late)} buses over {self.late_s / 60:.0f} min late")
+            parts.append(f"buses behind their timetable at {_clock(t)}")
+        if late:
+            behind, v = max(late)
+            parts.append(f"{len(late)} buses over {_span(self.late_s)} late (worst {self.buses[v]}, "
+                         f"{behind / 60:.0f} min)")
+        else:
+            parts.append(f"0 buses over {_span(self.late_s)} late")
+        return "; ".join(parts)
 
     def _buses_on_road(self):
         ids = self.ls.vehicle.getIDList()
