@@ -150,3 +150,23 @@ def test_a_signal_stops_optimise_and_its_pool_and_a_rerun_is_the_same(tmp_path, 
         s.pop("mc_wall_s"), s.pop("mc_s_per_1e5_variants")
     assert a == b
     assert json.loads((out / "run_status.json").read_text())["status"] == "complete"
+
+
+@pytest.mark.sumo
+def test_the_simulation_child_ends_when_its_parent_is_killed(tmp_path, th_day):
+    """SIGKILL cannot be handled: the child notices it lost its parent, flushes and ends; the
+    marker still says ``running`` for a dead pid, and --overwrite may clear it."""
+    out = tmp_path / "out"
+    proc = start(["simulate", TH, "--out", out, "--no-figures", "--quiet"], tmp_path / "stderr.txt")
+    wait_until(lambda: (out / "series_0001.parquet").exists(), "the second series chunk")
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=10)
+    wait_until(lambda: session_processes(proc.pid) == [], "the orphaned child to end", timeout_s=15)
+    chunks = sorted(out.glob("series_*.parquet"))
+    assert len(chunks) < len(list(th_day.glob("series_*.parquet"))) and not list(out.glob("*.part"))
+    st = json.loads((out / "run_status.json").read_text())
+    assert st["status"] == "running" and st["pid"] == proc.pid
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet", "--overwrite", "--end-s", "21600"),
+                   check=True, capture_output=True, env=env)
+    assert json.loads((out / "run_status.json").read_text())["status"] == "complete"
