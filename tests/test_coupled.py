@@ -32,3 +32,18 @@ def test_coupled_run_on_the_israel_example(tmp_path):
 def test_missing_config_is_a_clear_error(tmp_path):
     with pytest.raises(SumoError, match="no such SUMO configuration"):
         run_coupled(tmp_path / "nope.sumocfg", tmp_path / "out")
+
+
+def test_importing_libsumo_here_drops_its_pyarrow_version_notice_and_nothing_else():
+    """``import libsumo`` prints a notice when pyarrow's version differs from the libarrow it was
+    built with (a print, not a warning); ebussim's import filters that text only."""
+    import subprocess
+    import sys
+
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    code = ("import sys; sys.path.insert(0, %r); print('before')\n"
+            "from ebussim.simulation.session import import_libsumo; m = import_libsumo(); print('after', m.__name__)") % src
+    ours = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert ours.stdout.splitlines() == ["before", "after libsumo"] and "pyarrow" not in ours.stderr
+    plain = subprocess.run([sys.executable, "-c", "import libsumo"], capture_output=True, text=True, check=True)
+    assert all(ln.startswith(("Warning! pyarrow", " Try to uninstall pyarrow")) for ln in plain.stdout.splitlines())

@@ -672,7 +672,8 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
         changes, and near the reserve SOC every step is its own block). 1 = a kernel call per step.
     jam_watch : watch for gridlock (:class:`~ebussim.simulation.jam.JamWatch`; a dict gives its
         bounds): warnings come here as Python warnings, a bus that cannot finish its block
-        stops the run with a SumoError. False: no watch.
+        stops the run with a SumoError. False: no watch (the default for ``plugin`` False or
+        ``"read"``, the benchmark's baseline and floor).
 
     SIGINT/SIGTERM in this process (see :func:`ebussim.runfolder.stop_signals`) stop the child
     too: it flushes its series, and :class:`~ebussim.errors.RunStopped` says where it stopped.
@@ -703,6 +704,8 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     elif not isinstance(params, BusParameters) or params.n_buses != len(names):
         raise ParameterError(f"params: give BusParameters for the {len(names)} buses of {cfg.name} "
                              "(in the order of ebussim.simulation.coupled.scenario_buses)")
+    if plugin is not True and jam_watch is True:
+        jam_watch = False  # the benchmark's baseline and floor measure SUMO and the reading alone
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for old in list(out.glob("series_*.parquet")) + list(out.glob("series_*.part")):
