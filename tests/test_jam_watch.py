@@ -80,6 +80,7 @@ def test_late_buses_are_counted_against_their_next_stops_timetable():
     assert watch.check(t, 0) is None  # one or two late buses alone: a tight timetable, no warning
     ls.stops["bus_3"] = (t - 660, -1)
     w = watch.check(t + 60, 0)
+    assert w.startswith("buses behind their timetable at 02:47: 0 vehicles stuck")  # late, but no jam
     assert "3 buses over 10 min late (worst C002, 21 min)" in w
 
 

@@ -37,6 +37,10 @@ def _clock(t: float) -> str:
     return f"{int(t // 3600):02d}:{int(t % 3600 // 60):02d}"
 
 
+def _n(n: int, one: str, many: str | None = None) -> str:
+    return f"{n:,} {one if n == 1 else (many or one + 's')}"
+
+
 def _span(s: float) -> str:
     return f"{s / 60:g} min" if s >= 60 and s % 60 == 0 else f"{s:g} s"
 
@@ -100,22 +104,18 @@ class JamWatch:
         if not any(a > b for a, b in zip(levels, self.levels)):
             return None
         self.levels = tuple(max(a, b) for a, b in zip(levels, self.levels))
-        parts = []
-        if stuck or teleports:
-            head = f"traffic jam at {_clock(t)}: {len(stuck):,} vehicles stuck for over {_span(self.stuck_s)}"
-            if edges:
-                edge, n = edges.most_common(1)[0]
-                head += f" (worst edge {edge}, {n:,} vehicles)"
-            parts += [head, f"{teleports:,} teleports so far"]
-        else:
-            parts.append(f"buses behind their timetable at {_clock(t)}")
+        jam = levels[0] > 0 or levels[1] > 0
+        where = ""
+        if edges:
+            edge, n = edges.most_common(1)[0]
+            where = f" (worst edge {edge}, {_n(n, 'vehicle')})"
+        head = f"traffic jam at {_clock(t)}" if jam else f"buses behind their timetable at {_clock(t)}"
+        text = (f"{head}: {_n(len(stuck), 'vehicle')} stuck for over {_span(self.stuck_s)}{where}; "
+                f"{teleports:,} teleports so far; {_n(len(late), 'bus', 'buses')} over {_span(self.late_s)} late")
         if late:
             behind, v = max(late)
-            parts.append(f"{len(late)} buses over {_span(self.late_s)} late (worst {self.buses[v]}, "
-                         f"{behind / 60:.0f} min)")
-        else:
-            parts.append(f"0 buses over {_span(self.late_s)} late")
-        return "; ".join(parts)
+            text += f" (worst {self.buses[v]}, {behind / 60:.0f} min)"
+        return text
 
     def _buses_on_road(self):
         ids = self.ls.vehicle.getIDList()
