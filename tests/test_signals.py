@@ -170,3 +170,25 @@ def test_the_simulation_child_ends_when_its_parent_is_killed(tmp_path, th_day):
     subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet", "--overwrite", "--end-s", "21600"),
                    check=True, capture_output=True, env=env)
     assert json.loads((out / "run_status.json").read_text())["status"] == "complete"
+
+
+def test_an_interrupt_of_the_search_in_this_process_says_how_far_it_got():
+    """workers=1: the chunks run here; an interrupt between two of them is one RunStopped."""
+    from ebussim.errors import RunStopped
+    from ebussim.optimise.model import build_model
+    from ebussim.optimise.montecarlo import monte_carlo
+    from ebussim.optimise.network import virtual_network
+
+    model = build_model(virtual_network(3))
+    calls = []
+    evaluate = model.evaluate
+
+    def interrupted_second_time(*a, **k):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return evaluate(*a, **k)
+
+    model.evaluate = interrupted_second_time
+    with pytest.raises(RunStopped, match=r"^Monte-Carlo search stopped after 1,000 of 3,000 variants; no result written$"):
+        monte_carlo(model, 3000, chunk=1000, workers=1, progress=False)
