@@ -428,9 +428,16 @@ def cmd_simulate(args) -> int:
     s = r.summary
     figs = []
     if not args.no_figures:
-        series = read_series(r.folder)
-        figs = write_soc_figures(series, Path(r.folder) / "figures", trips=r.trips, overnight=r.overnight_soc,
-                                 reserve_soc=args.reserve_soc, stranded=r.stranded if len(r.stranded) else None)
+        from ebussim.runfolder import stop_signals
+
+        try:
+            with stop_signals():  # the run is complete; a signal now only leaves figures/ unfinished
+                series = read_series(r.folder)
+                figs = write_soc_figures(series, Path(r.folder) / "figures", trips=r.trips, overnight=r.overnight_soc,
+                                         reserve_soc=args.reserve_soc, stranded=r.stranded if len(r.stranded) else None)
+        except KeyboardInterrupt:
+            raise RunStopped(f"stopped while writing the SOC figures: the run in {r.folder} is complete, its figures/ "
+                             "is not") from None
     print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
     print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_kwh']:.1f} kWh, {s['revenue_kwh_per_km']:.3f} kWh/km; "
