@@ -20,6 +20,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 TH = ROOT / "sumo_networks" / "terre_haute_shapes"  # a whole day in about 5 s: 18 series chunks
+DAY = ["--end-s", "43200"]  # until noon: 8 chunks, enough to stop in the middle
 TABLES = ("trips.csv", "blocks.csv", "chargers.csv", "stranded.csv", "overnight.csv")
 SIGNALS = {"SIGINT": signal.SIGINT, "SIGTERM": signal.SIGTERM}
 
@@ -90,9 +91,9 @@ def check_stopped(proc, err_file: Path, out: Path, headline: str) -> str:
 
 @pytest.fixture(scope="module")
 def th_day(tmp_path_factory):
-    """Terre Haute's whole day, never interrupted."""
+    """Terre Haute's day until noon, never interrupted."""
     out = tmp_path_factory.mktemp("signals") / "whole"
-    subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet"), check=True, capture_output=True,
+    subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet", *DAY), check=True, capture_output=True,
                    env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
     return out
 
@@ -102,7 +103,7 @@ def th_day(tmp_path_factory):
 def test_a_signal_stops_simulate_and_its_child_and_a_rerun_is_the_same(tmp_path, th_day, name):
     out = tmp_path / "out"
     err = tmp_path / "stderr.txt"
-    proc = start(["simulate", TH, "--out", out, "--no-figures"], err)
+    proc = start(["simulate", TH, "--out", out, "--no-figures", *DAY], err)
     wait_until(lambda: (out / "series_0001.parquet").exists(), "the second series chunk")
     send(proc, name)
     last = check_stopped(proc, err, out, "simulation stopped at ")
@@ -114,10 +115,10 @@ def test_a_signal_stops_simulate_and_its_child_and_a_rerun_is_the_same(tmp_path,
         assert len(pd.read_parquet(c)) > 0
     # the rerun needs --overwrite, and then equals the uninterrupted day
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    again = subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet"), capture_output=True, text=True,
+    again = subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet", *DAY), capture_output=True, text=True,
                            env=env)
     assert again.returncode == 2 and "--overwrite" in again.stderr
-    subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet", "--overwrite"), check=True,
+    subprocess.run(ebussim("simulate", TH, "--out", out, "--no-figures", "--quiet", "--overwrite", *DAY), check=True,
                    capture_output=True, env=env)
     assert json.loads((out / "run_status.json").read_text())["status"] == "complete"
     for t in TABLES:
@@ -157,7 +158,7 @@ def test_the_simulation_child_ends_when_its_parent_is_killed(tmp_path, th_day):
     """SIGKILL cannot be handled: the child notices it lost its parent, flushes and ends; the
     marker still says ``running`` for a dead pid, and --overwrite may clear it."""
     out = tmp_path / "out"
-    proc = start(["simulate", TH, "--out", out, "--no-figures", "--quiet"], tmp_path / "stderr.txt")
+    proc = start(["simulate", TH, "--out", out, "--no-figures", "--quiet", *DAY], tmp_path / "stderr.txt")
     wait_until(lambda: (out / "series_0001.parquet").exists(), "the second series chunk")
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait(timeout=10)
