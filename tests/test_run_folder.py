@@ -177,3 +177,15 @@ def test_an_input_error_in_the_child_reaches_the_caller_as_itself(tmp_path):
     with pytest.raises(SumoError, match=r"^the simulation stopped at \d\d:\d\d: bus .* cannot finish its block"):
         simulate_day(ISRAEL, out, closure=False, jam_watch={"stuck_s": -1, "abort_s": -1})
     assert read_status(out)["status"] == "failed" and not (out / "error.log").exists()
+
+
+def test_overwrite_never_clears_a_folder_a_live_run_is_writing(tmp_path):
+    import os
+
+    out = tmp_path / "o"
+    rf = RunFolder.claim(out, "simulate")
+    rf.update(pid=os.getppid())  # as if another, living process had claimed it
+    (out / "series_0000.parquet").write_bytes(b"PAR1")
+    with pytest.raises(ParameterError, match=rf"a run \(pid {os.getppid()}\) is still writing it"):
+        RunFolder.claim(out, "simulate", overwrite=True)
+    assert (out / "series_0000.parquet").exists()
