@@ -734,9 +734,9 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
                         "(ebussim.simulation.coupled.read_series)") from None
     proc.join(timeout=30)
     if status == "stopped":
-        done = sorted(out.glob("series_*.parquet"))
-        raise RunStopped(f"simulation stopped at {clock(payload.get('time_s'))} simulated; {len(done)} series chunks "
-                         f"kept in {out}")
+        n = payload.get("chunks")  # the child's own count; a child killed while stopping sent none
+        n = len(list(out.glob("series_*.parquet"))) if n is None else n
+        raise RunStopped(f"simulation stopped at {clock(payload.get('time_s'))} simulated; {n} series chunks kept in {out}")
     if status != "ok":
         raise_child_failure(payload, cfg, out)
     buses, events, chargers_t, stranded, series, steps, begin, end, wall, kernel_s, dt, sumo_s = payload
