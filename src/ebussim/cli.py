@@ -496,7 +496,17 @@ def cmd_optimise(args) -> int:
     if args.routes and (args.network.startswith("virtual") or args.network.lower().endswith(".json") or scenario):
         raise ParameterError(f"--routes {' '.join(args.routes)}: only a GTFS feed has route ids to choose from; "
                              f"{args.network} is taken whole")
-    out = Path(args.out)
+    from ebussim.runfolder import RunFolder
+
+    rf = RunFolder.claim(args.out, "optimise", overwrite=args.overwrite)
+    with rf.running():
+        return _optimise(args, rf.path)
+
+
+def _optimise(args, out: Path) -> int:
+    from ebussim.optimise.study import RESULT_FILES, optimise_network
+    from ebussim.report.optimise_figures import write_optimise_figures
+
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")  # every problem of the network, each once
 
@@ -597,15 +607,25 @@ def cmd_simulate(args) -> int:
                              "every bus would start stranded; give a reserve below the SOC at pull-out")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic, traffic_seed=args.traffic_seed,
-                         vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
-                         ambient_c=args.ambient_c, progress=not args.quiet, end_s=args.end_s)
-    for w in caught:
-        print(f"warning: {w.message}", file=sys.stderr)
+        try:
+            r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic,
+                             traffic_seed=args.traffic_seed, vehicle_id=args.vehicle, soc_start=args.soc_start,
+                             reserve_soc=args.reserve_soc, seed=args.seed, ambient_c=args.ambient_c,
+                             progress=not args.quiet, end_s=args.end_s, overwrite=args.overwrite)
+        finally:  # a stopped or failed run's warnings (a jam) still reach the user
+            for w in caught:
+                print(f"warning: {w.message}", file=sys.stderr)
     s = r.summary
     figs = []
     if not args.no_figures:
-        figs = write_day_figures(r, reserve_soc=args.reserve_soc)
+        from ebussim.runfolder import stop_signals
+
+        try:
+            with stop_signals():  # the run is complete; a signal now only leaves figures/ unfinished
+                figs = write_day_figures(r, reserve_soc=args.reserve_soc)
+        except KeyboardInterrupt:
+            raise RunStopped(f"stopped while writing the SOC figures: the run in {r.folder} is complete, its figures/ "
+                             "is not") from None
     print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
     print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_needed_kwh']:.1f} kWh needed, "
@@ -746,7 +766,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     op = sub.add_parser("optimise", help="cheapest charging infrastructure: Monte-Carlo search and exact optimum")
     op.add_argument("network", help="virtual[:SEED] (a Figure 13-like grid), a network .json, or a GTFS feed (.zip or folder)")
-    op.add_argument("--out", required=True, help="folder for tables, figures and summary.json")
+    op.add_argument("--out", required=True, help="folder for tables, figures and summary.json (new or empty)")
+    op.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
     op.add_argument("--variants", type=_number(1, 10**10, integer=True), default=1_000_000, help="Monte-Carlo variants (default 1,000,000)")
     op.add_argument("--seed", type=_SEED, default=0, help="random seed (default 0); same seed, same result")
     op.add_argument("--chunk", type=_number(1, 10**8, integer=True), default=100_000, help="variants per chunk (default 100,000)")
@@ -796,7 +817,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     sm = sub.add_parser("simulate", help="a whole day in SUMO traffic: energy every step, charging, stranded buses, tables")
     sm.add_argument("scenario", help="scenario folder of `ebussim gtfs build` (or its .sumocfg)")
-    sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures")
+    sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures "
+                    "(new or empty)")
+    sm.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
     sm.add_argument("--traffic", help="background traffic: none, light, heavy or vehicles per hour (default: as built)")
     sm.add_argument("--traffic-seed", type=_SEED, default=None, help="seed of regenerated traffic (default: --seed)")
     sm.add_argument("--chargers", metavar="JSON", help="chargers at stops and the depot (default: none at stops; "
