@@ -104,13 +104,13 @@ def test_a_signal_stops_simulate_and_its_child_and_a_rerun_is_the_same(tmp_path,
     out = tmp_path / "out"
     err = tmp_path / "stderr.txt"
     proc = start(["simulate", TH, "--out", out, "--no-figures", *DAY], err)
-    wait_until(lambda: (out / "series_0001.parquet").exists(), "the second series chunk")
+    wait_until(lambda: (out / "series" / "part-000001.parquet").exists(), "the second series chunk")
     send(proc, name)
     last = check_stopped(proc, err, out, "simulation stopped at ")
-    chunks = sorted(out.glob("series_*.parquet"))
+    chunks = sorted(out.glob("series/part-*.parquet"))
     assert f"; {len(chunks)} series chunks kept in {out}" in last
-    assert len(chunks) < len(list(th_day.glob("series_*.parquet"))), "stopped before the end of the day"
-    assert not list(out.glob("*.part")) and not (out / "summary.json").exists()
+    assert len(chunks) < len(list(th_day.glob("series/part-*.parquet"))), "stopped before the end of the day"
+    assert not list(out.glob("series/.part-*")) and not (out / "summary.json").exists()
     for c in chunks:  # every chunk kept is whole and readable
         assert len(pd.read_parquet(c)) > 0
     # the rerun needs --overwrite, and then equals the uninterrupted day
@@ -123,7 +123,7 @@ def test_a_signal_stops_simulate_and_its_child_and_a_rerun_is_the_same(tmp_path,
     assert json.loads((out / "run_status.json").read_text())["status"] == "complete"
     for t in TABLES:
         pd.testing.assert_frame_equal(pd.read_csv(out / t), pd.read_csv(th_day / t), check_exact=True)
-    assert len(list(out.glob("series_*.parquet"))) == len(list(th_day.glob("series_*.parquet")))
+    assert len(list(out.glob("series/part-*.parquet"))) == len(list(th_day.glob("series/part-*.parquet")))
 
 
 OPT = ["optimise", "virtual", "--workers", "2", "--seed", "3"]
@@ -135,7 +135,11 @@ def test_a_signal_stops_optimise_and_its_pool_and_a_rerun_is_the_same(tmp_path, 
     out = tmp_path / "out"
     err = tmp_path / "stderr.txt"
     proc = start([*OPT, "--variants", "2000000", "--out", out], err)
-    wait_until(lambda: "Monte-Carlo [" in err.read_text(), "the first chunk's progress")
+    # The pool's workers are up (progress lines reach a log only every few seconds, and the
+    # search may be half done by then): the signal falls while chunks are being computed.
+    # (forked workers: the parent and two more processes in the session)
+    wait_until(lambda: len(session_processes(proc.pid)) >= 3, "the pool's two workers")
+    time.sleep(0.3)
     send(proc, name)
     last = check_stopped(proc, err, out, "Monte-Carlo search stopped after ")
     assert "of 2,000,000 variants" in last
@@ -159,12 +163,12 @@ def test_the_simulation_child_ends_when_its_parent_is_killed(tmp_path, th_day):
     marker still says ``running`` for a dead pid, and --overwrite may clear it."""
     out = tmp_path / "out"
     proc = start(["simulate", TH, "--out", out, "--no-figures", "--quiet", *DAY], tmp_path / "stderr.txt")
-    wait_until(lambda: (out / "series_0001.parquet").exists(), "the second series chunk")
+    wait_until(lambda: (out / "series" / "part-000001.parquet").exists(), "the second series chunk")
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait(timeout=10)
     wait_until(lambda: session_processes(proc.pid) == [], "the orphaned child to end", timeout_s=15)
-    chunks = sorted(out.glob("series_*.parquet"))
-    assert len(chunks) < len(list(th_day.glob("series_*.parquet"))) and not list(out.glob("*.part"))
+    chunks = sorted(out.glob("series/part-*.parquet"))
+    assert len(chunks) < len(list(th_day.glob("series/part-*.parquet"))) and not list(out.glob("series/.part-*"))
     st = json.loads((out / "run_status.json").read_text())
     assert st["status"] == "running" and st["pid"] == proc.pid
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
