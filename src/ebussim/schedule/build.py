@@ -93,7 +93,7 @@ def build_gtfs_scenario(
         points, e.g. the road from the depot to a terminal (the depot must lie on a bus road;
         see :func:`ebussim.network.network_from_shapes`). An OSM network has its own roads.
     vehicle : catalogue bus of the fleet: its vType carries SUMO's Energy-model parameters mapped
-        from the catalogue (:func:`ebussim.validation.sumo_energy.sumo_compatible`) and its length.
+        from the catalogue (:func:`ebussim.schedule.vtype.sumo_compatible`) and its length.
     max_deadhead_m : a bus may end one trip and start the next at another stop this close (as
         the crow flies; opposite sides of a terminal often have two stop ids), driving empty
         between them on the network.
@@ -154,7 +154,7 @@ def build_gtfs_scenario(
         # Our own projection of the net's geo reference (pyproj on the net's proj string, like sumolib's).
         x, y = NetProjection.from_net(nb.net()).to_xy(float(depot_lonlat[0]), float(depot_lonlat[1]))
         depot_xy = (float(x), float(y))
-    from ebussim.validation.sumo_energy import sumo_compatible
+    from ebussim.schedule.vtype import sumo_compatible
     from ebussim.vehicle import get_vehicle
 
     veh = get_vehicle(vehicle)

@@ -8,44 +8,13 @@ the step and ``v0 = v - a dt`` (``--compute-a``: ``a = v(t) - v(t-1)``), it book
     P_el = P / propulsionEfficiency  if P > 0  else  P * recuperationEfficiency
     E [Wh] = (P_el + constantPowerIntake) dt / 3600
 
-(radial drag is 0 here: the offline tool knows no heading). :func:`sumo_compatible` maps one
-ebussim bus onto both sides: a SUMO vType, and kernel parameters and options that make the same
-assumptions, so that any remaining difference comes from the equations, not from the set-up.
+(radial drag is 0 here: the offline tool knows no heading). :func:`sumo_compatible` (from
+:mod:`ebussim.schedule.vtype`) maps one ebussim bus onto both sides: a SUMO vType, and kernel
+parameters and options that make the same assumptions, so that any remaining difference comes from
+the equations, not from the set-up.
 
-Parameter mapping (SUMO vType  <->  ebussim kernel)
-----------------------------------------------------
-
-=============================  ===================================================================
-SUMO vType                     ebussim (``BusParameters`` / ``KernelOptions``)
-=============================  ===================================================================
-``emissionClass``              ``Energy/unknown`` (``vClass="bus"``)
-``mass`` (attribute)           ``mass_kg`` = ``empty_mass_kg`` + passengers x ``passenger_mass_kg``
-                               (``passengers=None``: the vehicle's full load)
-``rotatingMass``               ``rotating_mass_kg`` = ``rotating_mass_factor`` x ``empty_mass_kg``
-``frontSurfaceArea``           ``frontal_area_m2``
-``airDragCoefficient``         ``drag_coefficient``
-``rollDragCoefficient``        ``rolling_coefficient`` (constant; ``speed_dependent_rolling=False``).
-                               SUMO books ``c_rr m g``, ebussim ``c_rr m g cos(slope)``: see
-                               ``rolling_cos_kwh`` in :func:`compare`
-``radialDragCoefficient``      0 (ebussim has no cornering resistance)
-``constantPowerIntake``        ``auxiliary_power_w`` + HVAC electric power at ``ambient_c``; on our
-                               side that sum becomes ``auxiliary_power_w`` and HVAC is switched off
-                               (``hvac_max_thermal_power_w = 0``), so both add the same constant
-                               after the efficiency step
-``propulsionEfficiency``       ``drivetrain_efficiency`` (no ``efficiency_map``)
-``recuperationEfficiency``     ``regen_efficiency``; ``regen_share = 1``, ``regen_min_speed_mps = 0``
-                               (SUMO recovers all braking power at every speed)
-air density 1.2041 (fixed)     ``KernelOptions.air_density_kg_per_m3 = 1.2041``
-g = 9.80665 (fixed)            ``KernelOptions.gravity_mps2 = 9.80665``
-resistances at ``v(t)``        ``KernelOptions.resistance_speed = "end"`` (inertia is exact in both:
-                               ``1/2 (m + m_rot)(v1^2 - v0^2)``)
-no motor / regen limits        ``KernelOptions.unlimited_powertrain = True``
-no battery                     ideal battery: ``internal_resistance_ohm = 0``, OCV constant (the
-                               vehicle's OCV at SOC 0.5), C-rate limits infinite,
-                               ``cv_start_soc = soc_max = 1``, ``soc_min = 0``,
-                               ``charging = "linear"``, start at SOC 0.5; :func:`compare` checks that
-                               nothing was curtailed
-=============================  ===================================================================
+Parameter mapping: :mod:`ebussim.schedule.vtype` (the table in its docstring). It lives with the
+scenario writer, which puts the vType into every scenario; this module, the test oracle, imports it.
 
 What is compared: SUMO's per-row ``electricity`` [Wh] against our battery terminal energy per
 step, ``terminal_power_w dt / 3600`` (with R = 0 this is traction / eta - regen x eta + aux).
@@ -68,26 +37,26 @@ parser checks that shape and takes the last column.
 
 from __future__ import annotations
 
-import math
 import os
 import subprocess
 import tempfile
-from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
 from ebussim.constants import J_PER_KWH, J_PER_WH
-from ebussim.energy import BusParameters, KernelOptions, auxiliary_power_w, run_trace
-from ebussim.energy.battery import interpolate_ocv_v
+from ebussim.energy import BusParameters, run_trace
 from ebussim.errors import ParameterError, SumoError, TraceError
+from ebussim.schedule.vtype import (  # noqa: F401  (re-exported: ebussim.validation.sumo_compatible, ...)
+    SUMO_AIR_DENSITY_KG_PER_M3,
+    SUMO_GRAVITY_MPS2,
+    SumoCompatible,
+    one_bus_values,
+    sumo_compatible,
+)
 from ebussim.sumo import sumo_binary, sumo_home  # noqa: F401  (re-exported: ebussim.validation.sumo_home)
 from ebussim.trace import Trace
 from ebussim.vehicle import Vehicle
-
-#: SUMO's fixed constants in its Energy model (1.28).
-SUMO_AIR_DENSITY_KG_PER_M3 = 1.2041
-SUMO_GRAVITY_MPS2 = 9.80665
 
 #: Columns of ``emissionsDrivingCycle``'s timeline output (SUMO 1.28).
 _OUTPUT_COLUMNS = ("time", "speed", "acceleration", "slope", "CO", "CO2", "HC", "NOx", "PMx", "fuel", "electricity")
@@ -95,166 +64,6 @@ _OUTPUT_COLUMNS = ("time", "speed", "acceleration", "slope", "CO", "CO2", "HC", 
 
 def _fmt(x: float) -> str:
     return repr(float(x))
-
-
-@dataclass(frozen=True)
-class SumoCompatible:
-    """One bus mapped onto SUMO's Energy model and onto our kernel with SUMO's assumptions.
-
-    ``vtype`` is an lxml ``<additional>`` element holding one ``<vType>`` (id ``vtype_id``);
-    ``params``/``options``/``soc_start`` run our kernel under the same assumptions; ``mapping``
-    lists, row by row, which SUMO value comes from which ebussim value.
-    """
-
-    vtype: object
-    vtype_id: str
-    params: BusParameters
-    options: KernelOptions
-    soc_start: float
-    mapping: tuple
-
-    def xml(self) -> bytes:
-        from lxml import etree
-
-        return etree.tostring(self.vtype, pretty_print=True, xml_declaration=True, encoding="UTF-8")
-
-    def write(self, path) -> Path:
-        """Write the vType as a SUMO additional file; returns the path."""
-        path = Path(path)
-        path.write_bytes(self.xml())
-        return path
-
-    def mapping_table(self):
-        """The mapping as a DataFrame (sumo, sumo_value, ebussim, ebussim_value, note)."""
-        import pandas as pd
-
-        return pd.DataFrame(list(self.mapping))
-
-
-def _single(params: BusParameters) -> dict:
-    if params.n_buses != 1:
-        raise ParameterError(f"sumo_compatible: give one bus, got BusParameters for {params.n_buses}")
-    return {f.name: np.array(getattr(params, f.name), dtype=float) for f in fields(params) if f.name != "efficiency_map"}
-
-
-def sumo_compatible(
-    vehicle: Vehicle | BusParameters,
-    passengers: float | None = None,
-    *,
-    ambient_c: float = 20.0,
-    vtype_id: str = "ebus",
-) -> SumoCompatible:
-    """Map a bus onto a SUMO ``Energy/unknown`` vType and onto our kernel with SUMO's assumptions.
-
-    Parameters
-    ----------
-    vehicle : Vehicle or BusParameters
-        A catalogue vehicle, or kernel parameters of one bus (its ``mass_kg`` then already
-        includes the passengers and ``passengers`` must be None).
-    passengers : number of passengers for a Vehicle; ``None`` = fully loaded.
-    ambient_c : ambient temperature [degC] at which HVAC is folded into SUMO's constant power.
-    vtype_id : id of the SUMO vType.
-
-    Returns
-    -------
-    SumoCompatible
-        see the module docstring for the mapping table.
-    """
-    from lxml import etree
-
-    if isinstance(vehicle, Vehicle):
-        base = vehicle.bus_parameters(passengers)
-        source = vehicle.vehicle_id
-    elif isinstance(vehicle, BusParameters):
-        if passengers is not None:
-            raise ParameterError("sumo_compatible: passengers only applies to a Vehicle; BusParameters carry mass_kg already")
-        base = vehicle
-        source = "BusParameters"
-    else:
-        raise ParameterError(f"sumo_compatible: expected a Vehicle or BusParameters, got {type(vehicle).__name__}")
-    if not (isinstance(ambient_c, (int, float)) and math.isfinite(ambient_c)):
-        raise ParameterError(f"sumo_compatible: ambient_c = {ambient_c!r}: give a temperature in degC")
-    v = _single(base)
-    aux_w = float(
-        auxiliary_power_w(
-            float(ambient_c),
-            base_power_w=v["auxiliary_power_w"][0],
-            ua_w_per_k=v["hvac_ua_w_per_k"][0],
-            heating_setpoint_c=v["heating_setpoint_c"][0],
-            cooling_setpoint_c=v["cooling_setpoint_c"][0],
-            max_thermal_power_w=v["hvac_max_thermal_power_w"][0],
-            heating_cop=v["heating_cop"][0],
-            cooling_cop=v["cooling_cop"][0],
-        )
-    )
-    ocv_nominal = float(interpolate_ocv_v(np.array([0.5]), v["ocv_table_v"])[0])
-    k = v["ocv_table_v"].shape[-1]
-
-    ours = dict(v)
-    ours.update(
-        regen_share=np.ones(1),
-        regen_min_speed_mps=np.zeros(1),
-        auxiliary_power_w=np.array([aux_w]),
-        hvac_max_thermal_power_w=np.zeros(1),
-        internal_resistance_ohm=np.zeros(1),
-        ocv_table_v=np.full((1, k), ocv_nominal),
-        max_discharge_power_w=np.array([np.inf]),
-        max_charge_power_w=np.array([np.inf]),
-        cv_start_soc=np.ones(1),
-        soc_min=np.zeros(1),
-        soc_max=np.ones(1),
-    )
-    params = BusParameters.from_values(n_buses=1, efficiency_map=None, **ours)
-    options = KernelOptions(
-        resistance_speed="end",
-        speed_dependent_rolling=False,
-        charging="linear",
-        unlimited_powertrain=True,
-        air_density_kg_per_m3=SUMO_AIR_DENSITY_KG_PER_M3,
-        gravity_mps2=SUMO_GRAVITY_MPS2,
-    )
-
-    mass = float(params.mass_kg[0])
-    sumo_params = [
-        ("frontSurfaceArea", float(params.frontal_area_m2[0]), "frontal_area_m2", ""),
-        ("airDragCoefficient", float(params.drag_coefficient[0]), "drag_coefficient", ""),
-        ("rotatingMass", float(params.rotating_mass_kg[0]), "rotating_mass_kg", "rotating_mass_factor x empty_mass_kg"),
-        ("rollDragCoefficient", float(params.rolling_coefficient[0]), "rolling_coefficient",
-         "SUMO: no cos(slope) on rolling"),
-        ("radialDragCoefficient", 0.0, "-", "no cornering resistance in ebussim"),
-        ("constantPowerIntake", aux_w, "auxiliary_power_w",
-         f"base + HVAC at {ambient_c:g} degC; HVAC then off on our side; added after efficiency"),
-        ("propulsionEfficiency", float(params.drivetrain_efficiency[0]), "drivetrain_efficiency", "no efficiency map"),
-        ("recuperationEfficiency", float(params.regen_efficiency[0]), "regen_efficiency",
-         "regen_share -> 1, regen_min_speed_mps -> 0, regen limits off"),
-    ]
-    root = etree.Element("additional")
-    vt = etree.SubElement(
-        root, "vType", id=vtype_id, vClass="bus", emissionClass="Energy/unknown", mass=_fmt(mass)
-    )
-    for key, value, _, _ in sumo_params:
-        etree.SubElement(vt, "param", key=key, value=_fmt(value))
-
-    mapping = [
-        {"sumo": "vType@mass", "sumo_value": mass, "ebussim": "mass_kg", "ebussim_value": mass,
-         "note": f"{source}: empty mass + passengers ({'full load' if passengers is None else passengers})"},
-    ]
-    for key, value, ours_name, note in sumo_params:
-        mapping.append({"sumo": key, "sumo_value": value, "ebussim": ours_name, "ebussim_value": value, "note": note})
-    mapping += [
-        {"sumo": "air density (fixed)", "sumo_value": SUMO_AIR_DENSITY_KG_PER_M3, "ebussim": "options.air_density_kg_per_m3",
-         "ebussim_value": options.air_density_kg_per_m3, "note": ""},
-        {"sumo": "g (fixed)", "sumo_value": SUMO_GRAVITY_MPS2, "ebussim": "options.gravity_mps2",
-         "ebussim_value": options.gravity_mps2, "note": ""},
-        {"sumo": "resistances at v(t)", "sumo_value": "end", "ebussim": "options.resistance_speed",
-         "ebussim_value": options.resistance_speed, "note": "inertia exact on both sides"},
-        {"sumo": "no powertrain limits", "sumo_value": "-", "ebussim": "options.unlimited_powertrain",
-         "ebussim_value": True, "note": ""},
-        {"sumo": "no battery", "sumo_value": "-", "ebussim": "ideal battery",
-         "ebussim_value": f"R=0, OCV {ocv_nominal:g} V constant, C-rate inf, linear charging, SOC 0.5",
-         "note": "compare() checks nothing is curtailed"},
-    ]
-    return SumoCompatible(root, vtype_id, params, options, 0.5, tuple(mapping))
 
 
 def _vtype_root_and_id(vtype):
@@ -379,7 +188,7 @@ def our_step_energy_wh(trace: Trace, compatible: SumoCompatible, slope_deg=0.0, 
 
 
 def _with(params: BusParameters, **over) -> BusParameters:
-    v = _single(params)
+    v = one_bus_values(params)
     for name, value in over.items():
         if name not in v:
             raise ParameterError(f"our_overrides: unknown parameter {name!r}; known: {', '.join(v)}")
