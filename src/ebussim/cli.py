@@ -1,4 +1,4 @@
-"""Command line: ``ebussim demo | vehicles | cycle | drive | profile | optimise | gtfs``.
+"""Command line: ``ebussim demo | examples | vehicles | cycle | drive | profile | optimise | gtfs``.
 
 The argparse Namespace stops here: commands call the library with plain arguments.
 """
@@ -470,6 +470,7 @@ def cmd_demo(args) -> int:
     if not args.no_day:
         _demo_day(args.out)
     print("Next: `ebussim cycle SORT2 --vehicle solaris_urbino12_platon --out sort2.parquet`, "
+          "`ebussim examples --out sumo_networks` (a copy of the shipped scenarios), "
           "`ebussim simulate sumo_networks/terre_haute_shapes --out th/`")
     return 0
 
@@ -478,19 +479,17 @@ def _demo_day(out) -> None:
     """The reference case study's whole day in SUMO, next to the reference's results."""
     import tempfile
 
-    from ebussim.day.reference import CASE_STUDY, run_case_study
+    from ebussim.day.reference import case_study_folder, run_case_study
 
-    if not (CASE_STUDY / "scenario.sumocfg").is_file():
-        print(f"\n(the case-study scenario is in the source tree's sumo_networks/, not found at {CASE_STUDY}; "
-              "install with `pip install -e .` from a checkout to run it)")
-        return
-    print("\nThe reference case study's full day in SUMO (sumo_networks/platon_case_study: 5 buses, "
+    # The shipped copy, installed or in the checkout; a missing one is an install fault and fails the demo.
+    folder_in = case_study_folder()
+    print(f"\nThe reference case study's full day in SUMO ({folder_in}: 5 buses, "
           "18 round trips each, 120 kW at terminal 1, 30 kW overnight):")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out) if out else Path(tmp) / "case_study"
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            table, r = run_case_study(folder)
+            table, r = run_case_study(folder, scenario=folder_in)
         if out:
             from ebussim.report.day_figure import write_soc_figures
             from ebussim.simulation.coupled import read_series
@@ -502,6 +501,28 @@ def _demo_day(out) -> None:
     print(table.to_string(float_format=lambda x: f"{x:.3f}"))
     if out:
         print(f"tables, series and SOC figures (the reference's Figure 6) -> {out}/")
+
+
+def cmd_examples(args) -> int:
+    """List the shipped example scenarios, or copy them (all, or the named ones) into ``--out``."""
+    from ebussim.examples import copy_examples, examples_root, list_examples
+
+    if args.out is None:
+        if args.names:
+            from ebussim.errors import ParameterError
+
+            raise ParameterError(f"examples {' '.join(args.names)}: naming examples copies them; give --out DIR")
+        print(f"shipped example scenarios (in {examples_root()}):")
+        for ex in list_examples():
+            print(f"  {ex.name:<20} {ex.title}")
+        print("copy them out with `ebussim examples --out sumo_networks` (or name some), then "
+              "`ebussim simulate sumo_networks/NAME --out run/`")
+        return 0
+    folders = copy_examples(args.out, args.names)
+    for f in folders:
+        print(f"{f}/")
+    print(f"{len(folders)} example scenario(s) copied from {examples_root()} to {args.out}/")
+    return 0
 
 
 def _add_run_options(p) -> None:
@@ -525,6 +546,11 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--out", help="keep the case-study day's tables, series and SOC figures here")
     d.add_argument("--no-day", action="store_true", help="the cycles only, no SUMO run")
     d.set_defaults(func=cmd_demo)
+
+    ex = sub.add_parser("examples", help="list the shipped example scenarios, or copy them out of the install (--out)")
+    ex.add_argument("names", nargs="*", metavar="NAME", help="copy only these (default: all)")
+    ex.add_argument("--out", metavar="DIR", help="copy the scenarios into DIR/NAME/ (existing folders are not overwritten)")
+    ex.set_defaults(func=cmd_examples)
 
     v = sub.add_parser("vehicles", help="list the vehicle catalogue")
     v.add_argument("--show", metavar="ID", help="every parameter of one vehicle with its source")

@@ -16,8 +16,22 @@ import pandas as pd
 REFERENCE = {"min_soc_pct": 67.0, "kwh_per_km": 1.18, "soc_drop_per_one_way_pct": 2.7, "regen_share_pct": 55.0,
              "overnight_h": 2.4}
 
-#: Where the scenario is in a source checkout (``pip install -e .``, as the README installs).
-CASE_STUDY = Path(__file__).resolve().parents[3] / "sumo_networks" / "platon_case_study"
+#: The shipped example that is the case study (:mod:`ebussim.examples` finds it, installed or in a checkout).
+CASE_STUDY_NAME = "platon_case_study"
+
+
+def case_study_folder() -> Path:
+    """The shipped case-study scenario folder (installed package data, else the checkout's ``sumo_networks/``)."""
+    from ebussim.examples import example_path
+
+    return example_path(CASE_STUDY_NAME)
+
+
+def __getattr__(name):
+    # ``CASE_STUDY`` is looked up when used, so that importing this module never fails on a missing example.
+    if name == "CASE_STUDY":
+        return case_study_folder()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def compare(result) -> pd.DataFrame:
@@ -35,10 +49,13 @@ def compare(result) -> pd.DataFrame:
     return table
 
 
-def run_case_study(out_dir, *, scenario=CASE_STUDY, traffic=None, seed: int = 42, **kw):
-    """Run the case study's day (its own ``chargers.json``); returns (comparison table, DayResult)."""
+def run_case_study(out_dir, *, scenario=None, traffic=None, seed: int = 42, **kw):
+    """Run the case study's day (its own ``chargers.json``); returns (comparison table, DayResult).
+
+    ``scenario``: another copy of the case-study folder (default: the shipped one).
+    """
     from ebussim.day.run import simulate_day
 
-    scenario = Path(scenario)
+    scenario = case_study_folder() if scenario is None else Path(scenario)
     r = simulate_day(scenario, out_dir, chargers=scenario / "chargers.json", traffic=traffic, seed=seed, **kw)
     return compare(r), r
