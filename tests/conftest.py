@@ -58,6 +58,7 @@ SLOW = {
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s
+    "test_install.py": {"test_wheel_and_sdist_ship_the_examples"},  # 8-10 s (builds an sdist and a wheel)
     "test_network_osm.py": {"build_and_progress",  # 11.8 s
                             "test_osm_net_is_cropped_bus_only_and_loads_in_sumo",  # 6.5 s
                             "test_elevation_reaches_the_osm_nodes"},  # 4.3-4.6 s
