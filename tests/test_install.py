@@ -1,7 +1,8 @@
 """Installed, not only checked out: the shipped examples in the built package, and where the code finds them.
 
 The wheel test builds an sdist and a wheel from it (the path ``python -m build`` takes; ``pip install .``
-builds the same wheel in place) from a copy of the build inputs, and reads the wheel's listing. That a
+builds the same wheel in place) from a copy of the build inputs, and reads the wheel's listing; like any
+install, pip fetches the build requirements (setuptools, wheel) into its isolated build env. That a
 fresh venv's non-editable install runs ``ebussim demo`` is checked by ``.ci/run`` (it installs every
 dependency, too slow for a test).
 """
@@ -59,7 +60,9 @@ def located(monkeypatch, tmp_path):
 
 
 def test_the_checkout_examples_are_found_from_a_checkout():
-    # Run from the source tree (PYTHONPATH=src or an editable install): no package copy, the checkout's folder.
+    if ROOT / "src" not in Path(examples.__file__).resolve().parents:
+        pytest.skip(f"ebussim is imported from an install ({examples.__file__}), not from this checkout's src/")
+    # From the source tree (PYTHONPATH=src or an editable install) there is no second copy: the checkout's folder.
     assert not examples.INSTALLED.exists()
     assert examples.examples_root() == SOURCE
     expected = sorted(p.parent.name for p in SOURCE.glob("*/scenario.sumocfg"))
