@@ -160,3 +160,12 @@ def test_wheel_and_sdist_ship_the_examples(tmp_path):
                                  f"not in the checkout: {sorted(set(shipped) - set(expected))}")
     assert "ebussim/examples.py" in names and "ebussim/data/vehicles.csv" in names
     assert not [n for n in names if n.endswith(".out.xml")]
+
+
+def test_a_missing_case_study_fails_the_demo_instead_of_a_note(located, capsys):
+    # It printed "not found" and exited 0, which a CI run of a broken install would take for success.
+    from ebussim import cli
+
+    with pytest.raises(InternalError, match="example scenarios are missing"):
+        cli._demo_day(None)
+    assert "180 of 180" not in capsys.readouterr().out

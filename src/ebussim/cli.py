@@ -482,14 +482,14 @@ def _demo_day(out) -> None:
     from ebussim.day.reference import case_study_folder, run_case_study
 
     # The shipped copy, installed or in the checkout; a missing one is an install fault and fails the demo.
-    folder_in = case_study_folder()
-    print(f"\nThe reference case study's full day in SUMO ({folder_in}: 5 buses, "
+    shipped = case_study_folder()
+    print(f"\nThe reference case study's full day in SUMO ({shipped}: 5 buses, "
           "18 round trips each, 120 kW at terminal 1, 30 kW overnight):")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out) if out else Path(tmp) / "case_study"
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            table, r = run_case_study(folder, scenario=folder_in)
+            table, r = run_case_study(folder)
         if out:
             from ebussim.report.day_figure import write_soc_figures
             from ebussim.simulation.coupled import read_series
