@@ -58,3 +58,7 @@ class RunStopped(Exception):
     Not an input error and not a bug: the command line prints its message on one line and
     exits 130.
     """
+
+
+class ScenarioError(EbussimError):
+    """A scenario folder (its sumocfg, net, route or additional files, or a table) is missing or unreadable."""

@@ -444,18 +444,20 @@ def charging_candidates(net: Network, max_per_line: int = 12) -> dict:
 
 def resolve_network(spec: str, routes=None, **gtfs_kwargs) -> Network:
     """A network from a command-line argument: ``virtual`` or ``virtual:SEED``, a JSON network
-    file, a SUMO scenario folder of ``ebussim gtfs build``, or a GTFS feed (folder or .zip;
+    file, a SUMO scenario folder of ``ebussim gtfs build`` (or its .sumocfg), or a GTFS feed (folder or .zip;
     ``routes`` limits it to some route ids)."""
     if spec == "virtual" or spec.startswith("virtual:"):
         seed = spec.partition(":")[2] or "0"
         if not seed.isdigit():
             raise NetworkError(f"{spec!r}: give virtual or virtual:SEED with a whole-number seed")
         return virtual_network(int(seed))
+    from ebussim.schedule.folder import is_scenario, read_scenario
+
     path = Path(spec)
     if path.suffix.lower() == ".json":
         return read_network(path)
-    if path.is_dir() and any(path.glob("*.sumocfg")):
-        return network_from_scenario(path)
+    if is_scenario(path):
+        return network_from_scenario(read_scenario(path))
     if path.is_dir() or path.suffix.lower() == ".zip":
         from ebussim.gtfs import read_feed
 
@@ -463,9 +465,12 @@ def resolve_network(spec: str, routes=None, **gtfs_kwargs) -> Network:
     raise NetworkError(f"{spec!r}: not a network; give virtual[:SEED], a .json network file or a GTFS feed (.zip or folder)")
 
 
-def network_from_scenario(folder, *, layover_h: float = 5 / 60, energy_kwh_per_km: float = 1.31,
+def network_from_scenario(scenario, *, layover_h: float = 5 / 60, energy_kwh_per_km: float = 1.31,
                           energy_kwh_per_km_per_kwh: float = 0.0) -> Network:
     """Lines of a SUMO scenario written by ``ebussim gtfs build`` (the buses' routes on the net).
+
+    scenario : a :class:`~ebussim.schedule.folder.Scenario`, or its folder (or sumocfg), read
+        with :func:`~ebussim.schedule.folder.read_scenario`.
 
     Per GTFS route, the most common stop pattern of its trips, with distances along the roads
     the buses really drive in SUMO (the route edges up to each busStop), coordinates from the
@@ -473,26 +478,27 @@ def network_from_scenario(folder, *, layover_h: float = 5 / 60, energy_kwh_per_k
     plus a layover per end; loops once).
     """
     import sumolib
-    from lxml import etree
 
     import pandas as pd
 
-    folder = Path(folder)
-    nets = sorted(folder.glob("*.net.xml")) + sorted(folder.glob("*.net.xml.gz"))
-    need = [folder / "trips.csv", folder / "buses.rou.xml", folder / "stops.add.xml"]
-    if not nets or not all(p.is_file() for p in need):
-        raise NetworkError(f"{folder}: not a scenario folder of `ebussim gtfs build` (needs a .net.xml, trips.csv, buses.rou.xml, stops.add.xml)")
-    net = sumolib.net.readNet(str(nets[0]), withInternal=True)
-    trips = pd.read_csv(folder / "trips.csv", dtype={"trip_id": str, "route_id": str})
-    bus_stops = {}
-    for el in etree.parse(str(folder / "stops.add.xml")).getroot().iter("busStop"):
-        stop_id = el.get("id").rsplit("@", 1)[0]
-        bus_stops[el.get("id")] = (stop_id, el.get("lane"), float(el.get("endPos")))
+    from ebussim.schedule.folder import Scenario, read_scenario
+
+    scen = scenario if isinstance(scenario, Scenario) else read_scenario(scenario)
+    folder = scen.folder
+    calls = scen.stop_calls
+    bus_stop_rows = scen.bus_stops
+    if "trips" in scen.absent_tables or calls.empty or bus_stop_rows.empty:
+        raise NetworkError(f"{folder}: not a scenario folder of `ebussim gtfs build` (needs trips.csv, buses with "
+                           "stops in the route files and busStops in the additional files)")
+    net = scen.read_net(with_internal=True)
+    trips = scen.trips
+    bus_stops = {b: (s, lane, pos) for b, s, lane, pos in zip(
+        bus_stop_rows["bus_stop"], bus_stop_rows["stop_id"], bus_stop_rows["lane_id"], bus_stop_rows["end_pos_m"])}
     xmin, ymin = net.getBBoxXY()[0]
     stops = {}
     visits = {}  # trip_id -> [(stop_id, distance_m)]
-    for veh in etree.parse(str(folder / "buses.rou.xml")).getroot().iter("vehicle"):
-        edges = veh.find("route").get("edges").split()
+    for vehicle, vcalls in calls.groupby("vehicle", sort=False):
+        edges = scen.routes[vehicle]
         # Edge lengths plus the junction passages between them (internal lanes).
         lengths = []
         for i, e in enumerate(edges):
@@ -505,14 +511,16 @@ def network_from_scenario(folder, *, layover_h: float = 5 / 60, energy_kwh_per_k
             lengths.append(length)
         cum = np.concatenate([[0.0], np.cumsum(lengths)])
         k = 0
-        for st in veh.iter("stop"):
-            stop_id, lane_id, pos = bus_stops[st.get("busStop")]
+        for bus_stop, trip_id in zip(vcalls["bus_stop"], vcalls["trip_id"]):
+            if bus_stop not in bus_stops:
+                raise NetworkError(f"{folder}: vehicle {vehicle} stops at busStop {bus_stop!r}, which no additional file defines")
+            stop_id, lane_id, pos = bus_stops[bus_stop]
             edge = lane_id.rsplit("_", 1)[0]
             while k < len(edges) and edges[k] != edge:
                 k += 1
             if k == len(edges):
-                raise NetworkError(f"{folder}: vehicle {veh.get('id')} stops at {st.get('busStop')} off its route")
-            visits.setdefault(st.get("tripId"), []).append((stop_id, cum[k] + pos))
+                raise NetworkError(f"{folder}: vehicle {vehicle} stops at {bus_stop} off its route")
+            visits.setdefault(trip_id, []).append((stop_id, cum[k] + pos))
             if stop_id not in stops:
                 x, y = sumolib.geomhelper.positionAtShapeOffset(net.getLane(lane_id).getShape(), pos)
                 stops[stop_id] = Stop(stop_id, (x - xmin) / 1000.0, (y - ymin) / 1000.0)

@@ -18,31 +18,20 @@ from __future__ import annotations
 import copy
 import shutil
 import warnings
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from lxml import etree
 
-from ebussim.errors import ParameterError
+from ebussim.errors import ParameterError, ScenarioError
+from ebussim.schedule.folder import Scenario, read_scenario
+
+__all__ = ["Scenario", "read_scenario", "stops_reached", "write_scenario"]
 
 BUS_STOP_LENGTH_M = 20.0
 #: Room for buses standing off the lane at a stop (SUMO's busStop parkingLength): ten 12 m buses.
 PARKING_LENGTH_M = 150.0
-
-
-@dataclass
-class Scenario:
-    folder: Path
-    sumocfg: Path
-    trips: pd.DataFrame
-    blocks: pd.DataFrame
-    stops: pd.DataFrame
-    fleet: pd.DataFrame
-    begin_s: float
-    end_s: float
-    notes: list = field(default_factory=list)
 
 
 def _bus_stops(stops: pd.DataFrame, net) -> pd.DataFrame:
@@ -308,19 +297,28 @@ def write_scenario(
     fleet.to_csv(out / "fleet.csv", index=False)
     for n in notes:
         warnings.warn(n)
-    return Scenario(out, sumocfg, trips_df, blocks_df, bus_stops, fleet, begin, end, notes)
+    # What was written, as every later reader sees it (ids as strings, the sumocfg's times).
+    return read_scenario(sumocfg, notes=notes)
 
 
-def stops_reached(scenario_folder) -> pd.DataFrame:
-    """Per GTFS trip: stops scheduled vs reached in a finished run (from ``stops.out.xml``)."""
-    folder = Path(scenario_folder)
+def stops_reached(scenario) -> pd.DataFrame:
+    """Per GTFS trip (the scenario's trips table): stops scheduled vs reached in a finished run,
+    from the sumocfg's ``stop-output`` (``stops.out.xml``; no file: none reached).
+
+    scenario : a :class:`Scenario` or its folder (or sumocfg).
+    """
+    scen = scenario if isinstance(scenario, Scenario) else read_scenario(scenario)
+    scen.require("trips", purpose="counting the stops reached")
     reached = {}
-    out = folder / "stops.out.xml"
+    out = scen.outputs.get("stop-output", scen.folder / "stops.out.xml")
     if out.is_file():
-        for _, el in etree.iterparse(str(out), tag="stopinfo"):
-            tid = el.get("tripId") or ""
-            reached[tid] = reached.get(tid, 0) + 1
-            el.clear()
-    trips = pd.read_csv(folder / "trips.csv")
-    trips["stops_reached"] = trips["trip_id"].astype(str).map(reached).fillna(0).astype(int)
+        try:
+            for _, el in etree.iterparse(str(out), tag="stopinfo"):
+                tid = el.get("tripId") or ""
+                reached[tid] = reached.get(tid, 0) + 1
+                el.clear()
+        except etree.XMLSyntaxError as e:
+            raise ScenarioError(f"{out}: not a readable SUMO stop output ({e}); run the scenario again") from None
+    trips = scen.trips
+    trips["stops_reached"] = trips["trip_id"].map(reached).fillna(0).astype(int)
     return trips
