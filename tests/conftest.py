@@ -48,6 +48,7 @@ SUMO_USES = {
     "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
+    "test_scenario_folder.py": {"built_007", "test_a_trip_id_007_survives_a_day"},
     "test_sumo_crosscheck.py": {"*"},
     "test_traffic.py": {"grid"},
 }
@@ -65,6 +66,7 @@ SLOW = {
     "test_optimise_exact.py": {"default_case"},  # 3.5 s
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
+    "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.
