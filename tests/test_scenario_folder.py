@@ -159,7 +159,7 @@ def test_a_missing_folder_or_sumocfg_is_a_clear_error(tmp_path):
 
 
 @pytest.mark.parametrize("victim, match", [
-    ("scenario.net.xml", r"net-file scenario\.net\.xml is missing .*restore it or rebuild"),
+    ("scenario.net.xml", r"net-file scenario\.net\.xml is missing .*restore it or rebuild the scenario with `ebussim gtfs build"),
     ("buses.rou.xml", r"route-files buses\.rou\.xml is missing"),
     ("stops.add.xml", r"additional-files stops\.add\.xml is missing"),
 ])
@@ -205,7 +205,7 @@ def test_a_malformed_table_is_a_clear_error_naming_the_file(tmp_path, content, m
     folder = copy_scenario(ISRAEL, tmp_path / "s")
     (folder / "trips.csv").write_bytes(content)
     s = read_scenario(folder)  # cheap checks pass; the table is read on first use
-    with pytest.raises(ScenarioError, match=match + r".*rebuild the scenario \(build one with `ebussim gtfs build"):
+    with pytest.raises(ScenarioError, match=match + r".*; rebuild the scenario with `ebussim gtfs build FEED"):
         s.trips
     assert len(s.blocks) == 1  # a bad table spoils only itself
 
@@ -233,6 +233,24 @@ def test_bad_bus_stops_are_clear_errors(tmp_path, edit, match):
     s = read_scenario(folder)
     with pytest.raises(ScenarioError, match=match):
         s.bus_stops
+
+
+def test_a_broken_net_is_a_clear_error(tmp_path):
+    folder = copy_scenario(ISRAEL, tmp_path / "s")
+    net = folder / "scenario.net.xml"
+    net.write_text(net.read_text()[: len(net.read_text()) // 2])
+    s = read_scenario(folder)
+    with pytest.raises(ScenarioError, match=r"scenario\.net\.xml: not a readable SUMO network"):
+        s.bus_stops
+    with pytest.raises(ScenarioError, match=r"scenario\.net\.xml: not a readable SUMO network"):
+        s.read_net()
+    gz = copy_scenario(ISRAEL, tmp_path / "gz")
+    (gz / "scenario.net.xml").unlink()
+    (gz / "scenario.net.xml.gz").write_bytes(b"\x1f\x8b\x08\x00garbage")
+    cfg = gz / "scenario.sumocfg"
+    cfg.write_text(cfg.read_text().replace("scenario.net.xml", "scenario.net.xml.gz"))
+    with pytest.raises(ScenarioError, match=r"scenario\.net\.xml\.gz: not a readable SUMO network"):
+        read_scenario(gz).has_elevation
 
 
 def test_a_broken_route_file_is_a_clear_error(tmp_path):

@@ -30,6 +30,7 @@ from lxml import etree
 from ebussim.errors import ScenarioError
 
 BUILD_HINT = "build one with `ebussim gtfs build FEED --date YYYY-MM-DD --out DIR`"
+REBUILD_HINT = "rebuild the scenario with `ebussim gtfs build FEED --date YYYY-MM-DD --out DIR`"
 
 #: The tables of a scenario folder: file, id columns (strings), numeric columns, optional columns.
 TABLES = {
@@ -169,7 +170,7 @@ class Scenario:
             return sumolib.net.readNet(str(self.net_file), withInternal=with_internal)
         except Exception as e:  # sumolib raises what its SAX parser raises
             raise ScenarioError(f"{self.net_file}: not a readable SUMO network ({type(e).__name__}: {e}); "
-                                f"rebuild the scenario ({BUILD_HINT})") from None
+                                f"{REBUILD_HINT}") from None
 
 
 def find_sumocfg(path) -> Path:
@@ -200,8 +201,11 @@ def read_scenario(folder_or_sumocfg, *, notes=()) -> Scenario:
 
     Checks at once that the sumocfg parses, names a net file, and that every file it names
     exists (:class:`ScenarioError` naming the folder, the file and the fix); the rest is read on
-    first use. ``notes`` are kept with the scenario (the builder's).
+    first use. ``notes`` are kept with the scenario (the builder's). A :class:`Scenario` is
+    returned as it is (so a function can take either).
     """
+    if isinstance(folder_or_sumocfg, Scenario):
+        return folder_or_sumocfg
     cfg_path = find_sumocfg(folder_or_sumocfg)
     folder = cfg_path.parent
     root = _parse_xml(cfg_path, "SUMO configuration").getroot()
@@ -217,14 +221,14 @@ def read_scenario(folder_or_sumocfg, *, notes=()) -> Scenario:
                 continue
             p = folder / name
             if not p.is_file():
-                raise ScenarioError(f"{cfg_path}: {option} {name} is missing ({p}); restore it or rebuild the scenario ({BUILD_HINT})")
+                raise ScenarioError(f"{cfg_path}: {option} {name} is missing ({p}); restore it or {REBUILD_HINT}")
             out.append(p)
         return tuple(out)
 
     nets = files("net-file")
     if len(nets) != 1:
         raise ScenarioError(f"{cfg_path}: {'no' if not nets else len(nets)} <net-file> in <input>; "
-                            f"a SUMO configuration names one network ({BUILD_HINT})")
+                            f"a SUMO configuration names one network; fix it or {REBUILD_HINT}")
     outputs = {}
     out_el = root.find("output")
     for el in out_el if out_el is not None else []:
@@ -247,7 +251,7 @@ def _parse_xml(path: Path, what: str):
     try:
         return etree.parse(str(path))
     except (etree.XMLSyntaxError, OSError) as e:
-        raise ScenarioError(f"{path}: not a readable {what} ({e}); fix or rebuild it ({BUILD_HINT})") from None
+        raise ScenarioError(f"{path}: not a readable {what} ({e}); fix it or {REBUILD_HINT}") from None
 
 
 def _seconds(text: str):
@@ -281,7 +285,7 @@ def _read_table(folder: Path, name: str, absent: bool) -> pd.DataFrame:
     if absent:
         return pd.DataFrame({**{c: pd.Series(dtype=object) for c in ids}, **{c: pd.Series(dtype=float) for c in numeric}})
     path = folder / file
-    fix = f"rebuild the scenario ({BUILD_HINT})"
+    fix = REBUILD_HINT
     try:
         header = list(pd.read_csv(path, nrows=0).columns)
         na = {c: ([] if c in ids else _NA) for c in header}
@@ -335,7 +339,7 @@ def _read_routes(route_files, cfg_path):
                         calls.append((vid, bus, st.get("busStop"), st.get("tripId"), np.nan if until is None else until))
                 el.clear()
         except etree.XMLSyntaxError as e:
-            raise ScenarioError(f"{path}: not a readable SUMO route file ({e}); fix or rebuild it ({BUILD_HINT})") from None
+            raise ScenarioError(f"{path}: not a readable SUMO route file ({e}); fix it or {REBUILD_HINT}") from None
     df = pd.DataFrame(buses, columns=BUS_COLUMNS)
     df = df.sort_values("depart_s", kind="stable").reset_index(drop=True)
     return df, pd.DataFrame(calls, columns=STOP_CALL_COLUMNS), MappingProxyType(routes)
@@ -348,12 +352,15 @@ def _open_net(net_file: Path):
 def _net_has_elevation(net_file: Path) -> bool:
     # A regex over the raw bytes (no XML parse): the first 3-D shape answers.
     three_d = re.compile(rb'shape="[-0-9.e]+,[-0-9.e]+,[-0-9.e]+[ "]')
-    with _open_net(net_file) as f:
-        tail = b""
-        while chunk := f.read(1 << 22):
-            if three_d.search(tail + chunk):
-                return True
-            tail = chunk[-200:]
+    try:
+        with _open_net(net_file) as f:
+            tail = b""
+            while chunk := f.read(1 << 22):
+                if three_d.search(tail + chunk):
+                    return True
+                tail = chunk[-200:]
+    except (OSError, EOFError) as e:  # a damaged .gz
+        raise ScenarioError(f"{net_file}: not a readable SUMO network ({type(e).__name__}: {e}); {REBUILD_HINT}") from None
     return False
 
 
@@ -366,7 +373,7 @@ def _read_bus_stops(additional_files, net_file: Path) -> pd.DataFrame:
                              "end": el.get("endPos"), "name": el.get("name", ""), "file": path})
                 el.clear()
         except etree.XMLSyntaxError as e:
-            raise ScenarioError(f"{path}: not a readable SUMO additional file ({e}); fix or rebuild it ({BUILD_HINT})") from None
+            raise ScenarioError(f"{path}: not a readable SUMO additional file ({e}); fix it or {REBUILD_HINT}") from None
     if not rows:
         return pd.DataFrame({c: pd.Series(dtype=float if c.endswith(("_m", "_deg")) else object) for c in BUS_STOP_COLUMNS})
     lanes, location = _net_lanes(net_file, {r["lane_id"] for r in rows})
@@ -374,7 +381,7 @@ def _read_bus_stops(additional_files, net_file: Path) -> pd.DataFrame:
     for r in rows:
         if r["lane_id"] not in lanes:
             raise ScenarioError(f"{r['file']}: busStop {r['bus_stop']!r} stands on lane {r['lane_id']!r}, which the network "
-                                f"{net_file.name} does not have; fix the additional file or rebuild the scenario ({BUILD_HINT})")
+                                f"{net_file.name} does not have; fix the additional file or {REBUILD_HINT}")
         length_m, shape = lanes[r["lane_id"]]
         try:
             start = _position(r["start"], 0.0, length_m)
@@ -400,14 +407,17 @@ def _position(text, default: float, length_m: float) -> float:
 def _net_lanes(net_file: Path, wanted: set):
     """Lane id -> (length, shape as an (n, 2) array) for the wanted lanes, and the net's <location>."""
     lanes, location = {}, {}
-    with _open_net(net_file) as f:
-        for _, el in etree.iterparse(f, events=("end",), tag=("location", "lane"), huge_tree=True):
-            if el.tag == "location":
-                location = dict(el.attrib)
-            elif el.get("id") in wanted:
-                pts = np.array([[float(v) for v in p.split(",")[:2]] for p in el.get("shape", "").split()]).reshape(-1, 2)
-                lanes[el.get("id")] = (float(el.get("length", "nan")), pts)
-            el.clear()
+    try:
+        with _open_net(net_file) as f:
+            for _, el in etree.iterparse(f, events=("end",), tag=("location", "lane"), huge_tree=True):
+                if el.tag == "location":
+                    location = dict(el.attrib)
+                elif el.get("id") in wanted:
+                    pts = np.array([[float(v) for v in p.split(",")[:2]] for p in el.get("shape", "").split()]).reshape(-1, 2)
+                    lanes[el.get("id")] = (float(el.get("length", "nan")), pts)
+                el.clear()
+    except (etree.XMLSyntaxError, OSError, EOFError, ValueError) as e:  # gzip's errors are OSError / EOFError
+        raise ScenarioError(f"{net_file}: not a readable SUMO network ({type(e).__name__}: {e}); {REBUILD_HINT}") from None
     return lanes, location
 
 
