@@ -318,7 +318,7 @@ def _read_routes(route_files, cfg_path):
             for _, el in etree.iterparse(str(path), events=("end",), tag=("vehicle", "route")):
                 if el.tag == "route":
                     if el.getparent() is not None and el.getparent().tag != "vehicle" and el.get("id"):
-                        named[el.get("id")] = ((el.get("edges") or "").split(), [dict(s.attrib) for s in el.iter("stop")])
+                        named[el.get("id")] = ((el.get("edges") or "").split(), _stops(el))
                         el.clear()
                     continue
                 bus = next((p.get("value") for p in el.iterfind("param") if p.get("key") == "bus"), None)
@@ -334,15 +334,23 @@ def _read_routes(route_files, cfg_path):
                     else:
                         edges, stops = named.get(el.get("route"), ([], []))
                     routes[vid] = tuple(edges)
-                    for st in list(stops) + [dict(s.attrib) for s in el.iter("stop")]:
-                        until = _seconds(st.get("until")) if st.get("until") is not None else None
-                        calls.append((vid, bus, st.get("busStop"), st.get("tripId"), np.nan if until is None else until))
+                    calls.extend((vid, bus, *st) for st in stops + _stops(el))
                 el.clear()
         except etree.XMLSyntaxError as e:
             raise ScenarioError(f"{path}: not a readable SUMO route file ({e}); fix it or {REBUILD_HINT}") from None
     df = pd.DataFrame(buses, columns=BUS_COLUMNS)
     df = df.sort_values("depart_s", kind="stable").reset_index(drop=True)
     return df, pd.DataFrame(calls, columns=STOP_CALL_COLUMNS), MappingProxyType(routes)
+
+
+def _stops(el) -> list:
+    """(busStop, tripId, until [s] or NaN) of the <stop> elements under a vehicle or route."""
+    out = []
+    for st in el.iter("stop"):
+        until = st.get("until")
+        until_s = _seconds(until) if until is not None else None
+        out.append((st.get("busStop"), st.get("tripId"), np.nan if until_s is None else until_s))
+    return out
 
 
 def _open_net(net_file: Path):
