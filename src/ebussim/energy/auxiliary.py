@@ -72,3 +72,29 @@ def auxiliary_power_w(
     )
     hvac = np.where(q >= 0.0, q / heating_cop, -q / cooling_cop)
     return base_power_w + hvac
+
+
+#: Air temperatures the HVAC model takes [degC]. Chosen, not taken from a standard: it spans
+#: the weather buses run in (the coldest cities with buses, e.g. Yakutsk, seldom fall below
+#: -55 degC; the hottest inhabited places reach about 54 degC) and refuses values in a wrong
+#: unit such as kelvin (293). A plausible value in degF (68) still passes: the check catches
+#: the impossible, not every mistake.
+AMBIENT_RANGE_C = (-60.0, 60.0)
+
+
+def check_ambient_c(ambient_c, where: str = "ambient_c") -> float:
+    """``ambient_c`` as a float if it is a finite air temperature in :data:`AMBIENT_RANGE_C`.
+
+    Raises :class:`~ebussim.errors.ParameterError` naming ``where``, the value and the range;
+    every entry point that takes an ambient temperature (cycles, the driver, the day) calls it.
+    """
+    from ebussim.errors import ParameterError
+
+    lo, hi = AMBIENT_RANGE_C
+    try:
+        t = float(ambient_c)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{where} = {ambient_c!r}: give an air temperature in degC, in [{lo:g}, {hi:g}]") from None
+    if not (np.isfinite(t) and lo <= t <= hi):
+        raise ParameterError(f"{where} = {ambient_c!r} degC: give an air temperature in [{lo:g}, {hi:g}]")
+    return t
