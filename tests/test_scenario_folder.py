@@ -3,6 +3,7 @@ reads (no SUMO run), its buses and heights agree with the simulation's own reade
 scenario without tables reads, bad folders and files are typed errors naming the file and the fix,
 and a trip id ``007`` survives a build (and a day)."""
 
+import ast
 import shutil
 import warnings
 from pathlib import Path
@@ -326,3 +327,61 @@ def test_a_trip_id_007_survives_a_day(built_007, tmp_path):
     assert r.trips["trip_id"].tolist() == ["007"]
     assert r.trips["complete"].all() and (r.trips["stops_reached"] == r.trips["stops"]).all()
     assert pd.read_csv(r.folder / "trips.csv", dtype={"trip_id": str})["trip_id"].tolist() == ["007"]
+
+
+# -- one reader ---------------------------------------------------------------------------------
+PACKAGE = ROOT / "src" / "ebussim"
+#: The reader and the writer of a scenario folder.
+SCENARIO_MODULES = {"schedule/folder.py", "schedule/scenario.py"}
+#: Still reading scenario files themselves until they switch to read_scenario (issue 11; the lead
+#: switches day/ and simulation/ after the branches merge, the CLI's glob goes with it). Remove an
+#: entry when its module is switched.
+NOT_YET_ON_THE_READER = {"day/run.py", "simulation/coupled.py", "cli.py"}
+_TABLE_FILES = {"trips.csv", "blocks.csv", "stops.csv", "fleet.csv"}
+_SCENARIO_SUFFIXES = (".sumocfg", ".rou.xml", ".add.xml", ".net.xml", ".net.xml.gz")
+_CFG_KEYS = {"input/net-file", "input/route-files", "input/additional-files", "time/begin", "time/end"}
+_READ_CALLS = {"read_csv", "parse", "iterparse", "readNet", "open", "read_text", "read_bytes", "glob", "read_xml"}
+
+
+def scenario_file_reads(source: str) -> set:
+    """Calls in ``source`` that read a scenario folder's file by its name: a read (read_csv, parse,
+    iterparse, readNet, open, glob, ...) whose arguments or receiver hold a scenario file name or
+    pattern, or a look-up of a sumocfg option (``find("input/net-file")``). A heuristic over
+    literal names: it cannot see a name built at run time."""
+    def strings(node):
+        return {n.value for n in ast.walk(node) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+
+    hits = set()
+    for n in ast.walk(ast.parse(source)):
+        if not isinstance(n, ast.Call):
+            continue
+        name = n.func.attr if isinstance(n.func, ast.Attribute) else getattr(n.func, "id", "")
+        found = set()
+        for a in [*n.args, *(k.value for k in n.keywords), *([n.func.value] if isinstance(n.func, ast.Attribute) else [])]:
+            found |= strings(a)
+        if name in _READ_CALLS:
+            hits |= {f"{name}({v!r})" for v in found if v in _TABLE_FILES or v.endswith(_SCENARIO_SUFFIXES)}
+        if name in ("find", "findall", "iterfind", "findtext"):
+            hits |= {f"{name}({v!r})" for v in found if v in _CFG_KEYS}
+    return hits
+
+
+def test_the_boundary_check_sees_the_reads_it_is_meant_to_see():
+    assert scenario_file_reads('pd.read_csv(folder / "trips.csv", dtype=str)') == {"read_csv('trips.csv')"}
+    assert scenario_file_reads('sorted(p.glob("*.sumocfg"))') == {"glob('*.sumocfg')"}
+    assert scenario_file_reads('etree.parse(str(folder / "buses.rou.xml"))') == {"parse('buses.rou.xml')"}
+    assert scenario_file_reads('root.find("input/net-file")') == {"find('input/net-file')"}
+    assert scenario_file_reads('(out / "trips.csv")') == set()  # naming an output is not reading
+    assert scenario_file_reads('tt.to_csv(out / "trips.csv", index=False)') == set()
+
+
+def test_nothing_outside_the_scenario_reader_opens_a_scenario_folders_files():
+    offenders = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        module = path.relative_to(PACKAGE).as_posix()
+        hits = scenario_file_reads(path.read_text(encoding="utf-8"))
+        if hits and module not in SCENARIO_MODULES:
+            offenders[module] = sorted(hits)
+    new = {m: h for m, h in offenders.items() if m not in NOT_YET_ON_THE_READER}
+    assert not new, f"read the scenario with ebussim.schedule.folder.read_scenario instead: {new}"
+    assert {m for m in NOT_YET_ON_THE_READER if (PACKAGE / m).is_file()} == NOT_YET_ON_THE_READER

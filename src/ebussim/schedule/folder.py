@@ -294,6 +294,8 @@ def _read_table(folder: Path, name: str, absent: bool) -> pd.DataFrame:
         raise ScenarioError(f"{path}: the file is empty; {fix}") from None
     except (pd.errors.ParserError, UnicodeDecodeError, ValueError) as e:
         raise ScenarioError(f"{path}: not a readable CSV table ({str(e).strip().splitlines()[-1]}); {fix}") from None
+    except OSError as e:
+        raise ScenarioError(f"{path}: cannot be read ({e.strerror or e}); check its permissions") from None
     missing = [c for c in ids + numeric if c not in df.columns and c not in optional]
     if missing:
         raise ScenarioError(f"{path}: no column(s) {', '.join(missing)} (it has {', '.join(map(str, df.columns[:10]))}); {fix}")
@@ -336,7 +338,7 @@ def _read_routes(route_files, cfg_path):
                     routes[vid] = tuple(edges)
                     calls.extend((vid, bus, *st) for st in stops + _stops(el))
                 el.clear()
-        except etree.XMLSyntaxError as e:
+        except (etree.XMLSyntaxError, OSError) as e:
             raise ScenarioError(f"{path}: not a readable SUMO route file ({e}); fix it or {REBUILD_HINT}") from None
     df = pd.DataFrame(buses, columns=BUS_COLUMNS)
     df = df.sort_values("depart_s", kind="stable").reset_index(drop=True)
@@ -380,7 +382,7 @@ def _read_bus_stops(additional_files, net_file: Path) -> pd.DataFrame:
                 rows.append({"bus_stop": el.get("id"), "lane_id": el.get("lane"), "start": el.get("startPos"),
                              "end": el.get("endPos"), "name": el.get("name", ""), "file": path})
                 el.clear()
-        except etree.XMLSyntaxError as e:
+        except (etree.XMLSyntaxError, OSError) as e:
             raise ScenarioError(f"{path}: not a readable SUMO additional file ({e}); fix it or {REBUILD_HINT}") from None
     if not rows:
         return pd.DataFrame({c: pd.Series(dtype=float if c.endswith(("_m", "_deg")) else object) for c in BUS_STOP_COLUMNS})
