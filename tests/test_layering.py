@@ -117,14 +117,7 @@ def test_known_violations_are_still_real(imports):
     assert not stale, f"remove from KNOWN_VIOLATIONS: {stale}"
 
 
-# Strict: the day cli.py stops importing them (issue 11 item 5; branch w-thin's cli.py already passes),
-# this XPASSes and fails, so that whoever merges it removes the mark and the rule then holds.
-@pytest.mark.xfail(strict=True, reason="cli.py still imports ebussim.simulation (coupled.read_series, session) and "
-                                       "ebussim.energy (KernelOptions); issue 11 item 5 moves that behind day/, "
-                                       "optimise/ and report/: remove this mark when the test passes")
-def test_the_cli_imports_neither_simulation_nor_energy(imports):
-    used = sorted(t for t in imports["ebussim.cli"] if unit(t) in ("simulation", "energy"))
-    assert not used, "ebussim.cli imports " + ", ".join(used)
+# That cli.py imports neither ebussim.simulation nor ebussim.energy is tests/test_cli_thin.py's check.
 
 
 def _write(root: Path, rel: str, text: str = "") -> None:

@@ -337,6 +337,8 @@ SCENARIO_MODULES = {"schedule/folder.py", "schedule/scenario.py"}
 #: switches day/ and simulation/ after the branches merge, the CLI's glob goes with it). Remove an
 #: entry when its module is switched.
 NOT_YET_ON_THE_READER = {"day/run.py", "simulation/coupled.py", "cli.py"}
+#: Modules that only look whether a folder is a scenario (to refuse writing a run into one) and read nothing of it.
+PRESENCE_ONLY = {"runfolder.py"}
 _TABLE_FILES = {"trips.csv", "blocks.csv", "stops.csv", "fleet.csv"}
 _SCENARIO_SUFFIXES = (".sumocfg", ".rou.xml", ".add.xml", ".net.xml", ".net.xml.gz")
 _CFG_KEYS = {"input/net-file", "input/route-files", "input/additional-files", "time/begin", "time/end"}
@@ -382,6 +384,6 @@ def test_nothing_outside_the_scenario_reader_opens_a_scenario_folders_files():
         hits = scenario_file_reads(path.read_text(encoding="utf-8"))
         if hits and module not in SCENARIO_MODULES:
             offenders[module] = sorted(hits)
-    new = {m: h for m, h in offenders.items() if m not in NOT_YET_ON_THE_READER}
+    new = {m: h for m, h in offenders.items() if m not in NOT_YET_ON_THE_READER | PRESENCE_ONLY}
     assert not new, f"read the scenario with ebussim.schedule.folder.read_scenario instead: {new}"
     assert {m for m in NOT_YET_ON_THE_READER if (PACKAGE / m).is_file()} == NOT_YET_ON_THE_READER
