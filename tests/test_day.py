@@ -20,7 +20,8 @@ from ebussim.cli import main
 from ebussim.day import simulate_day
 from ebussim.day.tables import energy_closure
 from ebussim.errors import SumoError
-from ebussim.simulation.coupled import read_series, run_coupled, scenario_buses
+from ebussim.schedule.folder import read_scenario
+from ebussim.simulation.coupled import read_series, run_coupled
 from ebussim.validation import with_sumo_battery
 from ebussim.vehicle import bus_parameters, get_vehicle
 
@@ -120,7 +121,7 @@ def test_per_trip_energy_matches_sumos_battery_device(tmp_path):
     lane at a stop or stands idle in a queue, where our auxiliaries keep running, so those
     standing steps are left out of both sides and their auxiliary energy is reported."""
     scen, sc = with_sumo_battery(TH, tmp_path / "scen")
-    n = scenario_buses(scen / "scenario.sumocfg")["bus"].nunique()
+    n = read_scenario(scen).buses["bus"].nunique()
     params = sc.params.select(np.zeros(n, dtype=int))
     r = simulate_day(scen, tmp_path / "out", params=params, options=sc.options, soc_start=sc.soc_start,
                      sumo_energy=True, end_s=MORNING_S, closure=False)
@@ -281,7 +282,6 @@ def test_slopes_come_from_the_heights_on_a_graded_network(tmp_path):
     import math
 
     from ebussim.schedule.build import build_gtfs_scenario
-    from ebussim.simulation.coupled import net_has_elevation
 
     kx = 111_195.0 * math.cos(math.radians(32.34))
     lon = 34.86 + np.linspace(-4000, 4000, 5) / kx
@@ -292,7 +292,7 @@ def test_slopes_come_from_the_heights_on_a_graded_network(tmp_path):
     pd.DataFrame({"lat": la.ravel(), "lon": lo.ravel(), "elevation_m": z}).to_csv(dem, index=False)
     feed = Path(__file__).resolve().parent / "data" / "gtfs" / "israel_route_2126"
     scen, _ = build_gtfs_scenario(feed, "2018-03-04", tmp_path / "s", dem=dem)
-    assert net_has_elevation(scen.sumocfg) and not net_has_elevation(ISRAEL / "scenario.sumocfg")
+    assert scen.has_elevation and not read_scenario(ISRAEL).has_elevation
     r = simulate_day(scen.folder, tmp_path / "out")
     s = read_series(r.folder)
     moving = s[s["speed_mps"] > 2.0]

@@ -17,7 +17,6 @@ from ebussim.errors import EbussimError, NetworkError, ScenarioError
 from ebussim.optimise.network import network_from_scenario, resolve_network
 from ebussim.schedule.folder import TABLES, read_scenario
 from ebussim.schedule.scenario import stops_reached
-from ebussim.simulation.coupled import net_has_elevation, scenario_buses
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = sorted(p.parent for p in (ROOT / "sumo_networks").glob("*/scenario.sumocfg"))
@@ -63,10 +62,19 @@ def test_every_example_reads_with_string_ids(folder):
 
 
 @pytest.mark.parametrize("folder", EXAMPLES, ids=lambda p: p.name)
-def test_buses_and_heights_agree_with_the_simulations_readers(folder):
+def test_buses_are_the_blocks_vehicles_and_the_shipped_nets_are_flat(folder):
+    """The buses the simulation numbers: one row per block's vehicle, its bus as in blocks.csv, a
+    vType named after a catalogue bus. No shipped example was built with a DEM (the graded case
+    is tests/test_day.py's test_slopes_come_from_the_heights_on_a_graded_network)."""
+    from ebussim.vehicle import get_vehicle
+
     s = read_scenario(folder)
-    pd.testing.assert_frame_equal(s.buses, scenario_buses(folder / "scenario.sumocfg"))
-    assert s.has_elevation == net_has_elevation(folder / "scenario.sumocfg")
+    assert list(s.buses.columns) == ["vehicle", "bus", "vtype", "depart_s"] and s.buses["vehicle"].is_unique
+    by_vehicle = {f"bus_{k}": b for k, b in zip(s.blocks["block"], s.blocks["bus"])}
+    assert s.buses["bus"].tolist() == [by_vehicle[v] for v in s.buses["vehicle"]]
+    for vt in s.buses["vtype"].unique():
+        get_vehicle(vt)  # a VehicleError if the vType is not a catalogue bus
+    assert s.has_elevation is False
     assert s.buses["depart_s"].is_monotonic_increasing
     assert set(s.buses["vehicle"]) == set(s.routes) and set(s.buses["bus"]) == set(s.blocks["bus"])
     assert set(s.buses["vehicle"]) == {f"bus_{b}" for b in s.blocks["block"]}
@@ -336,7 +344,7 @@ SCENARIO_MODULES = {"schedule/folder.py", "schedule/scenario.py"}
 #: Still reading scenario files themselves until they switch to read_scenario (issue 11; the lead
 #: switches day/ and simulation/ after the branches merge, the CLI's glob goes with it). Remove an
 #: entry when its module is switched.
-NOT_YET_ON_THE_READER = {"day/run.py", "simulation/coupled.py", "cli.py"}
+NOT_YET_ON_THE_READER = {"day/run.py", "cli.py"}
 #: Modules that only look whether a folder is a scenario (to refuse writing a run into one) and read nothing of it.
 PRESENCE_ONLY = {"runfolder.py"}
 _TABLE_FILES = {"trips.csv", "blocks.csv", "stops.csv", "fleet.csv"}

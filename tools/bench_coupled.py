@@ -24,7 +24,8 @@ from pathlib import Path
 
 from lxml import etree
 
-from ebussim.simulation.coupled import run_coupled, scenario_buses
+from ebussim.schedule.folder import read_scenario
+from ebussim.simulation.coupled import run_coupled
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -51,7 +52,7 @@ def main(argv=None):
     ap.add_argument("--end-s", type=float, default=None, help="stop at this simulation time (default: all buses home)")
     args = ap.parse_args(argv)
     cfg = next(p for p in sorted(Path(args.scenario).glob("*.sumocfg")) if p.name != "run.sumocfg")
-    buses = scenario_buses(cfg)["bus"].nunique()
+    buses = read_scenario(cfg).buses["bus"].nunique()
     cars = _cars(cfg)
     bare, read, coupled = [], [], []
     with tempfile.TemporaryDirectory() as tmp:

@@ -1,10 +1,17 @@
-"""A libsumo session: one SUMO simulation in its own OS process.
+"""A libsumo session: one SUMO simulation in its own OS process, and the one step loop.
 
 libsumo runs one simulation per process, and a second ``libsumo.start()`` silently replaces
 the running one (SUMO-NOTES). So every run here gets a child process, and starting a second
 session inside a process that already runs one is a :class:`SumoError`, not a silent restart.
 ``import libsumo`` also points ``SUMO_HOME`` at a data-only folder, so the real home is set
 before the import.
+
+:func:`run_session` is the one way ebussim runs SUMO step by step: a :class:`SessionSpec` goes to
+the child, which steps until every bus is home (or, without buses, no vehicle is left), or
+``end_s``; calls the energy plugin (:mod:`ebussim.simulation.plugin`) after every step if the
+spec has one; watches for gridlock (:mod:`ebussim.simulation.jam`); stops on SIGTERM or when its
+parent dies; and answers with a :class:`SessionResult`. :func:`run_day` (a plain run) and
+:func:`ebussim.simulation.coupled.run_coupled` (with the plugin) both use it.
 """
 
 from __future__ import annotations
@@ -13,7 +20,7 @@ import multiprocessing as mp
 import os
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from ebussim.errors import SumoError
@@ -149,42 +156,192 @@ def start_child(ctx, target, args):
     return proc
 
 
-def _child(cfg: str, end_s, progress: bool, queue, parent_pid: int):
-    stop = child_start(parent_pid)
+@dataclass(frozen=True)
+class SessionSpec:
+    """One simulation for the child process (pickled into it).
+
+    sumocfg : the configuration; sumo_args : SUMO's command line after ``sumo`` (``-c`` included).
+    sumo_log : a file that takes SUMO's own messages (its stdout), else they pass through.
+    end_s : stop at this simulation time (None: until every bus is home / no vehicle is left).
+    buses : SUMO vehicle -> bus name of every bus; when given, the run ends once all have arrived.
+    jam_watch : the gridlock watch's bounds (:class:`~ebussim.simulation.jam.JamWatch`), None: no watch.
+    plugin : the energy plugin's :class:`~ebussim.simulation.plugin.PluginConfig` (None: SUMO alone);
+        its series go to ``out_dir``.
+    progress : a progress line on stderr; progress_end_s : the time it counts towards.
+    parent_pid : the parent (the child stops when it dies).
+    """
+
+    sumocfg: str
+    sumo_args: tuple
+    parent_pid: int
+    out_dir: str | None = None
+    sumo_log: str | None = None
+    end_s: float | None = None
+    buses: dict = field(default_factory=dict)
+    jam_watch: dict | None = None
+    plugin: object = None
+    progress: bool = False
+    progress_end_s: float | None = None
+
+
+@dataclass
+class SessionResult:
+    """What a session's child sends back on success.
+
+    Times: ``begin_s``/``end_s`` simulated; ``wall_s`` the step loop's wall time, of which
+    ``sumo_s`` inside ``simulationStep`` and ``plugin_s`` in the plugin (kernel + bookkeeping);
+    ``start_s`` the wall time of starting SUMO (loading the scenario). ``teleports``: SUMO's,
+    all vehicles. With the plugin: ``buses``, ``events``, ``stranded`` (:meth:`EnergyPlugin.result`),
+    ``chargers`` (the charger bank's table) and ``series`` (chunk paths); without: None / empty.
+    """
+
+    begin_s: float
+    end_s: float
+    steps: int
+    dt_s: float
+    teleports: int
+    wall_s: float
+    start_s: float
+    sumo_s: float
+    plugin_s: float = 0.0
+    buses: object = None
+    events: object = None
+    chargers: object = None
+    stranded: object = None
+    series: list = field(default_factory=list)
+
+
+def _bar(t: float, begin: float, end: float, on_road: int, soc_min: float, stranded: int):
+    frac = 0.0 if end <= begin else min(1.0, max(0.0, (t - begin) / (end - begin)))
+    bar = "#" * int(frac * 30)
+    sys.stderr.write(f"\r[{bar:<30}] {100 * frac:3.0f} %  {clock(t)} of {clock(end)}  {on_road:3d} buses on the road  "
+                     f"min SOC {100 * soc_min:5.1f} %  {stranded} stranded ")
+    sys.stderr.flush()
+
+
+def _vehicles_line(ls, t: float, teleports: int):
+    sys.stderr.write(f"\rsimulating {clock(t)} ({ls.vehicle.getIDCount()} vehicles, {teleports} teleports)")
+    sys.stderr.flush()
+
+
+def _session_child(spec: SessionSpec, queue):
+    stop = child_start(spec.parent_pid)  # SIGINT ignored, SIGTERM sets the flag read every step
+    plugin = None
     try:
-        t0 = time.perf_counter()
-        libsumo = start_libsumo(["-c", cfg, "--no-warnings", "true"])
-        begin = libsumo.simulation.getTime()
-        steps = 0
-        teleports = 0
+        t_start = time.perf_counter()
+        if spec.out_dir is not None:
+            Path(spec.out_dir).mkdir(parents=True, exist_ok=True)
+        if spec.sumo_log is not None:
+            # SUMO's own messages (loading, statistics) go to the log; stderr keeps the progress line.
+            log = os.open(spec.sumo_log, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+            sys.stdout.flush()
+            os.dup2(log, 1)
+        ls = start_libsumo(list(spec.sumo_args))
+        dt_s = ls.simulation.getDeltaT()
+        begin = ls.simulation.getTime()
+        if spec.plugin is not None:
+            from ebussim.simulation.plugin import EnergyPlugin
+
+            plugin = EnergyPlugin(ls, spec.plugin, spec.out_dir, dt_s)
+        watch = None
+        if spec.jam_watch is not None:
+            from ebussim.simulation.jam import JamWatch
+
+            watch = JamWatch(ls, dict(spec.buses), **spec.jam_watch)
+        start_s = time.perf_counter() - t_start
+        bus_vehicles = set(spec.buses)
+        left = len(bus_vehicles) if bus_vehicles else None  # None: until no vehicle is left
+        end_s = spec.end_s
+        progress_end = spec.progress_end_s or begin + 1.0
+        teleports = steps = 0
+        plugin_s = sumo_s = 0.0
         last_print = 0.0
-        while libsumo.simulation.getMinExpectedNumber() > 0:
-            if end_s is not None and libsumo.simulation.getTime() >= end_s:
-                break
-            if stop.set or (steps % 100 == 0 and stop.check_parent()):
-                break
-            libsumo.simulationStep()
+        t = begin
+        t0 = time.perf_counter()
+        while (left is None or left > 0) and ls.simulation.getMinExpectedNumber() > 0 and (end_s is None or t < end_s):
+            s0 = time.perf_counter()
+            ls.simulationStep()
+            sumo_s += time.perf_counter() - s0
             steps += 1
-            teleports += libsumo.simulation.getStartingTeleportNumber()
-            if progress and time.perf_counter() - last_print > 0.5:
-                last_print = time.perf_counter()
-                t = libsumo.simulation.getTime()
-                sys.stderr.write(f"\rsimulating {int(t // 3600):02d}:{int(t % 3600 // 60):02d} "
-                                 f"({libsumo.vehicle.getIDCount()} vehicles, {teleports} teleports)")
-                sys.stderr.flush()
-        end = libsumo.simulation.getTime()
-        libsumo.close()
-        if progress:
+            t = ls.simulation.getTime()
+            arrived = ls.simulation.getArrivedIDList() if left is not None else ()
+            if arrived:
+                left -= sum(1 for v in arrived if v in bus_vehicles)
+            if stop.set or (steps % 50 == 0 and stop.check_parent()):
+                break
+            teleports += ls.simulation.getStartingTeleportNumber()
+            if watch is not None and t >= watch.next_s:
+                w = watch.check(t, teleports)
+                if w:
+                    queue.put(("warning", w))
+            k0 = time.perf_counter()
+            if plugin is not None:
+                plugin.step(t, arrived)
+                if steps % plugin.chunk_steps == 0:
+                    plugin.flush()
+            if spec.progress and k0 - last_print > 0.5:
+                last_print = k0
+                if plugin is not None:
+                    _bar(t, begin, progress_end, len(plugin.on_road), plugin.lowest_soc(), len(plugin.stranded))
+                else:
+                    _vehicles_line(ls, t, teleports)
+            if plugin is not None:
+                plugin_s += time.perf_counter() - k0
+        wall = time.perf_counter() - t0
+        if stop.set:  # asked to stop (or the parent died): keep what is computed, then say where it stopped
+            if plugin is not None:
+                plugin.flush()
+            ls.close()
+            if spec.progress:
+                sys.stderr.write("\n")
+            if stop.parent_gone:
+                queue.cancel_join_thread()  # nobody reads any more: exit now
+                return
+            queue.put(("stopped", {"time_s": t, "chunks": len(plugin.series_files) if plugin else 0}))
+            return
+        ls.close()
+        result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
+        if plugin is not None:
+            plugin.flush()
+            if spec.progress:
+                _bar(t, begin, t, 0, float(plugin.soc.min()), len(plugin.stranded))
+            plugin.bank.close(t, plugin._charged)
+            result.buses, result.events, result.stranded = plugin.result()
+            result.chargers = plugin.bank.table(t - begin)
+            result.series = list(plugin.series_files)
+        if spec.progress:
             sys.stderr.write("\n")
-        if stop.parent_gone:
-            queue.cancel_join_thread()  # nobody reads: exit now
-            return
-        if stop.set:
-            queue.put(("stopped", {"time_s": end, "chunks": 0}))
-            return
-        queue.put(("ok", (begin, end, steps, teleports, time.perf_counter() - t0)))
-    except Exception as e:  # handed to the parent, which raises it as the same input error or an InternalError
+        queue.put(("ok", result))
+    except Exception as e:  # handed to the parent: the same input error, or an InternalError with the traceback
+        if isinstance(e, SumoError) and plugin is not None:  # the jam watch gave up: keep what is computed
+            try:
+                plugin.flush()
+            except Exception:
+                pass
+        if spec.progress:
+            sys.stderr.write("\n")
         queue.put(child_failure(e))
+
+
+def run_session(spec: SessionSpec, *, timeout_s: float, log_dir, on_lost=None) -> tuple:
+    """Run ``spec`` in a fresh child process; returns ``(status, payload)``: ``("ok", SessionResult)``
+    or ``("stopped", {"time_s": ..., "chunks": ...})`` (a signal stopped it: the caller words the
+    RunStopped). A failure inside the child is raised here: its input error, or an InternalError
+    whose log (``log_dir/error.log``) keeps the child's traceback. A child that dies without a
+    result or exceeds ``timeout_s`` is a SumoError (``on_lost(error)`` may replace it)."""
+    ctx = mp.get_context("spawn")  # a fresh interpreter: no libsumo state inherited
+    q = ctx.Queue()
+    proc = start_child(ctx, _session_child, (spec, q))
+    try:
+        status, payload = wait_for_child(q, proc, timeout_s, spec.sumocfg)
+    except SumoError as e:
+        if on_lost is None:
+            raise
+        raise on_lost(e) from None
+    proc.join(timeout=30)
+    if status not in ("ok", "stopped"):
+        raise_child_failure(payload, spec.sumocfg, log_dir)
+    return status, payload
 
 
 def run_day(sumocfg, *, end_s=None, progress: bool = False, timeout_s: float = 3600.0) -> DayRun:
@@ -194,17 +351,12 @@ def run_day(sumocfg, *, end_s=None, progress: bool = False, timeout_s: float = 3
     cfg = Path(sumocfg).resolve()
     if not cfg.is_file():
         raise SumoError(f"{cfg}: no such SUMO configuration")
-    ctx = mp.get_context("spawn")  # a fresh interpreter: no libsumo state inherited
-    q = ctx.Queue()
-    p = start_child(ctx, _child, (str(cfg), end_s, progress, q, os.getpid()))
-    status, payload = wait_for_child(q, p, timeout_s, cfg)
-    p.join(timeout=30)
+    spec = SessionSpec(sumocfg=str(cfg), sumo_args=("-c", str(cfg), "--no-warnings", "true"), parent_pid=os.getpid(),
+                       end_s=end_s, progress=bool(progress))
+    status, r = run_session(spec, timeout_s=timeout_s, log_dir=cfg.parent)
     if status == "stopped":
-        raise RunStopped(f"simulation of {cfg.name} stopped at {clock(payload.get('time_s'))} simulated")
-    if status != "ok":
-        raise_child_failure(payload, cfg, cfg.parent)
-    begin, end, steps, teleports, wall = payload
-    return DayRun(cfg, begin, end, steps, teleports, wall)
+        raise RunStopped(f"simulation of {cfg.name} stopped at {clock(r.get('time_s'))} simulated")
+    return DayRun(cfg, r.begin_s, r.end_s, r.steps, r.teleports, r.start_s + r.wall_s)
 
 
 def clock(t_s) -> str:

@@ -1,0 +1,446 @@
+"""The energy plugin: every SUMO step of every bus on the road goes through the energy kernel.
+
+It runs inside the simulation child (:mod:`ebussim.simulation.session` calls :meth:`EnergyPlugin.step`
+after every SUMO step). Buses are the vehicles with a ``bus`` parameter, as ``ebussim gtfs build``
+writes them; everything else is background traffic and costs the plugin nothing. Per step:
+
+1. buses that departed join the set on the road, buses that arrived leave it; state moves between
+   the per-bus arrays and the compact ``road_*`` arrays of the buses on the road only when that set
+   changes;
+2. the speed (and, on networks with heights, the height) of every bus on the road that is not
+   standing at a stop is read with libsumo's getters (cheaper for SUMO than subscriptions);
+   the slope is dz/ds between consecutive positions (SUMO's own ``getSlope`` is unreliable on
+   junction lanes); a teleporting bus (SUMO's invalid values) counts as standing and its jump
+   is not booked;
+3. the energy kernel advances all buses on the road from the speed of the last step to the speed
+   now, with the charger power each one is offered. It runs on blocks of buffered steps
+   (:func:`ebussim.energy.run_trace`, bit-identical to one :func:`ebussim.energy.step` call
+   per step); a block ends at ``batch_steps`` or whenever a bus joins or leaves the road or a
+   charger's offer changes, so each step is advanced with exactly its own inputs;
+4. stop events (SUMO's stop-starting / stop-ending lists) are recorded (busStop, trip,
+   arrival, departure: the trip table sums the series between them) and plug buses into the
+   chargers of :mod:`ebussim.simulation.chargers`, whose target-SOC policy may extend the stop;
+5. a bus whose SOC falls below ``reserve_soc`` is recorded as stranded (time, SOC, trip, last
+   stop, and where it is when its block is evaluated) and drives on.
+
+SOC and the energy counters are per *bus*, so a bus that continues as a second SUMO vehicle
+keeps its battery. The evaluated steps go to a :class:`~ebussim.simulation.series.SeriesWriter`
+(flushed every ``chunk_steps`` steps); per-bus totals are summed per chunk.
+
+Sign convention (as everywhere in ebussim): battery power and current > 0 is discharge.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ebussim.constants import J_PER_KWH
+from ebussim.simulation.series import ENERGY_TERMS, SERIES_FROM_KERNEL, SeriesWriter, step_amounts
+
+#: Columns of the stop-event and stranded tables (:meth:`EnergyPlugin.result`).
+EVENT_COLUMNS = ["bus", "vehicle", "bus_stop", "trip_id", "arrive_s", "depart_s", "until_s", "extended_s"]
+STRANDED_COLUMNS = ["bus", "vehicle", "time_s", "soc", "trip_id", "last_stop", "edge", "lane_pos_m", "x_m", "y_m", "lon",
+                    "lat", "placed_s"]
+
+
+@dataclass(frozen=True)
+class PluginConfig:
+    """What the energy plugin needs, pickled into the simulation child.
+
+    bus_names : the buses, in the order of every per-bus array (and of ``params``' rows).
+    bus_of_vehicle : SUMO vehicle id -> index into ``bus_names`` (a bus may be several vehicles).
+    params, options : the kernel's BusParameters (one row per bus) and KernelOptions.
+    chargers : stop chargers (:class:`~ebussim.simulation.chargers.Charger`).
+    elevation : the net has heights (read z and book slopes); False: speeds only.
+    sumo_energy : also book SUMO's own electricity every step (the cross-check).
+    chunk_steps : steps per series chunk; batch_steps : at most this many steps per kernel call.
+    """
+
+    bus_names: tuple
+    bus_of_vehicle: dict
+    params: object
+    options: object
+    chargers: tuple = ()
+    soc_start: float = 1.0
+    reserve_soc: float = 0.2
+    ambient_c: float = 20.0
+    elevation: bool = False
+    sumo_energy: bool = False
+    chunk_steps: int = 3600
+    batch_steps: int = 60
+    read_only: bool = field(default=False)  # the benchmark's floor: read SUMO and handle stops, book no energy
+
+
+class EnergyPlugin:
+    """The per-step state and work of the energy plugin inside the simulation child.
+
+    Per step it only reads SUMO, calls the kernel and keeps references to the kernel's output
+    arrays; sums, tables and minima are taken per chunk, vectorised over thousands of steps.
+    ``ls`` is the running libsumo module, ``dt_s`` its step length, ``out_dir`` the run folder
+    (series chunks go to ``out_dir/series``).
+    """
+
+    def __init__(self, ls, config: PluginConfig, out_dir, dt_s: float):
+        from ebussim.energy import run_trace
+        from ebussim.simulation.chargers import ChargerBank
+
+        cfg = config
+        self.ls = ls
+        self.out_dir = Path(out_dir)
+        self.dt_s = float(dt_s)
+        self.read_only = bool(cfg.read_only)
+        self.bus_names = list(cfg.bus_names)
+        self.bus_of_vehicle = dict(cfg.bus_of_vehicle)
+        self.params = cfg.params
+        self.options = cfg.options
+        self.ambient_c = float(cfg.ambient_c)
+        self.reserve_soc = float(cfg.reserve_soc)
+        self.chunk_steps = int(cfg.chunk_steps)
+        self.sumo_energy = bool(cfg.sumo_energy)
+        self.elevation = bool(cfg.elevation)
+        self.batch_steps = int(cfg.batch_steps)
+        self.run_trace = run_trace
+        # buffered steps of the current set on the road (one kernel block): speeds, times, height changes, SUMO's power
+        self.buf_speed_mps: list = []
+        self.buf_time_s: list = []
+        self.buf_dz_m: list = []
+        self.buf_sumo_power_w: list = []
+        n = len(self.bus_names)
+        self.n_buses = n
+        self.soc = np.full(n, float(cfg.soc_start))
+        self.charged_j = np.zeros(n)  # DC energy from chargers, per bus (for the charger sessions)
+        self.offer_dc_w = np.zeros(n)  # DC power a charger offers
+        self.teleports = np.zeros(n, dtype=int)
+        self.first_depart_s = np.full(n, np.nan)
+        self.last_arrive_s = np.full(n, np.nan)
+        self.stranded_flag = np.zeros(n, dtype=bool)
+        self.vehicles_left = np.bincount(list(self.bus_of_vehicle.values()), minlength=n)  # still to arrive
+        self.totals: dict = {}  # per bus, the sums of step_amounts over the series
+        self.soc_min = self.soc.copy()
+        self.on_road: list[str] = []  # SUMO vehicle ids on the road, in the order of the road_* arrays
+        self.last_state: dict = {}  # SUMO vehicle -> (speed [m/s], height [m], valid) at its last step
+        # Values are read with libsumo's direct getters, not subscriptions: subscribed values
+        # cost SUMO time inside every step, a getter only when called. A bus standing at a stop
+        # has speed 0 until the stop ends and is not read meanwhile, except for the SUMO
+        # cross-check, which reads SUMO's own energy every step.
+        self.get_speed = ls.vehicle.getSpeed
+        self.get_z = lambda v, _p=ls.vehicle.getPosition3D: _p(v)[-1]  # [-1]: a teleporting bus gets (x, y)
+        self.get_energy = ls.vehicle.getElectricityConsumption
+        self.skip_standing = not self.sumo_energy
+        self.at_stop: set = set()  # vehicles standing at a stop (not read)
+        self.moving_dirty = True  # the moving_* selection needs rebuilding
+        self.moving_j = np.zeros(0, dtype=np.intp)
+        self.moving_vehicles: list = []
+        self.moving_all = True
+        self.open_stop: dict[str, dict] = {}
+        self.events: list[dict] = []
+        self.stranded: list[dict] = []
+        self.series = SeriesWriter(self.out_dir, self.bus_names, sumo_energy=self.sumo_energy)
+        self.road_fresh = False  # some bus on the road has no valid last position (new, or teleported)
+        self.bank = ChargerBank(list(cfg.chargers))
+        # the compact arrays of the buses on the road (set by _gather)
+        self.road_bus = np.zeros(0, dtype=np.intp)
+        self.road_soc = np.zeros(0)
+        self.road_charged_j = np.zeros(0)
+        self.road_speed_mps = np.zeros(0)
+        self.road_height_m = np.zeros(0)
+        self.road_offer_w = np.zeros(0)
+        self.road_valid = np.zeros(0, dtype=bool)
+        self.road_params = None
+        self.road_slot: dict = {}
+        self._gather()
+
+    @property
+    def series_files(self) -> list:
+        """The series chunks written so far (paths as strings)."""
+        return self.series.files
+
+    def lowest_soc(self) -> float:
+        """The lowest SOC of any bus now (for the progress line)."""
+        return float(min(self.soc.min(), self.road_soc.min() if len(self.road_soc) else 1.0))
+
+    # -- moving state between the per-bus arrays and the compact arrays of the active buses --
+    def _scatter(self):
+        if len(self.road_bus):
+            self.soc[self.road_bus] = self.road_soc
+            self.charged_j[self.road_bus] = self.road_charged_j
+        for j, v in enumerate(self.on_road):
+            self.last_state[v] = (float(self.road_speed_mps[j]), float(self.road_height_m[j]), bool(self.road_valid[j]))
+
+    def _gather(self):
+        i = np.array([self.bus_of_vehicle[v] for v in self.on_road], dtype=np.intp)
+        self.road_bus = i
+        self.road_soc = self.soc[i]
+        self.road_charged_j = self.charged_j[i]
+        last = [self.last_state[v] for v in self.on_road]
+        self.road_speed_mps = np.array([x[0] for x in last], dtype=float)
+        self.road_height_m = np.array([x[1] for x in last], dtype=float)
+        self.road_valid = np.array([x[2] for x in last], dtype=bool)
+        self.road_fresh = not self.road_valid.all()
+        self.road_params = self.params.select(i)
+        self.road_offer_w = self.offer_dc_w[i] / self.road_params.charge_efficiency  # the kernel applies the bus's efficiency
+        self.road_slot = {v: j for j, v in enumerate(self.on_road)}
+        self.moving_dirty = True
+
+    def _set_offer(self, changes: dict):
+        for b, p in changes.items():
+            self.offer_dc_w[b] = p
+        if changes and len(self.road_bus):
+            self.road_offer_w = self.offer_dc_w[self.road_bus] / self.road_params.charge_efficiency
+        for b, p in changes.items():
+            st = self.bank.where.get(b)
+            if p > 0 and st is not None and st.charger.target_soc is not None:
+                self._extend_dwell(b, st.charger)
+
+    def _extend_dwell(self, b: int, charger):
+        """The dwell policy: keep the bus at the stop until it could reach the charger's target
+        SOC at full power (at most ``max_extension_s`` past its timetabled departure)."""
+        hits = np.flatnonzero(self.road_bus == b)
+        if not len(hits):
+            return
+        j = int(hits[0])
+        v = self.on_road[j]
+        ev = self.open_stop.get(v)
+        soc = float(self.road_soc[j])
+        if ev is None or soc >= charger.target_soc:
+            return
+        p = self.road_params
+        energy_j = (charger.target_soc - soc) * float(p.battery_capacity_as[j] * p.ocv_table_v[j].mean())
+        power_w = min(charger.power_w, float(p.max_charge_power_w[j]))
+        t_now = self.ls.simulation.getTime()
+        until = ev["until_s"] if np.isfinite(ev["until_s"]) else t_now
+        new_end = min(t_now + charger.connect_s + energy_j / power_w, until + charger.max_extension_s)
+        if new_end <= until:
+            return
+        # SUMO ends a stop at max(arrival + duration, until): both move.
+        self.ls.vehicle.setStopParameter(v, 0, "duration", f"{new_end - ev['arrive_s']:.0f}")
+        self.ls.vehicle.setStopParameter(v, 0, "until", f"{new_end:.0f}")
+        ev["extended_s"] = new_end - until
+
+    def _charged(self, b: int) -> float:
+        hits = np.flatnonzero(self.road_bus == b)
+        return float(self.road_charged_j[hits[0]] if len(hits) else self.charged_j[b])
+
+    # -- the step --
+    def step(self, t: float, arrived) -> None:
+        ls = self.ls
+        dep = ls.simulation.getDepartedIDList()
+        if dep:
+            dep = [v for v in dep if v in self.bus_of_vehicle]  # cars cost nothing
+        if arrived:
+            arrived = [v for v in arrived if v in self.road_slot]
+        if dep or arrived:
+            self._evaluate()  # the buffered steps belong to the old set of buses on the road
+            self._scatter()
+            for v in arrived:
+                self.at_stop.discard(v)
+                if v in self.open_stop:  # arrived while standing at its last stop
+                    self._stop_end(v, t)
+                self.on_road.remove(v)
+                self.last_arrive_s[self.bus_of_vehicle[v]] = t
+                self.vehicles_left[self.bus_of_vehicle[v]] -= 1
+                self.last_state.pop(v, None)
+            for v in dep:
+                self.on_road.append(v)
+                b = self.bus_of_vehicle[v]
+                if math.isnan(self.first_depart_s[b]):
+                    self.first_depart_s[b] = t
+                self.last_state[v] = (0.0, 0.0, False)
+            self._gather()
+        for v in ls.simulation.getStartingTeleportIDList():
+            if v in self.bus_of_vehicle:
+                self.teleports[self.bus_of_vehicle[v]] += 1
+        # A stop that ended in this step unplugs before the kernel books the step (the bus is
+        # moving off); a stop that started plugs in after it (the bus was still braking in).
+        for v in ls.simulation.getStopEndingVehiclesIDList():
+            if v in self.open_stop:
+                self._stop_end(v, t)
+        if self.on_road:
+            self._energy(t, len(self.on_road))
+        for v in ls.simulation.getStopStartingVehiclesIDList():
+            if v in self.road_slot:
+                self._stop_start(v, t)
+        if self.bank.timers and min(x[0] for x in self.bank.timers) <= t:
+            self._evaluate()
+            self._set_offer(self.bank.tick(t, self._charged))
+
+    def _energy(self, t: float, m: int):
+        """Read the active buses' speed (and height) for this step; the kernel runs on the
+        buffered steps in :meth:`_evaluate`."""
+        if self.moving_dirty:  # the buses on the road that are not standing at a stop
+            self.moving_j = np.array([j for j, v in enumerate(self.on_road) if v not in self.at_stop], dtype=np.intp)
+            self.moving_vehicles = [self.on_road[j] for j in self.moving_j]
+            self.moving_all = len(self.moving_j) == m
+            self.moving_dirty = False
+        k = len(self.moving_j)
+        gs = self.get_speed
+        if self.moving_all:
+            v1 = np.fromiter([gs(v) for v in self.moving_vehicles], float, m)
+        else:
+            v1 = np.zeros(m)
+            v1[self.moving_j] = np.fromiter([gs(v) for v in self.moving_vehicles], float, k)
+        if self.elevation:
+            z1 = self.road_height_m.copy()  # standing buses keep their height
+            gz = self.get_z
+            z1[self.moving_j] = np.fromiter([gz(v) for v in self.moving_vehicles], float, k)
+        else:
+            z1 = self.road_height_m
+        if v1.min() < -1.0 or self.road_fresh:  # SUMO's invalid values (teleport), or buses new on the road
+            ok = v1 > -1.0
+            v1[~ok] = 0.0
+            if self.elevation:
+                z1[~ok] = self.road_height_m[~ok]
+                fresh = ~(ok & self.road_valid)
+                self.road_height_m[fresh] = z1[fresh]  # no height change across a jump or at the first step
+            self.road_valid = ok
+            self.road_fresh = not ok.all()
+        self.buf_speed_mps.append(v1)
+        self.buf_time_s.append(t)
+        if self.elevation:
+            self.buf_dz_m.append(z1 - self.road_height_m)
+            self.road_height_m = z1
+        if self.sumo_energy:
+            ge = self.get_energy
+            e = np.fromiter([ge(v) for v in self.on_road], float, m)
+            self.buf_sumo_power_w.append(np.where(e > -1e9, e, 0.0) * (3600.0 / self.dt_s))  # Wh a step -> W
+        if len(self.buf_speed_mps) >= self.batch_steps:
+            self._evaluate()
+
+    def _evaluate(self):
+        """Run the energy kernel over the buffered steps of the current active set.
+
+        :func:`ebussim.energy.run_trace` on the block of steps gives the same numbers, bit for
+        bit, as :func:`ebussim.energy.step` called once per step (a test of the energy core
+        checks this); a block ends whenever the set of buses on the road or a charger's offer
+        changes, so every step sees the SOC, speed and charger it would see step by step.
+        """
+        n_steps = len(self.buf_speed_mps)
+        if not n_steps:
+            return
+        if self.read_only:  # the benchmark's floor: read, book nothing
+            self.road_speed_mps = self.buf_speed_mps[-1]
+            for buf in (self.buf_speed_mps, self.buf_time_s, self.buf_dz_m, self.buf_sumo_power_w):
+                buf.clear()
+            return
+        m = len(self.road_bus)
+        dt = self.dt_s
+        speed = np.empty((n_steps + 1, m))
+        speed[0] = self.road_speed_mps
+        speed[1:] = self.buf_speed_mps
+        if self.elevation:
+            # Slope from the height change over SUMO's (Euler) position update v1 dt.
+            grade = np.asarray(self.buf_dz_m) / np.maximum(speed[1:] * dt, 1e-3)
+            np.clip(grade, -0.5, 0.5, out=grade)
+            slope = np.arcsin(grade)
+        else:
+            slope = np.zeros((n_steps, m))
+        r = self.run_trace(self.road_params, speed, dt, slope_rad=slope, ambient_c=self.ambient_c, charger_power_w=self.road_offer_w,
+                           soc_start=self.road_soc, options=self.options)
+        soc = r["soc"]
+        columns = {"speed_start_mps": speed[:-1], "speed_mps": speed[1:], "slope_rad": slope, "soc": soc,
+                   **{col: r[key] for col, key in SERIES_FROM_KERNEL},
+                   "regen_power_w": r["regen_electric_w"] - r["regen_curtailed_w"]}
+        self.series.add(self.buf_time_s, self.road_bus, columns,
+                        np.asarray(self.buf_sumo_power_w) if self.sumo_energy else None)
+        if self.bank.at_stop:
+            self.road_charged_j += r["charger_used_w"].sum(axis=0) * dt
+        self.road_soc = soc[-1].copy()
+        self.road_speed_mps = speed[-1].copy()
+        if soc.min() < self.reserve_soc:
+            self._strand(soc)
+        self.buf_speed_mps.clear()
+        self.buf_time_s.clear()
+        self.buf_dz_m.clear()
+        self.buf_sumo_power_w.clear()
+
+    def _stop_start(self, v: str, t: float):
+        stops = self.ls.vehicle.getStops(v, 1)
+        if not stops:
+            return
+        sd = stops[0]
+        b = self.bus_of_vehicle[v]
+        ev = {"bus": self.bus_names[b], "vehicle": v, "bus_stop": sd.stoppingPlaceID, "trip_id": sd.tripId,
+              "arrive_s": t, "depart_s": np.nan, "until_s": sd.until if sd.until > -1e9 else np.nan}
+        self.open_stop[v] = ev
+        self.events.append(ev)
+        if self.skip_standing:
+            self.at_stop.add(v)
+            self.moving_dirty = True
+        if sd.stoppingPlaceID in self.bank.at_stop:
+            self._evaluate()  # the charger books energy up to now
+            self._set_offer(self.bank.arrive(b, sd.stoppingPlaceID, t, self._charged(b)))
+
+    def _stop_end(self, v: str, t: float):
+        ev = self.open_stop.pop(v)
+        if v in self.at_stop:
+            self.at_stop.discard(v)
+            self.moving_dirty = True
+        ev["depart_s"] = t
+        b = self.bus_of_vehicle[v]
+        if b in self.bank.where:
+            self._evaluate()
+            self._set_offer(self.bank.depart(b, t, self._charged(b), self._charged))
+
+    def _strand(self, soc):
+        """Buses whose SOC fell below the reserve in the evaluated steps ``soc`` (steps x buses).
+
+        ``time_s``, ``soc``, ``trip_id`` and ``last_stop`` are those of the step it happened;
+        the position (edge, x/y, lon/lat) is read when the block is evaluated, ``placed_s``
+        (at most ``batch_steps`` later)."""
+        low = (soc < self.reserve_soc) & ~self.stranded_flag[self.road_bus]
+        ls = self.ls
+        for j in np.flatnonzero(low.any(axis=0)):
+            k = int(np.argmax(low[:, j]))
+            b = int(self.road_bus[j])
+            v = self.on_road[j]
+            self.stranded_flag[b] = True
+            x, y = ls.vehicle.getPosition(v)
+            try:
+                lon, lat = ls.simulation.convertGeo(x, y)
+            except Exception:  # a network without a projection
+                lon, lat = np.nan, np.nan
+            last = next((e for e in reversed(self.events) if e["vehicle"] == v and e["arrive_s"] <= self.buf_time_s[k]), {})
+            self.stranded.append({"bus": self.bus_names[b], "vehicle": v, "time_s": self.buf_time_s[k], "soc": float(soc[k, j]),
+                                  "trip_id": last.get("trip_id", ""), "last_stop": last.get("bus_stop", ""),
+                                  "edge": ls.vehicle.getRoadID(v),
+                                  "lane_pos_m": ls.vehicle.getLanePosition(v), "x_m": x, "y_m": y, "lon": lon, "lat": lat,
+                                  "placed_s": self.buf_time_s[-1]})
+
+    # -- output --
+    def flush(self):
+        """Evaluate the buffered steps and write the series since the last flush as one chunk."""
+        self._evaluate()
+        self.series.flush(on_rows=self._add_totals)
+
+    def _add_totals(self, codes, d):
+        for k, x in step_amounts(d, self.dt_s, self.options.gravity_mps2).items():
+            add = np.bincount(codes, weights=x, minlength=self.n_buses)
+            self.totals[k] = self.totals[k] + add if k in self.totals else add
+        np.minimum.at(self.soc_min, codes, d["soc"])
+
+    def result(self):
+        self._scatter()
+        zero = np.zeros(self.n_buses)
+        tot = {k: self.totals.get(k, zero) for k in (*ENERGY_TERMS, "charge_as", "distance_m", "v3_dt", "ke_pos_j_per_kg",
+                                                     "halts", "moving_s")}
+        kwh = lambda k: tot[k] / J_PER_KWH  # noqa: E731
+        buses = pd.DataFrame({
+            "bus": self.bus_names, "terminal_kwh": kwh("terminal"), "traction_kwh": kwh("traction"),
+            "regen_kwh": kwh("regen"), "auxiliary_kwh": kwh("auxiliary"), "loss_kwh": kwh("loss"),
+            "charged_kwh": kwh("charged"), "chemical_kwh": kwh("chemical"), "unmet_kwh": kwh("unmet"),
+            "braking_kwh": kwh("braking"), "friction_kwh": kwh("friction"),
+            "charge_ah": tot["charge_as"] / 3600.0, "distance_km": tot["distance_m"] / 1000.0, "v3_dt": tot["v3_dt"],
+            "ke_pos_j_per_kg": tot["ke_pos_j_per_kg"], "halts": tot["halts"].astype(int), "moving_s": tot["moving_s"],
+            "sumo_kwh": kwh("sumo"), "soc_min": self.soc_min, "soc_end": self.soc,
+            "teleports": self.teleports, "first_depart_s": self.first_depart_s, "last_arrive_s": self.last_arrive_s,
+            "stranded": self.stranded_flag, "home": self.vehicles_left == 0,
+        })
+        events = pd.DataFrame(self.events, columns=EVENT_COLUMNS)
+        events["extended_s"] = events["extended_s"].fillna(0.0)
+        stranded = pd.DataFrame(self.stranded, columns=STRANDED_COLUMNS)
+        return buses, events, stranded

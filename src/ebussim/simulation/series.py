@@ -1,0 +1,165 @@
+"""The per-step series of a coupled run: its schema, the chunked writer and the reader.
+
+One row per bus on the road per step. The plugin hands blocks of evaluated steps to a
+:class:`SeriesWriter`, which writes them every ``chunk_steps`` steps into
+``RUN/series/part-NNNNNN.parquet``: one schema, so ``pd.read_parquet("RUN/series")`` reads the
+folder as one dataset; each file is written whole under a hidden name (which dataset readers
+skip), then renamed into place, so a killed run leaves only readable chunks.
+:func:`step_amounts` is the one definition of what a row adds up to (the run's per-bus totals
+and the trip table's sums both use it).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ebussim.errors import SumoError
+
+#: The run folder's subfolder of series chunks (``part-NNNNNN.parquet``, read as one dataset).
+SERIES_DIR = "series"
+
+#: Columns of the per-step series (one row per bus on the road per step). A row at ``time_s``
+#: books the step that ends at ``time_s``; powers are step means [W], battery power > 0 is
+#: discharge. ``charger_power_w`` is what the battery accepted from a charger (DC);
+#: ``regen_power_w`` the regeneration it accepted; ``wheel_power_w`` < 0 is braking. A run with
+#: SUMO's own energy booked (the cross-check) adds ``sumo_power_w``.
+SERIES = ("time_s", "bus", "speed_start_mps", "speed_mps", "slope_rad", "soc", "terminal_power_w", "current_a", "ocv_v",
+          "charger_power_w", "traction_power_w", "regen_power_w", "auxiliary_power_w", "loss_w", "unmet_power_w",
+          "wheel_power_w", "friction_brake_power_w")
+#: Stored as float64; the rest as float32 (7 digits; sums are taken in float64).
+FLOAT64_COLUMNS = frozenset({"time_s", "soc"})
+#: series column <- energy-kernel output (:func:`ebussim.energy.run_trace`), besides speeds,
+#: slope, SOC and the accepted regen.
+SERIES_FROM_KERNEL = (("terminal_power_w", "terminal_power_w"), ("current_a", "current_a"), ("ocv_v", "ocv_v"),
+                      ("charger_power_w", "charger_used_w"), ("traction_power_w", "traction_electric_w"),
+                      ("auxiliary_power_w", "auxiliary_power_w"), ("loss_w", "loss_w"),
+                      ("unmet_power_w", "unmet_power_w"), ("wheel_power_w", "wheel_power_w"),
+                      ("friction_brake_power_w", "friction_brake_power_w"))
+
+#: The energies among :func:`step_amounts` [J] (the bus table gives them in kWh).
+ENERGY_TERMS = ("terminal", "traction", "regen", "auxiliary", "loss", "charged", "unmet", "friction", "braking",
+                "chemical", "sumo")
+
+
+def step_amounts(d, dt_s: float, gravity_mps2: float) -> dict:
+    """What each row of the per-step series adds up to, in SI (J, A s, m, s, counts).
+
+    ``d`` maps series columns to arrays. The one definition behind the run's per-bus totals
+    and the trip table's sums between two times: energies [J] (battery terminals, traction,
+    accepted regen, auxiliaries, internal loss, charger DC, unmet, friction brakes, braking at
+    the wheels, chemical OCV x I, SUMO's own where the series has it), charge [A s], distance
+    (SUMO's Euler update v1 dt) [m], v^3 dt and positive kinetic + potential work per kg (for
+    kinetic intensity), halts (speed through 0.1 m/s) and seconds moving.
+    """
+    v0, v1 = d["speed_start_mps"], d["speed_mps"]
+    vm = 0.5 * (v0 + v1)
+    out = {
+        "terminal": d["terminal_power_w"] * dt_s, "traction": d["traction_power_w"] * dt_s,
+        "regen": d["regen_power_w"] * dt_s, "auxiliary": d["auxiliary_power_w"] * dt_s, "loss": d["loss_w"] * dt_s,
+        "charged": d["charger_power_w"] * dt_s, "unmet": d["unmet_power_w"] * dt_s,
+        "friction": d["friction_brake_power_w"] * dt_s, "braking": np.maximum(-d["wheel_power_w"], 0.0) * dt_s,
+        "chemical": d["ocv_v"] * d["current_a"] * dt_s, "charge_as": d["current_a"] * dt_s,
+        "distance_m": v1 * dt_s, "v3_dt": vm ** 3 * dt_s,
+        "ke_pos_j_per_kg": positive_work_j_per_kg(v0, v1, d["slope_rad"], dt_s, gravity_mps2),
+        "halts": ((v0 > 0.1) & (v1 <= 0.1)).astype(float), "moving_s": (v1 > 0.1) * dt_s,
+    }
+    if "sumo_power_w" in d:
+        out["sumo"] = d["sumo_power_w"] * dt_s
+    return out
+
+
+def positive_work_j_per_kg(v0, v1, slope_rad, dt_s, gravity_mps2):
+    """Per step, the positive part of the kinetic plus potential energy change per kg
+    (``dv^2/2 + g dh``, dh = sin(slope) v1 dt): the numerator of the characteristic acceleration."""
+    return np.maximum(0.5 * (v1 * v1 - v0 * v0) + gravity_mps2 * np.sin(slope_rad) * v1 * dt_s, 0.0)
+
+
+class SeriesWriter:
+    """Collects evaluated blocks of steps and writes them as one chunk per :meth:`flush`.
+
+    ``add`` keeps references to the block's arrays (steps x buses on the road); ``flush``
+    flattens them into rows, calls ``on_rows(bus_codes, columns)`` (the plugin's per-bus totals)
+    and writes ``out_dir/series/part-NNNNNN.parquet``.
+    """
+
+    def __init__(self, out_dir, bus_names, *, sumo_energy: bool = False):
+        self.folder = Path(out_dir) / SERIES_DIR
+        self.bus_names = list(bus_names)
+        self.sumo_energy = bool(sumo_energy)
+        self.columns: dict[str, list] = {k: [] for k in SERIES[2:]}
+        self.sumo_power_w: list = []
+        self.time_s: list = []  # per buffered step: its time, its number of buses, their codes
+        self.buses_per_step: list = []
+        self.bus_codes: list = []
+        self.files: list[str] = []
+
+    def add(self, times_s, bus_codes, columns: dict, sumo_power_w=None) -> None:
+        """One block: ``times_s`` (steps), ``bus_codes`` (the buses' indices), ``columns`` (series
+        column -> steps x buses array) and, with SUMO's energy booked, its power (steps x buses)."""
+        n_steps, m = len(times_s), len(bus_codes)
+        for k, v in columns.items():
+            self.columns[k].append(v)
+        if self.sumo_energy:
+            self.sumo_power_w.append(sumo_power_w)
+        self.time_s.extend(times_s)
+        self.buses_per_step.extend([m] * n_steps)
+        self.bus_codes.extend([bus_codes] * n_steps)
+
+    def flush(self, on_rows=None) -> None:
+        """Write what was added since the last flush as the next chunk (nothing if empty)."""
+        if not self.time_s:
+            return
+        m = np.array(self.buses_per_step)
+        codes = np.concatenate(self.bus_codes)
+        data = {k: np.concatenate([a.ravel() for a in v]) for k, v in self.columns.items()}
+        if self.sumo_energy:
+            data["sumo_power_w"] = np.concatenate([a.ravel() for a in self.sumo_power_w])
+        if on_rows is not None:
+            on_rows(codes, data)
+        df = pd.DataFrame({
+            "time_s": np.repeat(np.array(self.time_s), m),
+            "bus": pd.Categorical.from_codes(codes, categories=self.bus_names),
+            **{k: (v if k in FLOAT64_COLUMNS else v.astype(np.float32)) for k, v in data.items()},
+        })
+        for v in (*self.columns.values(), self.sumo_power_w, self.time_s, self.buses_per_step, self.bus_codes):
+            v.clear()
+        self.folder.mkdir(parents=True, exist_ok=True)
+        path = self.folder / f"part-{len(self.files):06d}.parquet"
+        tmp = self.folder / f".{path.name}.tmp"  # hidden: pyarrow's dataset discovery skips it
+        df.to_parquet(tmp, index=False)
+        os.replace(tmp, path)  # whole files only: a killed run leaves no half-written chunk
+        self.files.append(str(path))
+
+
+def series_chunks(out_dir) -> list[Path]:
+    """The complete series chunks of a run folder in order: ``series/part-*.parquet``, or the
+    ``series_NNNN.parquet`` beside the tables that run folders of earlier releases hold."""
+    out = Path(out_dir)
+    files = sorted((out / SERIES_DIR).glob("part-*.parquet"))
+    return files if files else sorted(out.glob("series_*.parquet"))
+
+
+def clear_series(out_dir) -> None:
+    """Remove every series file of an earlier run in ``out_dir`` (both layouts, half-written ones
+    included): a rerun into the same folder must not mix in another run's chunks."""
+    out = Path(out_dir)
+    d = out / SERIES_DIR
+    for old in (*d.glob("part-*.parquet"), *d.glob(".part-*.tmp"), *out.glob("series_*.parquet"),
+                *out.glob("series_*.part")):
+        old.unlink()
+
+
+def read_series(out_dir) -> pd.DataFrame:
+    """The per-step series of a coupled run (all complete chunks, also of a run that was killed).
+
+    The same table as ``pd.read_parquet(out_dir / "series")``; also reads the earlier layout
+    (``series_NNNN.parquet`` in the run folder itself).
+    """
+    files = series_chunks(out_dir)
+    if not files:
+        raise SumoError(f"{out_dir}: no series chunks ({SERIES_DIR}/part-*.parquet); run `ebussim simulate` into it first")
+    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
