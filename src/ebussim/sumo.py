@@ -82,32 +82,46 @@ def tool_env() -> dict:
     return env
 
 
-def run_tool(name: str, args, cwd=None, *, timeout_s: float | None = 600.0) -> subprocess.CompletedProcess:
-    """Run SUMO's ``$SUMO_HOME/bin/<name>`` with ``args``; return the finished process (text output).
+def run_tool(name: str, args, cwd=None, *, timeout_s: float | None = 600.0, what: str = "") -> subprocess.CompletedProcess:
+    """Run a SUMO tool with ``args``; return the finished process (text output). The one way
+    ebussim runs SUMO's command-line tools (libsumo runs go through :mod:`ebussim.simulation.session`).
 
     Parameters
     ----------
     name : str
-        Binary name, e.g. ``"netconvert"`` or ``"sumo"``.
+        A binary in ``$SUMO_HOME/bin`` (``"netconvert"``, ``"sumo"``, ``"emissionsDrivingCycle"``),
+        or a Python script in ``$SUMO_HOME/tools`` (``"randomTrips.py"``, run with this Python).
     args : sequence of str or Path
         Command-line arguments.
     cwd : str or Path, optional
         Working directory (relative paths in ``args`` are resolved there).
     timeout_s : float, optional
-        Kill the tool after this long.
+        Kill the tool after this long (None: no limit).
+    what : str, optional
+        What the tool works on, for the error (``"trace X"``).
 
     Raises
     ------
     SumoError
-        when SUMO is missing, the tool times out or exits non-zero; the message holds the
-        command and the tail of the tool's stderr.
+        when SUMO or the tool is missing, the tool times out or exits non-zero; the message names
+        the tool, the exit code, the command and the tail of the tool's stderr.
     """
-    cmd = [str(sumo_binary(name))] + [str(a) for a in args]
+    if name.endswith(".py"):
+        script = sumo_home() / "tools" / name
+        if not script.is_file():
+            raise SumoError(f"SUMO tool {script} not found; reinstall with {_FIX}")
+        cmd = [sys.executable, str(script)]
+    else:
+        cmd = [str(sumo_binary(name))]
+    cmd += [str(a) for a in args]
+    env = tool_env()
+    env["PATH"] = f"{sumo_home() / 'bin'}{os.pathsep}{env.get('PATH', '')}"  # tools call SUMO binaries by name
+    on = f" on {what}" if what else ""
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, env=tool_env(), timeout=timeout_s)
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, env=env, timeout=timeout_s)
     except subprocess.TimeoutExpired:
-        raise SumoError(f"{name} did not finish within {timeout_s:.0f} s: {' '.join(cmd)}") from None
+        raise SumoError(f"{name} did not finish within {timeout_s:g} s{on}: {' '.join(cmd)}") from None
     if proc.returncode != 0:
         tail = (proc.stderr or proc.stdout or "").strip()[-STDERR_TAIL_CHARS:]
-        raise SumoError(f"{name} failed (exit code {proc.returncode}): {' '.join(cmd)}\n{tail}")
+        raise SumoError(f"{name} failed{on} (exit code {proc.returncode}): {' '.join(cmd)}\n{tail}")
     return proc

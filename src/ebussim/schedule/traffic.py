@@ -12,13 +12,10 @@ urban traffic breaks down), and a run's teleports are counted and reported by
 
 from __future__ import annotations
 
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
-from ebussim.errors import ParameterError, SumoError
+from ebussim.errors import ParameterError
 from ebussim.progress import Progress
 
 #: Intensity levels of the CLI's --traffic [vehicles per hour per km of lane].
@@ -74,7 +71,7 @@ def background_traffic(
     ParameterError when the intensity would exceed ``max_vehicles_per_lane_km_h`` (the
     gridlock guard; raise it knowingly) and SumoError when randomTrips fails.
     """
-    from ebussim.sumo import sumo_home, tool_env
+    from ebussim.sumo import run_tool
 
     if not (vehicles_per_hour >= 0):
         raise ParameterError(f"vehicles_per_hour = {vehicles_per_hour!r}: give a number >= 0")
@@ -92,23 +89,17 @@ def background_traffic(
     if vehicles_per_hour == 0:
         out_file.write_text('<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"/>\n')
         return {"vehicles": 0, "period_s": None, "lane_km": km, "vehicles_per_lane_km_h": 0.0}
-    home = sumo_home()
-    script = home / "tools" / "randomTrips.py"
     period = 3600.0 / vehicles_per_hour
     trips = out_file.with_suffix(".trips.xml")
-    cmd = [
-        sys.executable, str(script), "-n", str(net_file), "-o", str(trips), "-r", str(out_file),
+    args = [
+        "-n", str(net_file), "-o", str(trips), "-r", str(out_file),
         "-b", f"{begin_s:g}", "-e", f"{end_s:g}", "-p", f"{period:.6g}", "--seed", str(int(seed)),
         "--validate", "--remove-loops", "--fringe-factor", "5", "--min-distance", "300",
         "--vehicle-class", vclass, "--prefix", "car", *extra_args,
     ]
-    env = tool_env()
-    env["PATH"] = f"{home / 'bin'}{os.pathsep}{env.get('PATH', '')}"  # randomTrips calls duarouter by name
     hours = (end_s - begin_s) / 3600.0
     with Progress("traffic", note=f"randomTrips + duarouter, {vehicles_per_hour:,.0f} veh/h over {hours:.1f} h"):
-        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-    if p.returncode != 0:
-        raise SumoError(f"randomTrips.py failed ({p.returncode}): {' '.join(cmd)}\n{p.stderr[-2000:]}")
+        run_tool("randomTrips.py", args, timeout_s=None, what=str(net_file))  # it calls duarouter by name
     n = len(re.findall(r"<vehicle ", out_file.read_text()))
     return {"vehicles": n, "period_s": period, "lane_km": km, "vehicles_per_lane_km_h": density}
 

@@ -38,7 +38,6 @@ parser checks that shape and takes the last column.
 from __future__ import annotations
 
 import os
-import subprocess
 import tempfile
 from pathlib import Path
 
@@ -54,7 +53,7 @@ from ebussim.schedule.vtype import (  # noqa: F401  (re-exported: ebussim.valida
     one_bus_values,
     sumo_compatible,
 )
-from ebussim.sumo import sumo_binary, sumo_home  # noqa: F401  (re-exported: ebussim.validation.sumo_home)
+from ebussim.sumo import run_tool, sumo_binary, sumo_home  # noqa: F401  (re-exported: ebussim.validation.sumo_home)
 from ebussim.trace import Trace
 from ebussim.vehicle import Vehicle
 
@@ -129,7 +128,6 @@ def run_emissions_driving_cycle(trace: Trace, vtype, slope_deg=0.0, *, timeout_s
     n_steps = len(trace.time_s) - 1
     slopes = _step_slopes_deg(slope_deg, n_steps)
     constant = bool(np.ndim(slope_deg) == 0)
-    exe = sumo_binary("emissionsDrivingCycle")
     root, vid = _vtype_root_and_id(vtype)
     from lxml import etree
 
@@ -147,18 +145,11 @@ def run_emissions_driving_cycle(trace: Trace, vtype, slope_deg=0.0, *, timeout_s
             lines = [f"{_fmt(t)};{_fmt(v)};{_fmt(s)}" for t, v, s in zip(trace.time_s, trace.speed_mps, row_slope)]
         dri.write_text("\n".join(lines) + "\n", encoding="ascii")
         out = tmp / "out.csv"
-        cmd = [str(exe), "-t", str(dri), "--vtype", vid, "--additional-files", str(vt_file), "--compute-a", "-o", str(out)]
-        cmd += ["--slope", _fmt(slopes[0])] if constant else ["--have-slope"]
-        try:
-            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s, cwd=tmp)
-        except subprocess.TimeoutExpired:
-            raise SumoError(f"emissionsDrivingCycle did not finish within {timeout_s:g} s on {trace.name}") from None
-        if proc.returncode != 0 or not out.is_file():
-            msg = (proc.stderr or proc.stdout).strip().splitlines()
-            raise SumoError(
-                f"emissionsDrivingCycle failed on {trace.name} (exit {proc.returncode}): "
-                + (" | ".join(msg[-5:]) if msg else "no message") + f"; command: {' '.join(cmd)}"
-            )
+        args = ["-t", str(dri), "--vtype", vid, "--additional-files", str(vt_file), "--compute-a", "-o", str(out)]
+        args += ["--slope", _fmt(slopes[0])] if constant else ["--have-slope"]
+        run_tool("emissionsDrivingCycle", args, cwd=tmp, timeout_s=timeout_s, what=trace.name)
+        if not out.is_file():
+            raise SumoError(f"emissionsDrivingCycle wrote no output on {trace.name}: {' '.join(map(str, args))}")
         data = np.loadtxt(out, delimiter=";", ndmin=2)
     if data.shape != (n_steps, len(_OUTPUT_COLUMNS)):
         raise SumoError(
