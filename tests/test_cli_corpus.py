@@ -152,8 +152,9 @@ def test_an_unreachable_scheduler_is_named(monkeypatch, tmp_path, capsys):
         raise TimeoutError("Timed out trying to connect to tcp://10.9.9.9:8786 after 30 s")
 
     monkeypatch.setattr("ebussim.optimise.montecarlo.monte_carlo", unreachable)
-    for address in ("tcp://10.9.9.9:8786", "10.9.9.9:8786", "tls://[::1]:8786"):
-        assert cli.main(["optimise", "virtual", "--out", str(tmp_path), "--scheduler", address, "--quiet"]) == 2
+    for i, address in enumerate(("tcp://10.9.9.9:8786", "10.9.9.9:8786", "tls://[::1]:8786")):
+        out = tmp_path / f"run{i}"  # each run its own folder (a run folder refuses a second run)
+        assert cli.main(["optimise", "virtual", "--out", str(out), "--scheduler", address, "--quiet"]) == 2
         err = capsys.readouterr().err
         assert err.startswith(f"ebussim: error: --scheduler {address}: Timed out") and "leave --scheduler out" in err
 
