@@ -208,9 +208,16 @@ def test_all_problems_are_collected_not_just_the_first(tmp_path):
     off = [p for p in problems if p.table == "stop_times.txt" and p.column == "stop_id" and "km from shape" in p.message]
     assert [p.value for p in off] == ["356"] and "5,0" in off[0].message
     assert all(isinstance(p.row, int) or p.row is None for p in problems)
-    # read_feed stops at the first error, in reading order: calendar.txt before trips and stop times.
-    with pytest.raises(GtfsError, match=r"calendar.txt line 3, column 'start_date': '2018-02-23' is not a date"):
+    # read_feed names every error in one GtfsError, in reading order (calendar.txt before trips
+    # and stop times), as validate_feed lists them: a headline with the count, a line each.
+    errors = [p for p in problems if p.severity == "error"]
+    with pytest.raises(GtfsError) as info:
         read_feed(folder)
+    assert info.value.problems == errors and info.value.problem == errors[0]
+    lines = str(info.value).splitlines()
+    assert lines[0] == f"{folder}: {len(errors)} errors in the feed; fix them and read it again:"
+    assert lines[1].startswith("  calendar.txt line 3, column 'start_date': '2018-02-23' is not a date")
+    assert lines[1:] == [f"  {p.text}" for p in errors]
     # Every row of a repeated problem is listed (two bad times in one column, one message each).
     folder2 = broken_copy(
         tmp_path / "two",
@@ -219,7 +226,8 @@ def test_all_problems_are_collected_not_just_the_first(tmp_path):
     )
     bad = [(p.row, p.value) for p in validate_feed(folder2) if p.column == "arrival_time"]
     assert bad == [(5, "25:61:00"), (8, "5:77:00")]
-    with pytest.raises(GtfsError, match=r"line 5, column 'arrival_time': '25:61:00' is not a GTFS time H:MM:SS \(2 rows like it\)"):
+    with pytest.raises(GtfsError, match=r"2 errors in the feed(.|\n)*line 5, column 'arrival_time': '25:61:00' is not a "
+                       r"GTFS time H:MM:SS(.|\n)*line 8, column 'arrival_time': '5:77:00' is not a GTFS time"):
         read_feed(folder2)
 
 

@@ -49,7 +49,7 @@ import pandas as pd
 
 from ebussim.errors import GtfsError, ParameterError
 from ebussim.geodesy import EARTH_RADIUS_M, haversine_m  # noqa: F401 (re-exported)
-from ebussim.gtfs.problems import Checker, Problem, user_stacklevel
+from ebussim.gtfs.problems import Checker, user_stacklevel
 from ebussim.gtfs.service import (
     WEEKDAYS, as_date, expand_frequencies, service_matrix, service_range, services_on, to_day,
 )
@@ -250,12 +250,41 @@ class _Ctx:
                 )
             return None if cut is None else (None, False)
         try:
-            return _read_table(self.src, name, cut)
+            got = _read_table(self.src, name, cut)
         except GtfsError as e:
-            if not self.chk.collect:
-                raise
-            self.chk.add("error", name, self.src.label(name), None, None, None, str(e).split(": ", 1)[-1], "fix the file")
+            self.chk.add("error", name, self.src.label(name), None, None, None, str(e).split(": ", 1)[-1], "fix the file",
+                         text=str(e))
             return None if cut is None else (None, False)
+        df, done = got if cut is not None else (got, False)
+        df = self._exact_duplicates(df, name)
+        return (df, done) if cut is not None else df
+
+    def _exact_duplicates(self, df, name):
+        """The table without rows that repeat an earlier row in every column (one warning per file).
+
+        Peers (partridge, gtfs-kit, MobilityData's validator) treat such repeats as a
+        warning: the copy says nothing new. A repeated key with other values stays an error.
+        """
+        if not len(df.columns) or len(df) < 2:
+            return df
+        dup = df.duplicated(keep="first").to_numpy()
+        if not dup.any():
+            return df
+        lines = df.index.to_numpy()
+        first_of = df.groupby(list(df.columns), sort=False, dropna=False).ngroup().to_numpy()
+        first_line = {}
+        for g, line in zip(first_of, lines):
+            first_line.setdefault(g, line)
+        pairs = [f"{lines[i]} (= {first_line[first_of[i]]})" for i in np.flatnonzero(dup)[:5]]
+        n = int(dup.sum())
+        more = ", ..." if n > len(pairs) else ""
+        self.chk.add(
+            "warning", name, self.src.label(name), int(lines[np.flatnonzero(dup)[0]]), None, None,
+            f"{n} row{'s' if n > 1 else ''} repeat{'' if n > 1 else 's'} an earlier row exactly "
+            f"(line{'s' if n > 1 else ''} {', '.join(pairs)}{more})",
+            "the copies are dropped: remove them from the file",
+        )
+        return df[~dup]
 
     def require(self, df, name, columns) -> bool:
         """Whether ``df`` has all ``columns``; each missing one is reported."""
@@ -268,13 +297,8 @@ class _Ctx:
         label = self.src.label(name)
         what = f"required column {c!r} missing (header: {list(df.columns)})"
         fix = f"GTFS {name} needs {', '.join(columns)}: add the column or fix its spelling"
-        if self.chk.collect:
-            self.chk.add("error", name, label, 1, c, None, what, fix)
-            return
-        # The message of a missing column names the file, not a line.
-        err = GtfsError(f"{label}: {what}; {fix}")
-        err.problem = Problem("error", name, 1, c, None, f"{what}; {fix}")
-        raise err
+        # Its own message names the file, not a line.
+        self.chk.add("error", name, label, 1, c, None, what, fix, text=f"{label}: {what}; {fix}")
 
     def rows(self, df, mask, name, column, what, fix, **kw):
         self.chk.rows(df, mask, name, self.src.label(name), column, what, fix, **kw)
@@ -553,13 +577,13 @@ def _check_monotonic(ctx, df, name):
     columns = ("arrival_time", "departure_time")
     fix = "times must not decrease along a trip in stop_sequence order: fix the time or the sequence"
     lines = df.index.to_numpy()
-    for k in ks if ctx.chk.collect else ks[:1]:
+    for k in ks:
         column, prev_col = columns[col[k]], columns[col[k - 1]]
         what = (
             f"is before {prev_col} {df[prev_col].iloc[row[k - 1]]!r} (line {lines[row[k - 1]]}) "
             f"of trip {df['trip_id'].iloc[row[k]]!r}"
         )
-        ctx.chk.add("error", name, ctx.src.label(name), lines[row[k]], column, df[column].iloc[row[k]], what, fix, count=len(ks))
+        ctx.chk.add("error", name, ctx.src.label(name), lines[row[k]], column, df[column].iloc[row[k]], what, fix)
 
 
 def _post_checks(ctx: _Ctx, stops, trips, stop_times, shapes):
@@ -628,6 +652,32 @@ def _route_ids(routes: pd.DataFrame, wanted, path) -> list[str]:
     return list(dict.fromkeys(out))
 
 
+def _selection(src, trips, route_tab, calendar, calendar_dates, routes, day):
+    """The route_ids asked for (or None) and the trip_ids to keep, of ``routes`` on ``day``."""
+    read_routes = None
+    sel = trips
+    if routes is not None:
+        if route_tab is None:
+            raise GtfsError(f"{src.path}: routes={routes!r} asked for, but routes.txt is unusable; fix it first")
+        read_routes = tuple(_route_ids(route_tab, routes, src.path))
+        sel = sel[_isin(sel["route_id"], read_routes)]
+    if day is not None:
+        if calendar is None and calendar_dates is None:
+            # Reported as an error above, or the calendar files are unusable.
+            raise GtfsError(f"{src.path}: date={as_date(day)} asked for, but the feed has no usable calendar.txt or "
+                            "calendar_dates.txt; fix them first")
+        sel = sel[_isin(sel["service_id"], services_on(calendar, calendar_dates, day))]
+        if sel.empty:
+            first, last = service_range(calendar, calendar_dates)
+            span = f"{as_date(first)} .. {as_date(last)}" if first is not None else "no readable dates"
+            on = f" on route(s) {list(read_routes)}" if read_routes else ""
+            raise GtfsError(
+                f"{src.path}: no trips{on} run on {as_date(day)} (the calendar spans {span}); pick a service day: "
+                "read_feed(path).service_dates() lists the trips per day"
+            )
+    return read_routes, sel["trip_id"]
+
+
 def _load(path, chk: Checker, *, routes=None, date=None, shape_dist_units=None):
     """Read and check a feed; the Feed, or None when a table it needs is unusable (collect mode)."""
     if shape_dist_units is not None and shape_dist_units not in SHAPE_DIST_UNITS_M:
@@ -660,21 +710,12 @@ def _load(path, chk: Checker, *, routes=None, date=None, shape_dist_units=None):
     keep = None
     read_routes = None
     if trips is not None and (routes is not None or day is not None):
-        sel = trips
-        if routes is not None:
-            read_routes = tuple(_route_ids(route_tab, routes, src.path))
-            sel = sel[_isin(sel["route_id"], read_routes)]
-        if day is not None:
-            sel = sel[_isin(sel["service_id"], services_on(calendar, calendar_dates, day))]
-            if sel.empty:
-                first, last = service_range(calendar, calendar_dates)
-                span = f"{as_date(first)} .. {as_date(last)}" if first is not None else "no readable dates"
-                on = f" on route(s) {list(read_routes)}" if read_routes else ""
-                raise GtfsError(
-                    f"{src.path}: no trips{on} run on {as_date(day)} (the calendar spans {span}); pick a service day: "
-                    "read_feed(path).service_dates() lists the trips per day"
-                )
-        keep = sel["trip_id"]
+        try:
+            read_routes, keep = _selection(src, trips, route_tab, calendar, calendar_dates, routes, day)
+        except GtfsError:
+            if not chk.collect:
+                chk.raise_errors(src.path)  # the errors so far are the likelier cause (a bad date, a lost route)
+            raise
     all_trip_ids = None if trips is None else trips["trip_id"]
     frequencies = _frequencies(ctx, all_trip_ids)
     if keep is not None:
@@ -684,6 +725,8 @@ def _load(path, chk: Checker, *, routes=None, date=None, shape_dist_units=None):
     stop_times = _stop_times(ctx, stops, all_trip_ids, keep) if "stop_times.txt" in src.members else None
     shapes = _shapes(ctx, None if keep is None else trips["shape_id"].unique())
     _post_checks(ctx, stops, trips, stop_times, shapes)
+    if not chk.collect:
+        chk.raise_errors(src.path)
     if any(t is None for t in (stops, route_tab, trips, stop_times)):
         return None
     return Feed(
