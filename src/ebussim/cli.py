@@ -341,12 +341,18 @@ def cmd_optimise(args) -> int:
 
 
 def cmd_gtfs_inspect(args) -> int:
+    """The report; exit 2 for a feed that cannot be read (its error only) or has errors (the report, then one line)."""
     from ebussim.gtfs import inspect_feed
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the report lists every problem itself
         report = inspect_feed(args.feed)
+    err = report.error()
+    if not report.readable:
+        raise err
     print(report.to_text(max_routes=args.max_routes, max_problems=args.max_problems))
+    if err is not None:
+        raise err
     return 0
 
 

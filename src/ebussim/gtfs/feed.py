@@ -40,6 +40,7 @@ import io
 import re
 import warnings
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -114,35 +115,74 @@ def format_gtfs_time(seconds) -> np.ndarray:
     return np.where(ok, text.to_numpy(dtype=object), "")
 
 
+#: What a feed is, for the messages that refuse a path.
+_WHAT_A_FEED_IS = "give a directory of GTFS .txt tables or a .zip of them"
+# Damaged zips fail in zipfile, zlib or the OS while a member is read.
+_ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError, NotImplementedError)
+
+
 class _Source:
-    """The tables of a feed directory or zip, by file name."""
+    """The tables of a feed directory or zip, by file name.
+
+    Raises GtfsError for a path that is no feed at all: missing, not a directory or zip, a
+    damaged zip, or one without a single .txt table.
+    """
 
     def __init__(self, path):
         self.path = Path(path)
-        if self.path.is_dir():
-            self.members = {p.name: p for p in self.path.iterdir() if p.suffix == ".txt" and p.is_file()}
+        try:
+            is_dir, is_file = self.path.is_dir(), self.path.is_file()
+        except OSError as e:  # e.g. a name too long
+            raise GtfsError(f"{self.path}: cannot be opened ({e.strerror or e}); {_WHAT_A_FEED_IS}") from None
+        if is_dir:
+            try:
+                self.members = {p.name: p for p in self.path.iterdir() if p.suffix == ".txt" and p.is_file()}
+            except OSError as e:
+                raise GtfsError(f"{self.path}: the folder cannot be read ({e.strerror or e}); check its permissions") from None
             self.zip = None
-        elif self.path.is_file() and zipfile.is_zipfile(self.path):
+        elif is_file:
+            self.members = self._zip_members()
+            self.zip = self.path
+        else:
+            raise GtfsError(f"{self.path}: GTFS feed not found; {_WHAT_A_FEED_IS}")
+        if not self.members:
+            kind = "folder" if self.zip is None else "zip"
+            raise GtfsError(f"{self.path}: the {kind} holds no GTFS .txt tables (stops.txt, routes.txt, trips.txt, "
+                            f"stop_times.txt ...); {_WHAT_A_FEED_IS}")
+
+    def _zip_members(self) -> dict:
+        try:
+            with self.path.open("rb") as f:
+                head = f.read(4)
+            if not zipfile.is_zipfile(self.path):
+                if head.startswith(b"PK"):
+                    raise zipfile.BadZipFile("no central directory at its end")
+                what = "an empty file" if not head else "neither a folder nor a zip"
+                raise GtfsError(f"{self.path}: not a GTFS feed ({what}); {_WHAT_A_FEED_IS}")
             with zipfile.ZipFile(self.path) as zf:
                 names = [n for n in zf.namelist() if n.endswith(".txt") and not n.startswith("__MACOSX/")]
-            # Feeds zipped with their folder keep the tables one level down: take the shallowest copy.
-            self.members = {}
-            for n in sorted(names, key=lambda n: n.count("/")):
-                self.members.setdefault(n.rsplit("/", 1)[-1], n)
-            self.zip = self.path
-        elif self.path.exists():
-            raise GtfsError(f"{self.path}: not a GTFS feed; give a directory of GTFS .txt tables or a .zip of them")
-        else:
-            raise GtfsError(f"{self.path}: GTFS feed not found; give a directory of GTFS .txt tables or a .zip of them")
+        except _ZIP_ERRORS as e:
+            raise GtfsError(f"{self.path}: a damaged or truncated zip ({e}); download or zip the feed again") from None
+        # Feeds zipped with their folder keep the tables one level down: take the shallowest copy.
+        members = {}
+        for n in sorted(names, key=lambda n: n.count("/")):
+            members.setdefault(n.rsplit("/", 1)[-1], n)
+        return members
 
     def label(self, name: str) -> str:
         return f"{self.path}:{name}" if self.zip else str(self.path / name)
 
     def read_bytes(self, name: str) -> bytes:
-        if self.zip is None:
-            return self.members[name].read_bytes()
-        with zipfile.ZipFile(self.zip) as zf:
-            return zf.read(self.members[name])
+        try:
+            if self.zip is None:
+                return self.members[name].read_bytes()
+            with zipfile.ZipFile(self.zip) as zf:
+                return zf.read(self.members[name])
+        except _ZIP_ERRORS as e:
+            what = "the file" if self.zip is None else "the zip"
+            fix = "check its permissions" if self.zip is None else "download or zip the feed again"
+            raise GtfsError(f"{self.label(name)}: cannot be read ({getattr(e, 'strerror', None) or e}); "
+                            f"{what} is damaged or unreadable: {fix}") from None
 
 
 def _read_table(src: _Source, name: str, cut=None):
@@ -252,7 +292,8 @@ class _Ctx:
         try:
             got = _read_table(self.src, name, cut)
         except GtfsError as e:
-            self.chk.add("error", name, self.src.label(name), None, None, None, str(e).split(": ", 1)[-1], "fix the file",
+            what, _, fix = str(e).split(": ", 1)[-1].rpartition("; ")
+            self.chk.add("error", name, self.src.label(name), None, None, None, what or fix, fix if what else "fix the file",
                          text=str(e))
             return None if cut is None else (None, False)
         df, done = got if cut is not None else (got, False)

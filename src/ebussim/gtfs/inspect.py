@@ -10,13 +10,14 @@ from __future__ import annotations
 import datetime as _dt
 import warnings
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from ebussim.errors import GtfsError
 from ebussim.gtfs.feed import _load, _read_table, _Source
-from ebussim.gtfs.problems import Checker, Problem
+from ebussim.gtfs.problems import Checker, Problem, feed_error
 from ebussim.gtfs.validate import check_more
 
 #: GTFS route_type codes (basic and the common extended ones).
@@ -49,6 +50,9 @@ class InspectReport:
     blocks: dict = field(default_factory=dict)
     problems: list = field(default_factory=list)
     note: str | None = None
+    #: False when no feed could be read at all (no such path, not a feed, a damaged zip, a
+    #: required table missing or unusable): the report then holds only the problems.
+    readable: bool = True
 
     @property
     def errors(self) -> list[Problem]:
@@ -58,8 +62,24 @@ class InspectReport:
     def warnings(self) -> list[Problem]:
         return [p for p in self.problems if p.severity == "warning"]
 
+    def error(self) -> GtfsError | None:
+        """The error ``ebussim gtfs inspect`` exits with (2), or None for a feed without errors.
+
+        An unreadable feed: its errors (one line, or a headline and a line each). A readable
+        feed with errors: one line with their count, pointing at the report that lists them.
+        """
+        errs = self.errors
+        if not self.readable:
+            return feed_error(self.path, errs)
+        if errs:
+            err = GtfsError(f"{self.path}: {len(errs)} error{'s' if len(errs) > 1 else ''} (listed above); "
+                            "`ebussim gtfs build` and read_feed refuse the feed until they are fixed")
+            err.problem, err.problems = errs[0], errs
+            return err
+        return None
+
     def to_text(self, *, max_routes: int = 40, max_problems: int = 25) -> str:
-        """A readable multi-section summary."""
+        """A readable multi-section summary: every error, and warnings up to ``max_problems`` problems in all."""
         out = [f"GTFS feed {self.path}"]
         c = self.counts
         if c:
@@ -122,10 +142,11 @@ class InspectReport:
         out += ["", f"Problems: {len(errs)} errors, {len(warns)} warnings"]
         if errs:
             out.append("  read_feed refuses this feed until the errors are fixed")
-        for p in (errs + warns)[:max_problems]:
+        shown = errs + warns[:max(0, max_problems - len(errs))]
+        for p in shown:
             out.append(f"  {p}")
-        if len(self.problems) > max_problems:
-            out.append(f"  ... and {len(self.problems) - max_problems} more (validate_feed lists them all)")
+        if len(self.problems) > len(shown):
+            out.append(f"  ... and {len(self.problems) - len(shown)} more warnings (--max-problems, or validate_feed, lists them all)")
         return "\n".join(out) + "\n"
 
 
@@ -157,7 +178,8 @@ def inspect_feed(path) -> InspectReport:
         src = _Source(path)
         feed = _load(path, chk)
     except GtfsError as e:
-        return InspectReport(str(path), problems=[Problem("error", str(path), None, None, None, str(e))], note="not a GTFS feed")
+        p = Problem("error", str(path), None, None, None, str(e).removeprefix(f"{Path(path)}: "))
+        return InspectReport(str(path), problems=[p], note="not a GTFS feed", readable=False)
     check_more(feed, chk, path)
     report = InspectReport(str(src.path), problems=chk.problems)
     report.calendar_files = tuple(n for n in ("calendar.txt", "calendar_dates.txt") if n in src.members)
@@ -170,6 +192,7 @@ def inspect_feed(path) -> InspectReport:
             pass
     if feed is None:
         report.note = "a required table is missing or unusable: see the problems"
+        report.readable = False
         return report
     report.counts = {
         "agencies": len(report.agencies), "routes": len(feed.routes), "trips": len(feed.trips),

@@ -119,18 +119,8 @@ class Checker:
         all). ``err.problem`` is the first :class:`Problem`, ``err.problems`` all of them.
         """
         errors = [p for p in self.problems if p.severity == "error"]
-        if not errors:
-            return
-        if len(errors) == 1:
-            msg = self._texts[0]
-        else:
-            lines = [f"  {p.text}" for p in errors[:MAX_LISTED]]
-            if len(errors) > MAX_LISTED:
-                lines.append(f"  ... and {len(errors) - MAX_LISTED} more; `ebussim gtfs inspect {feed}` lists them all")
-            msg = "\n".join([f"{feed}: {len(errors)} errors in the feed; fix them and read it again:", *lines])
-        err = GtfsError(msg)
-        err.problem, err.problems = errors[0], errors
-        raise err
+        if errors:
+            raise feed_error(feed, errors, self._texts[0])
 
     def rows(self, df, mask, table, label, column, what, fix, *, severity="error", values=None, whats=None):
         """The rows of ``df`` where ``mask`` holds: each kept, or (a warning when reading) the first warned.
@@ -152,6 +142,24 @@ class Checker:
         for i in idx:
             w = what if whats is None else whats[i]
             self.add(severity, table, label, lines[i], column, _plain(vals[i]), w, fix)
+
+
+def feed_error(feed, errors: list[Problem], single: str | None = None) -> GtfsError:
+    """One GtfsError for the errors of a feed (see :meth:`Checker.raise_errors`).
+
+    ``single``: the message when there is one error (default: the feed, then the problem).
+    """
+    if len(errors) == 1:
+        p = errors[0]
+        msg = single or (p.text if p.table == str(feed) else f"{feed}: {p.text}")
+    else:
+        lines = [f"  {p.text}" for p in errors[:MAX_LISTED]]
+        if len(errors) > MAX_LISTED:
+            lines.append(f"  ... and {len(errors) - MAX_LISTED} more; `ebussim gtfs inspect {feed}` lists them all")
+        msg = "\n".join([f"{feed}: {len(errors)} errors in the feed; fix them and read it again:", *lines])
+    err = GtfsError(msg)
+    err.problem, err.problems = errors[0], errors
+    return err
 
 
 _PACKAGE_DIR = str(Path(__file__).resolve().parent)

@@ -18,6 +18,8 @@ and a few more that reading skips:
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 
@@ -53,8 +55,8 @@ def validate_feed(path) -> list[Problem]:
     chk = Checker(collect=True)
     try:
         feed = _load(path, chk)
-    except GtfsError as e:  # not a feed at all (no such path, not a zip)
-        return [Problem("error", str(path), None, None, None, str(e))]
+    except GtfsError as e:  # not a feed at all (no such path, not a zip, a damaged zip, no tables)
+        return [Problem("error", str(path), None, None, None, str(e).removeprefix(f"{Path(path)}: "))]
     check_more(feed, chk, path)
     return chk.problems
 
