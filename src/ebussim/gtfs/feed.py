@@ -71,6 +71,11 @@ FREQUENCY_COLUMNS = ("trip_id", "start_time", "end_time", "headway_secs")
 SHAPE_DIST_UNITS_M = {"m": 1.0, "km": 1000.0, "mi": 1609.344, "ft": 0.3048}
 
 _TIME_PATTERN = r"^(\d+):([0-5]\d):([0-5]\d)$"
+# A time this long after the service day's midnight is a typo, not a night service (and a
+# headway period that long would expand to millions of departures).
+_TIME_MAX_S = 168 * 3600
+# Sequences, headways and the like are 32-bit in practice; beyond, the value is a typo.
+_INT_MAX = 2**31 - 1
 # A stop this far from its trip's shape is more likely a wrong shape or stop than GPS noise.
 _OFF_SHAPE_WARN_M = 100.0
 # A stop further than this from the median position of all stops, and further than 10 times
@@ -237,8 +242,8 @@ def _clean(df):
 
 def _preselect(data: bytes, column, keep, known):
     """Line numbers and header + lines of the rows whose ``column`` is in ``keep``, or None if unsafe."""
-    if b'"' in data:
-        return None
+    if b'"' in data or b"\r\r" in data or (b"\r" in data and b"\r\n" not in data):
+        return None  # quoted fields, or lines not ended by \n alone or \r\n: pandas splits them otherwise
     lines = data.split(b"\n")
     header = [h.strip() for h in lines[0].decode("utf-8-sig", errors="replace").lstrip("\ufeff").split(",")]
     if column not in header:
@@ -365,7 +370,9 @@ class _Ctx:
         bad = ~np.isfinite(vals) | (vals < minimum) | (vals != np.floor(vals))
         what = "is not a non-negative integer" if minimum == 0 else f"is not an integer >= {minimum}"
         self.rows(df, bad, name, column, what, f"give a whole number >= {minimum}")
-        return np.where(bad, -1, vals).astype(np.int64)
+        huge = ~bad & (vals > _INT_MAX)
+        self.rows(df, huge, name, column, f"is larger than {_INT_MAX:,}", "give a whole number that fits 32 bits")
+        return np.where(bad | huge, -1, vals).astype(np.int64)
 
     def times(self, df, name, column) -> tuple[np.ndarray, np.ndarray]:
         """Seconds after midnight (NaN where blank or bad) and the blank mask."""
@@ -375,11 +382,15 @@ class _Ctx:
         secs_u = hms[:, 0] * 3600.0 + hms[:, 1] * 60.0 + hms[:, 2] if len(uniq) else np.zeros(0)
         empty_u = np.asarray(uniq == "", dtype=bool) if len(uniq) else np.zeros(0, bool)
         bad_u = np.isnan(secs_u) & ~empty_u
-        secs, empty, bad = secs_u[codes], empty_u[codes], bad_u[codes]
+        late_u = secs_u >= _TIME_MAX_S
+        secs_u[late_u] = np.nan
+        secs, empty, bad, late = secs_u[codes], empty_u[codes], bad_u[codes], late_u[codes]
         self.rows(
             df, bad, name, column, "is not a GTFS time H:MM:SS",
             "minutes and seconds run 00-59, hours may exceed 24 for trips past midnight (25:10:00)",
         )
+        self.rows(df, late, name, column, f"is {_TIME_MAX_S // 3600}:00:00 or later (a week after the service day began)",
+                  "check the hours: times count from the service day's midnight (25:10:00 is 01:10 the next morning)")
         return secs, empty
 
     def dates(self, df, name, column) -> pd.Series:

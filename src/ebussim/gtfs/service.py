@@ -177,8 +177,11 @@ def expand_frequencies(frequencies: pd.DataFrame, first_departure_s: pd.Series) 
     base_dep = f["trip_id"].map(first_departure_s).to_numpy(dtype=float)
     start, end, head = (f[c].to_numpy(dtype=float) for c in ("start_s", "end_s", "headway_s"))
     ok = np.isfinite(start) & np.isfinite(end) & np.isfinite(head) & (head > 0) & (end > start) & np.isfinite(base_dep)
-    n = np.zeros(len(f), dtype=np.int64)
-    n[ok] = np.ceil((end[ok] - start[ok]) / head[ok]).astype(np.int64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        count = np.where(ok, np.ceil((end - start) / np.where(ok, head, 1.0)), 0.0)
+    # The checks bound the times to a week; a row beyond a departure a second for it is skipped.
+    ok &= count <= 7 * 86400
+    n = np.where(ok, count, 0).astype(np.int64)
     rows = np.repeat(np.arange(len(f)), n)
     k_in_row = np.arange(len(rows)) - np.repeat(np.cumsum(n) - n, n)
     dep = start[rows] + k_in_row * head[rows]
