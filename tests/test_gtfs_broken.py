@@ -149,6 +149,26 @@ CASES = {
         [replace_line("trips.txt", 5, "56449767", "123")],
         ("warning", "trips.txt", 5, "service_id", "123"), r"is not in calendar.txt or calendar_dates.txt; the trip never runs", False,
     ),
+    # Exact copies of a row are dropped with a warning (as partridge, gtfs-kit and MobilityData's
+    # validator do); a repeated key with other values stays an error.
+    "calendar_dates repeats a row exactly": (
+        [lambda f: (f / "calendar_dates.txt").write_text(
+            "service_id,date,exception_type\n56449780,20180310,2\n56449780,20180311,2\n56449780,20180310,2\n")],
+        ("warning", "calendar_dates.txt", 4, None, None),
+        r"1 row repeats an earlier row exactly \(line 4 = line 2\); the copies are dropped", False,
+    ),
+    "stop_times repeats rows exactly": (
+        [append_line("stop_times.txt", "435227_230218,05:13:20,05:13:20,25438,4,0,0,764"),
+         append_line("stop_times.txt", "435227_230218,05:10:00,05:10:00,606,1,0,1,0")],
+        ("warning", "stop_times.txt", 74, None, None),
+        r"2 rows repeat earlier rows exactly \(line 74 = line 5, line 75 = line 2\); the copies are dropped", False,
+    ),
+    "calendar_dates repeats a key with another exception": (
+        [lambda f: (f / "calendar_dates.txt").write_text(
+            "service_id,date,exception_type\n56449780,20180310,2\n56449780,20180310,1\n")],
+        ("error", "calendar_dates.txt", 3, "date", "20180310"),
+        r"repeats \(duplicate service_id \+ date\); one exception per service_id and date", True,
+    ),
 }
 
 
@@ -323,3 +343,58 @@ def test_empty_calendar_and_one_point_shape_are_named_repairs(tmp_path):
     with pytest.warns(UserWarning, match="derived"):
         shape = feed.trip_shape(feed.trips["trip_id"].iloc[0])
     assert shape.attrs["derived"] and len(shape) >= 2
+
+
+def test_build_reads_a_feed_that_repeats_a_calendar_dates_row(tmp_path, capsys):
+    """The report's case: calendar_dates.txt repeats one row exactly; the build warns and goes on."""
+    from ebussim.cli import main
+
+    folder = broken_copy(tmp_path, lambda f: (f / "calendar_dates.txt").write_text(
+        "service_id,date,exception_type\n56449780,20180311,2\n56449780,20180311,2\n"))
+    assert main(["gtfs", "build", str(folder), "--date", "2018-03-04", "--out", str(tmp_path / "s")]) == 0
+    out, err = capsys.readouterr()
+    assert "1 trips in 1 buses" in out
+    assert f"warning: {folder / 'calendar_dates.txt'} line 3: 1 row repeats an earlier row exactly (line 3 = line 2)" in err
+
+
+def every_stop_unplaced(folder):
+    path = folder / "stops.txt"
+    lines = path.read_text(encoding="utf-8").splitlines()
+    header = lines[0].split(",")
+    i, j = header.index("stop_lat"), header.index("stop_lon")
+    rows = [line.split(",") for line in lines[1:]]
+    for r in rows:
+        r[i], r[j] = "north", "east"
+    path.write_text("\n".join([lines[0], *(",".join(r) for r in rows)]) + "\n", encoding="utf-8")
+    return len(rows)
+
+
+def test_build_names_every_fatal_problem_at_once(tmp_path, capsys):
+    from ebussim.cli import main
+    from ebussim.gtfs.problems import MAX_LISTED
+
+    folder = broken_copy(tmp_path, every_stop_unplaced)
+    n_stops = len((folder / "stops.txt").read_text(encoding="utf-8").splitlines()) - 1
+    n = 2 * n_stops  # a latitude and a longitude each
+    assert n > MAX_LISTED
+    # The library: one GtfsError holding every error, as inspect lists them.
+    inspected = inspect_feed(folder).errors
+    assert len(inspected) == n
+    with pytest.raises(GtfsError) as info:
+        read_feed(folder, date="2018-03-04")
+    assert info.value.problems == inspected
+    # The command line: a headline with the count, MAX_LISTED lines, then where to see them all.
+    assert main(["gtfs", "build", str(folder), "--date", "2018-03-04", "--out", str(tmp_path / "s")]) == 2
+    out, err = capsys.readouterr()
+    lines = err.splitlines()
+    assert lines[0] == f"ebussim: error: {folder}: {n} errors in the feed; fix them and read it again:"
+    assert lines[1:1 + MAX_LISTED] == [f"  {p.text}" for p in inspected[:MAX_LISTED]]
+    assert lines[1 + MAX_LISTED:] == [f"  ... and {n - MAX_LISTED} more; `ebussim gtfs inspect {folder}` lists them all"]
+    assert "stops.txt line 2, column 'stop_lat': 'north' is not a number" in lines[1]
+    assert not (tmp_path / "s" / "network").exists()  # refused before any network was built
+    # ... and inspect does list them all.
+    assert main(["gtfs", "inspect", str(folder)]) == 2
+    out, err = capsys.readouterr()
+    assert all(f"  {p}" in out.splitlines() for p in inspected)
+    assert err.splitlines() == [f"ebussim: error: {folder}: {n} errors (listed above); `ebussim gtfs build` and read_feed refuse "
+                                "the feed until they are fixed"]

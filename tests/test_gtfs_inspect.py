@@ -90,3 +90,113 @@ def test_not_a_feed_report():
     r = inspect_feed("/nonexistent/feed")
     assert r.note == "not a GTFS feed" and len(r.errors) == 1
     assert "GTFS feed not found" in r.to_text()
+
+
+# --- ebussim gtfs inspect: exit codes ----------------------------------------------------------
+# 0: a feed read_feed accepts (warnings allowed); 2 with only the one-line error: no feed at all;
+# 2 after the report: a feed with errors (gtfs build refuses it).
+
+def _zip_of(folder: Path, out: Path, skip=()) -> Path:
+    import zipfile
+
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zf:
+        for p in sorted(folder.iterdir()):
+            if p.name not in skip:
+                zf.write(p, p.name)
+    return out
+
+
+def _damaged_member(tmp_path) -> Path:
+    """A zip whose directory is intact but whose stop_times.txt data is not (bytes flipped)."""
+    import zipfile
+
+    good = _zip_of(ISRAEL, tmp_path / "good.zip")
+    with zipfile.ZipFile(good) as zf:
+        info = zf.getinfo("stop_times.txt")
+    data = bytearray(good.read_bytes())
+    start = info.header_offset + 30 + len(info.filename) + len(info.extra)  # local header, then the data
+    for k in range(start + 20, start + 60):
+        data[k] ^= 0xA5
+    out = tmp_path / "damaged.zip"
+    out.write_bytes(bytes(data))
+    return out
+
+
+def _unreadable(kind, tmp_path) -> Path:
+    if kind == "missing":
+        return tmp_path / "nope.zip"
+    if kind == "empty file":
+        (tmp_path / "empty.zip").write_bytes(b"")
+        return tmp_path / "empty.zip"
+    if kind == "empty folder":
+        (tmp_path / "feed").mkdir()
+        return tmp_path / "feed"
+    if kind == "not a zip":
+        (tmp_path / "feed.zip").write_text("route_id,route_type\n")
+        return tmp_path / "feed.zip"
+    if kind == "truncated zip":
+        data = _zip_of(ISRAEL, tmp_path / "whole.zip").read_bytes()
+        (tmp_path / "cut.zip").write_bytes(data[: len(data) // 2])
+        return tmp_path / "cut.zip"
+    if kind == "zip without tables":
+        import zipfile
+
+        with zipfile.ZipFile(tmp_path / "docs.zip", "w") as zf:
+            zf.writestr("README.md", "no tables here")
+        return tmp_path / "docs.zip"
+    if kind == "no stops.txt":
+        return _zip_of(ISRAEL, tmp_path / "nostops.zip", skip=("stops.txt",))
+    if kind == "damaged member":
+        return _damaged_member(tmp_path)
+    raise AssertionError(kind)
+
+
+UNREADABLE = {
+    "missing": "GTFS feed not found",
+    "empty file": r"not a GTFS feed \(an empty file\)",
+    "empty folder": "the folder holds no GTFS .txt tables",
+    "not a zip": r"not a GTFS feed \(neither a folder nor a zip\)",
+    "truncated zip": "a damaged or truncated zip",
+    "zip without tables": "the zip holds no GTFS .txt tables",
+    "no stops.txt": r"stops.txt: required file stops.txt missing \(found: agency.txt, calendar.txt",
+    "damaged member": r"stop_times.txt: cannot be read \(.*\); the zip is damaged or unreadable: download or zip the feed again",
+}
+
+
+@pytest.mark.parametrize("kind", list(UNREADABLE))
+def test_inspect_exits_2_with_one_line_for_no_feed(kind, tmp_path, capsys):
+    import re
+
+    from ebussim.cli import main
+
+    path = _unreadable(kind, tmp_path)
+    assert main(["gtfs", "inspect", str(path)]) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert len(err.splitlines()) == 1 and err.startswith(f"ebussim: error: {path}")
+    assert re.search(UNREADABLE[kind], err), err
+    assert "Traceback" not in err
+
+
+def test_inspect_exit_code_follows_the_errors(tmp_path, capsys):
+    from ebussim.cli import main
+
+    # Clean, and warnings only (the sample's empty shapes.txt): the report, exit 0.
+    for feed, warns in ((ISRAEL, 0), (SAMPLE, 1)):
+        assert main(["gtfs", "inspect", str(feed)]) == 0
+        out, err = capsys.readouterr()
+        assert f"Problems: 0 errors, {warns} warnings" in out and err == ""
+    # An error: the report with the error, then one line, exit 2.
+    import shutil
+
+    folder = tmp_path / "feed"
+    shutil.copytree(ISRAEL, folder)
+    (folder / "calendar.txt").chmod(0o644)
+    path = folder / "calendar.txt"
+    path.write_text(path.read_text(encoding="utf-8").replace("20180223", "2018-02-23", 1), encoding="utf-8")
+    assert main(["gtfs", "inspect", str(folder)]) == 2
+    out, err = capsys.readouterr()
+    assert "Problems: 1 errors, 0 warnings" in out
+    assert "error: calendar.txt line 3, column 'start_date': '2018-02-23' is not a date YYYYMMDD" in out
+    assert err == (f"ebussim: error: {folder}: 1 error (listed above); `ebussim gtfs build` and read_feed refuse the feed "
+                   "until they are fixed\n")

@@ -321,14 +321,13 @@ class _Ctx:
         first_line = {}
         for g, line in zip(first_of, lines):
             first_line.setdefault(g, line)
-        pairs = [f"{lines[i]} (= {first_line[first_of[i]]})" for i in np.flatnonzero(dup)[:5]]
+        pairs = [f"line {lines[i]} = line {first_line[first_of[i]]}" for i in np.flatnonzero(dup)[:5]]
         n = int(dup.sum())
         more = ", ..." if n > len(pairs) else ""
+        what = "1 row repeats an earlier row exactly" if n == 1 else f"{n:,} rows repeat earlier rows exactly"
         self.chk.add(
             "warning", name, self.src.label(name), int(lines[np.flatnonzero(dup)[0]]), None, None,
-            f"{n} row{'s' if n > 1 else ''} repeat{'' if n > 1 else 's'} an earlier row exactly "
-            f"(line{'s' if n > 1 else ''} {', '.join(pairs)}{more})",
-            "the copies are dropped: remove them from the file",
+            f"{what} ({', '.join(pairs)}{more})", "the copies are dropped: remove them from the file",
         )
         return df[~dup]
 
