@@ -1,24 +1,24 @@
 """Property-based fuzz of GTFS feeds: random corruptions of the shipped test feeds.
 
-Each case takes the Israel route 2126 feed (a folder) or Google's sample feed (a zip, with
-frequencies.txt and calendar_dates.txt) and applies one to three corruptions drawn by
+Each case takes the Israel route 2126 feed (a folder) or, twice as often, Google's sample feed (a zip, with
+frequencies.txt and calendar_dates.txt) and applies one to four corruptions drawn by
 ``hypothesis``: a file dropped or emptied, a column dropped, cells blanked or overwritten
 (text for numbers, bad times such as 25:99:00 and -1, bad dates, huge and non-finite
 numbers, stray quotes, unknown ids so that a stop_times row points at a missing trip or
 stop), rows duplicated (exactly, or with the key kept and a value changed), rows shuffled,
-a file cut in mid-line, a byte-order mark, Latin-1 or UTF-16 bytes, CRLF line ends, ragged
+a file cut in mid-line, a byte-order mark, Latin-1 or UTF-16 bytes, CR or CRLF line ends, ragged
 rows, random bytes; the feed is then written as a folder, a zip or a truncated zip.
 
 The property: :func:`~ebussim.gtfs.read_feed` (alone, and cut to a service day as
 ``gtfs build`` reads it, followed by the day's trips and stop times that the build takes
-before it runs netconvert), :func:`~ebussim.gtfs.inspect_feed` (validate_feed's checks and
-the summary) and, on a feed read, its service days and one trip's stops either give a usable
-result or raise an
+before it runs netconvert), :func:`~ebussim.gtfs.inspect_feed` (validate_feed's checks, and
+the summary: service days, trips per day, headway expansion, shapes) and, on a feed read, one
+trip's stops either give a usable result or raise an
 :class:`~ebussim.errors.EbussimError` (a ``GtfsError`` for the feed itself); never any other
 exception. And the two modes agree: read_feed refuses a feed exactly when validate_feed
 finds an error in it (other than the missing calendar that read_feed only warns about).
 
-200 cases from the fixed seed 20261217 (``@seed``, no example database), about 10-25 s.
+150 cases from the fixed seed 20261217 (``@seed``, no example database), about 20-30 s of CPU.
 """
 
 import io
@@ -41,7 +41,7 @@ from ebussim.schedule.build import day_trips  # noqa: E402
 
 DATA = Path(__file__).resolve().parent / "data" / "gtfs"
 FUZZ_SEED = 20261217
-FUZZ_CASES = 200
+FUZZ_CASES = 150
 
 
 def _tables(path: Path) -> dict[str, bytes]:
@@ -62,22 +62,28 @@ VALUES = [
     "2018-03-04", "00000000", "99999999", "1e400", "-1e400", "nan", "inf", "9" * 40, "-0", "0", "3.5", "1,5", '"', '"x',
     'x"y', "nosuch", "é", "\t", "0x1F", "١٢", "18446744073709551616",
 ]
-# Values for the typed columns (times, numbers, dates, coordinates, flags).
-EXTREMES = ["99999999999999999999:00:00", "167:59:59", "168:00:00", "9" * 40, "1e400", "-1", "18446744073709551616",
-            "nan", "inf", "2147483648", "99991231", "0:00:00", ""]
-TYPED = ("time", "secs", "sequence", "lat", "lon", "date", "type", "day", "exact", "dist")
+# Extreme values for the typed columns, by the column's kind (the first key in its name).
+EXTREMES = {
+    "time": ["99999999999999999999:00:00", "168:00:00", "167:59:59", "-1:00:00", "24:60:00", "x", ""],
+    "date": ["99991231", "00000000", "20180230", "2018-03-04", "x", ""],
+    "": ["9" * 40, "1e400", "-1", "nan", "2147483648", "18446744073709551616", "x", ""],
+}
+TYPED = ("time", "date", "secs", "sequence", "lat", "lon", "type", "day", "exact", "dist")
 KINDS = [
-    "extreme", "extreme", "drop_file", "empty_file", "header_only", "drop_column", "blank_cell", "set_cell", "set_cell", "set_cell",
-    "duplicate_row", "duplicate_key", "shuffle_rows", "truncate", "bom", "latin1", "utf16", "crlf", "stray_quote",
-    "ragged_row", "random_bytes", "unknown_trip", "unknown_stop", "blank_lines",
+    "extreme", "extreme", "extreme", "drop_file", "empty_file", "header_only", "drop_column", "blank_cell", "set_cell",
+    "set_cell", "duplicate_row", "duplicate_key", "shuffle_rows", "truncate", "bom", "latin1", "utf16", "line_ends",
+    "stray_quote", "ragged_row", "random_bytes", "unknown_trip", "unknown_stop", "blank_lines",
 ]
-
 CHECKED = ("stops.txt", "routes.txt", "trips.txt", "stop_times.txt", "calendar.txt", "calendar_dates.txt",
            "frequencies.txt", "shapes.txt")
+# The tables read_feed types and checks are hit three times as often as the others.
+FILES = sorted(set().union(*(t for t, _ in BASES.values())) - set(CHECKED)) + 3 * list(CHECKED)
 
-mutation = st.tuples(st.sampled_from(KINDS), st.integers(0, 2**16), st.integers(0, 2**16), st.sampled_from(VALUES))
+# A corruption: its kind, the file it hits, and the seed of its choices (row, column, value, bytes).
+mutation = st.tuples(st.sampled_from(KINDS), st.sampled_from(FILES), st.integers(0, 2**32 - 1))
 case = st.tuples(
-    st.sampled_from(sorted(BASES)), st.lists(mutation, min_size=1, max_size=3), st.sampled_from(["dir", "dir", "zip", "cut_zip"]),
+    st.sampled_from(["israel", "sample", "sample"]), st.lists(mutation, min_size=1, max_size=4),
+    st.sampled_from(["dir", "dir", "zip", "cut_zip"]),
 )
 
 
@@ -90,86 +96,77 @@ def _join(rows) -> bytes:
 
 
 def mutate(tables: dict, m) -> dict:
-    """``tables`` with one corruption ``m = (kind, a, b, value)``; a and b pick the file, row, column or byte."""
-    kind, a, b, value = m
-    # The tables read_feed types and checks are hit three times as often as the others.
-    names = sorted(tables) + 2 * [n for n in sorted(tables) if n in CHECKED]
-    name = names[a % len(names)]
-    data = tables[name]
-    rows = _rows(data)
-    body = rows[1:]
+    """``tables`` with one corruption ``m = (kind, file, seed)`` (a file the feed lacks: one of its own)."""
+    kind, name, r = m
+    rnd = random.Random(r)
+    if name not in tables:
+        name = rnd.choice(sorted(tables))
     if kind in ("unknown_trip", "unknown_stop") and "stop_times.txt" in tables:
         name = "stop_times.txt"
-        rows = _rows(tables[name])
-        body = rows[1:]
-        col = "trip_id" if kind == "unknown_trip" else "stop_id"
-        if body and col in rows[0]:
-            r = body[b % len(body)]
-            k = rows[0].index(col)
-            if k < len(r):
-                r[k] = "nosuch"
-        out = _join(rows)
-    elif kind == "drop_file":
+    data = tables[name]
+    rows = _rows(data)
+    header, body = (rows[0] if rows else []), rows[1:]
+    row = rnd.choice(body) if body else None
+    out = data
+    if kind == "drop_file":
         return {n: d for n, d in tables.items() if n != name}
     elif kind == "empty_file":
         out = b""
     elif kind == "header_only":
         out = _join(rows[:1])
-    elif kind == "drop_column" and rows:
-        k = b % max(1, len(rows[0]))
+    elif kind == "drop_column" and header:
+        k = rnd.randrange(len(header))
         out = _join([r[:k] + r[k + 1:] for r in rows])
-    elif kind == "extreme" and body:
-        typed = [k for k, c in enumerate(rows[0]) if any(t in c for t in TYPED)] or list(range(len(rows[0])))
-        r = body[b % len(body)]
-        k = typed[(a // 7) % len(typed)]
-        if k < len(r):
-            r[k] = EXTREMES[(a // 3) % len(EXTREMES)]
+    elif kind in ("blank_cell", "set_cell") and row:
+        row[rnd.randrange(len(row))] = "" if kind == "blank_cell" else rnd.choice(VALUES)
         out = _join(rows)
-    elif kind in ("blank_cell", "set_cell") and body:
-        r = body[b % len(body)]
-        k = (a // 7) % max(1, len(r))
-        if r:
-            r[k] = "" if kind == "blank_cell" else value
+    elif kind in ("unknown_trip", "unknown_stop") and row:
+        col = "trip_id" if kind == "unknown_trip" else "stop_id"
+        if col in header and header.index(col) < len(row):
+            row[header.index(col)] = "nosuch"  # a stop_times row pointing at a missing trip or stop
+        out = _join(rows)
+    elif kind == "extreme" and row:
+        # Every typed column of one row (or of all rows) set to an extreme value of its kind.
+        for r in body if rnd.random() < 0.3 else [row]:
+            for k, c in enumerate(header[: len(r)]):
+                if any(t in c for t in TYPED):
+                    r[k] = rnd.choice(next(v for key, v in EXTREMES.items() if key in c))
         out = _join(rows)
     elif kind == "duplicate_row" and body:
-        i = 1 + b % len(body)
+        i = rnd.randrange(1, len(rows))
         out = _join(rows[: i + 1] + [rows[i]] + rows[i + 1:])
     elif kind == "duplicate_key" and body:
-        i = 1 + b % len(body)
+        i = rnd.randrange(1, len(rows))
         copy = list(rows[i])
-        if len(copy) > 1:
-            copy[-1] = value
+        copy[-1] = rnd.choice(VALUES)
         out = _join(rows[: i + 1] + [copy] + rows[i + 1:])
     elif kind == "shuffle_rows" and body:
-        random.Random(b).shuffle(body)
-        out = _join(rows[:1] + body)
+        rnd.shuffle(body)
+        out = _join([header, *body])
     elif kind == "truncate" and data:
-        out = data[: b % len(data)]
+        out = data[: rnd.randrange(len(data))]
     elif kind == "bom":
         out = b"\xef\xbb\xbf" + data
     elif kind == "latin1":
-        out = data.replace(b",", "é,".encode("latin-1"), 1) if b % 2 else data + "Zürich\n".encode("latin-1")
+        out = data.replace(b",", "é,".encode("latin-1"), 1) if rnd.random() < 0.5 else data + "Zürich\n".encode("latin-1")
     elif kind == "utf16":
         out = data.decode("utf-8", errors="replace").encode("utf-16")
-    elif kind == "crlf":
-        out = data.replace(b"\n", b"\r\n")
+    elif kind == "line_ends":
+        out = data.replace(b"\n", rnd.choice([b"\r\n", b"\r", b"\r\r\n"]))
     elif kind == "stray_quote" and data:
-        i = b % len(data)
+        i = rnd.randrange(len(data))
         out = data[:i] + b'"' + data[i:]
-    elif kind == "ragged_row" and body:
-        r = body[b % len(body)]
-        if a % 2:
-            r.extend(["x", "y"])  # more fields than the header
+    elif kind == "ragged_row" and row:
+        if rnd.random() < 0.5:
+            row.extend(["x", "y"])  # more fields than the header
         else:
-            del r[max(0, len(r) - 2):]  # fewer
+            del row[max(0, len(row) - 2):]  # fewer
         out = _join(rows)
     elif kind == "random_bytes" and data:
-        i = b % len(data)
-        out = data[:i] + random.Random(a).randbytes(1 + a % 40) + data[i:]
+        i = rnd.randrange(len(data))
+        out = data[:i] + rnd.randbytes(rnd.randint(1, 40)) + data[i:]
     elif kind == "blank_lines":
-        out = data.replace(b"\n", b"\n\n", 1 + b % 5)
-    else:
-        out = data
+        out = data.replace(b"\n", b"\n\n", rnd.randint(1, 5))
     return {**tables, name: out}
 
 
@@ -217,10 +214,8 @@ def check_case(base, mutations, how) -> str:
         if kind == "ok":
             assert isinstance(feed, Feed)
             assert not fatal, [str(p) for p in fatal]
-            outcome(feed.service_dates)
-            outcome(feed.trips_on, day)
             if len(feed.trips):
-                outcome(feed.trip_stops, feed.trips["trip_id"].iloc[mutations[0][1] % len(feed.trips)])
+                outcome(feed.trip_stops, feed.trips["trip_id"].iloc[mutations[0][2] % len(feed.trips)])
         else:
             assert problems and any(p.severity == "error" for p in problems), (str(feed), [str(p) for p in problems])
         # What gtfs build reads before netconvert: the feed cut to the day, its trips and stop times.

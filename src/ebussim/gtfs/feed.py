@@ -20,9 +20,11 @@ messages quote it. ``shape_dist_traveled`` is used only when the caller declares
 miles or feet), so by default distances are measured on the shape.
 
 The checks live beside the readers and report to a :class:`~ebussim.gtfs.problems.Checker`:
-:func:`read_feed` raises :class:`~ebussim.errors.GtfsError` at the first error and warns
-(``UserWarning``) once for each kind of warning; :func:`~ebussim.gtfs.validate_feed` runs the
-same checks, collects every problem and adds the stop-to-shape check. With ``routes=`` or
+:func:`read_feed` runs them all, raises one :class:`~ebussim.errors.GtfsError` naming every
+error (a headline with the count, a line each) and warns (``UserWarning``) once for each kind
+of warning; :func:`~ebussim.gtfs.validate_feed` runs the same checks, collects every problem
+and adds the stop-to-shape check. Rows that repeat an earlier row of their table exactly are
+dropped with one warning per table (a repeated key with other values is an error). With ``routes=`` or
 ``date=``, the rows of the other trips in stop_times.txt and shapes.txt are skipped before
 parsing where that is safe, and are not checked (their trip_ids still are).
 
@@ -814,10 +816,13 @@ def read_feed(path, *, routes=None, date=None, shape_dist_units=None) -> "Feed":
     Raises
     ------
     GtfsError
-        A required file (stops, routes, trips, stop_times) or column is missing, or a value
+        The path is no feed (missing, not a folder or zip, a damaged zip, no tables); or a
+        required file (stops, routes, trips, stop_times) or column is missing, or values
         cannot be used (bad time or date, unknown stop, trip or route, duplicate id,
-        decreasing times, a served stop at (0, 0)); the message names the file, line, column
-        and value, and ``err.problem`` holds the :class:`~ebussim.gtfs.Problem`. Also an
+        decreasing times, a served stop at (0, 0)). One error for all of them: its message
+        names each one's file, line, column and value (one line each, at most
+        :data:`~ebussim.gtfs.problems.MAX_LISTED`, then ``... and N more``); ``err.problems``
+        holds the :class:`~ebussim.gtfs.Problem` of each, ``err.problem`` the first. Also an
         unknown route in ``routes`` or a ``date`` without trips.
 
     Warns

@@ -1,15 +1,16 @@
-"""Validation of a GTFS feed: every problem of every row, instead of the first one.
+"""Validation of a GTFS feed: every problem of every row, errors and warnings.
 
 :func:`validate_feed` runs the checks of :func:`~ebussim.gtfs.read_feed` in collecting mode
 and a few more that reading skips:
 
 * errors (``read_feed`` refuses the feed): a missing required file or column; a malformed
-  time (``25:61:00``, ``abc``), date, number or flag; unknown stop_id, trip_id or route_id
-  references; times decreasing along a trip; duplicate keys (stop_id, route_id, trip_id,
+  time (``25:61:00``, ``abc``, 168:00:00 or later), date, number or flag (integers beyond
+  32 bits); unknown stop_id, trip_id or route_id references; times decreasing along a trip; duplicate keys (stop_id, route_id, trip_id,
   trip_id + stop_sequence, shape_id + shape_pt_sequence, calendar service_id, calendar_dates
   service_id + date); latitude/longitude out of range; a served stop at (0, 0); no
   calendar.txt and no calendar_dates.txt;
-* warnings (``read_feed`` reads the feed and warns): stops far from the rest of the feed
+* warnings (``read_feed`` reads the feed and warns): rows that repeat an earlier row exactly
+  (dropped); stops far from the rest of the feed
   (:data:`~ebussim.gtfs.feed.FAR_STOP_MIN_M`) or more than 1 km from the shape of a trip
   serving them; unknown shape_ids and an empty shapes.txt (shapes derived from the stops);
   trips with no or a single stop time; services in no calendar; overlapping headway periods;
