@@ -149,6 +149,18 @@ CASES = {
         [replace_line("trips.txt", 5, "56449767", "123")],
         ("warning", "trips.txt", 5, "service_id", "123"), r"is not in calendar.txt or calendar_dates.txt; the trip never runs", False,
     ),
+    # Found by tests/test_gtfs_fuzz.py: values that overflowed the headway expansion.
+    "end_time a week after midnight": (
+        [lambda f: (f / "frequencies.txt").write_text(
+            f"trip_id,start_time,end_time,headway_secs\n{TRIP},06:00:00,99999999999999999999:00:00,600\n")],
+        ("error", "frequencies.txt", 2, "end_time", "99999999999999999999:00:00"),
+        r"is 168:00:00 or later \(a week after the service day began\); check the hours", True,
+    ),
+    "stop_sequence beyond 32 bits": (
+        [replace_line("stop_times.txt", 4, ",396,3,", ",396,18446744073709551616,")],
+        ("error", "stop_times.txt", 4, "stop_sequence", "18446744073709551616"),
+        r"is larger than 2,147,483,647; give a whole number that fits 32 bits", True,
+    ),
     # Exact copies of a row are dropped with a warning (as partridge, gtfs-kit and MobilityData's
     # validator do); a repeated key with other values stays an error.
     "calendar_dates repeats a row exactly": (
@@ -398,3 +410,21 @@ def test_build_names_every_fatal_problem_at_once(tmp_path, capsys):
     assert all(f"  {p}" in out.splitlines() for p in inspected)
     assert err.splitlines() == [f"ebussim: error: {folder}: {n} errors (listed above); `ebussim gtfs build` and read_feed refuse "
                                 "the feed until they are fixed"]
+
+
+@pytest.mark.parametrize("ends", [b"\r\n", b"\r", b"\r\r\n"], ids=["crlf", "cr", "crcrlf"])
+def test_line_ends_read_alike_with_and_without_a_date(tmp_path, ends):
+    """Found by the fuzz: a date cut preselected lines on \\n alone and lost rows ended by \\r."""
+    folder = broken_copy(tmp_path)
+    for name in ("stop_times.txt", "shapes.txt"):
+        p = folder / name
+        p.write_bytes(p.read_bytes().replace(b"\n", ends))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # \r\r: pandas reads blank lines between the rows
+        for date in (None, "2018-03-04"):
+            got, want = read_feed(folder, date=date), read_feed(ISRAEL, date=date)
+            for table in ("stop_times", "shapes"):
+                a, b = getattr(got, table), getattr(want, table)
+                assert len(a) == len(b) > 0
+                assert (a.drop(columns="shape_dist_traveled_raw", errors="ignore").to_numpy() ==
+                        b.drop(columns="shape_dist_traveled_raw", errors="ignore").to_numpy()).all()
