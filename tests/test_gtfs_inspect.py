@@ -125,6 +125,8 @@ def _damaged_member(tmp_path) -> Path:
 def _unreadable(kind, tmp_path) -> Path:
     if kind == "missing":
         return tmp_path / "nope.zip"
+    if kind == "one table":
+        return ISRAEL / "stops.txt"
     if kind == "empty file":
         (tmp_path / "empty.zip").write_bytes(b"")
         return tmp_path / "empty.zip"
@@ -153,6 +155,7 @@ def _unreadable(kind, tmp_path) -> Path:
 
 UNREADABLE = {
     "missing": "GTFS feed not found",
+    "one table": r"not a GTFS feed \(one table; give the folder that holds it",
     "empty file": r"not a GTFS feed \(an empty file\)",
     "empty folder": "the folder holds no GTFS .txt tables",
     "not a zip": r"not a GTFS feed \(neither a folder nor a zip\)",
@@ -176,6 +179,11 @@ def test_inspect_exits_2_with_one_line_for_no_feed(kind, tmp_path, capsys):
     assert len(err.splitlines()) == 1 and err.startswith(f"ebussim: error: {path}")
     assert re.search(UNREADABLE[kind], err), err
     assert "Traceback" not in err
+    # gtfs build refuses it the same way, before it writes anything.
+    assert main(["gtfs", "build", str(path), "--date", "2018-03-04", "--out", str(tmp_path / "out")]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.splitlines()) == 1 and err.startswith(f"ebussim: error: {path}")
+    assert not (tmp_path / "out" / "network").exists()
 
 
 def test_inspect_exit_code_follows_the_errors(tmp_path, capsys):

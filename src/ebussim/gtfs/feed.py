@@ -125,7 +125,8 @@ def format_gtfs_time(seconds) -> np.ndarray:
 #: What a feed is, for the messages that refuse a path.
 _WHAT_A_FEED_IS = "give a directory of GTFS .txt tables or a .zip of them"
 # Damaged zips fail in zipfile, zlib or the OS while a member is read.
-_ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError, NotImplementedError)
+_ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError, NotImplementedError,
+               RuntimeError)  # RuntimeError: an encrypted member
 
 
 class _Source:
@@ -150,6 +151,8 @@ class _Source:
         elif is_file:
             self.members = self._zip_members()
             self.zip = self.path
+        elif self.path.exists():
+            raise GtfsError(f"{self.path}: not a GTFS feed (neither a folder nor a file); {_WHAT_A_FEED_IS}")
         else:
             raise GtfsError(f"{self.path}: GTFS feed not found; {_WHAT_A_FEED_IS}")
         if not self.members:
@@ -165,6 +168,8 @@ class _Source:
                 if head.startswith(b"PK"):
                     raise zipfile.BadZipFile("no central directory at its end")
                 what = "an empty file" if not head else "neither a folder nor a zip"
+                if self.path.suffix == ".txt":
+                    what = "one table; give the folder that holds it and the other tables"
                 raise GtfsError(f"{self.path}: not a GTFS feed ({what}); {_WHAT_A_FEED_IS}")
             with zipfile.ZipFile(self.path) as zf:
                 names = [n for n in zf.namelist() if n.endswith(".txt") and not n.startswith("__MACOSX/")]
