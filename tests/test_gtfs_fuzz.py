@@ -1,13 +1,14 @@
 """Property-based fuzz of GTFS feeds: random corruptions of the shipped test feeds.
 
-Each case takes the Israel route 2126 feed (a folder) or, twice as often, Google's sample feed (a zip, with
-frequencies.txt and calendar_dates.txt) and applies one to four corruptions drawn by
-``hypothesis``: a file dropped or emptied, a column dropped, cells blanked or overwritten
-(text for numbers, bad times such as 25:99:00 and -1, bad dates, huge and non-finite
-numbers, stray quotes, unknown ids so that a stop_times row points at a missing trip or
-stop), rows duplicated (exactly, or with the key kept and a value changed), rows shuffled,
-a file cut in mid-line, a byte-order mark, Latin-1 or UTF-16 bytes, CR or CRLF line ends, ragged
-rows, random bytes; the feed is then written as a folder, a zip or a truncated zip.
+Each case takes the Israel route 2126 feed (a folder) or, twice as often, Google's sample
+feed (a zip, with frequencies.txt and calendar_dates.txt) and applies one to four
+corruptions drawn by ``hypothesis``: a file dropped or emptied, a column dropped, cells
+blanked or overwritten (text for numbers, bad times such as 25:99:00 and -1, bad dates, huge
+and non-finite numbers, stray quotes, unknown ids so that a stop_times row points at a
+missing trip or stop), rows duplicated (exactly, or with the key kept and a value changed),
+rows shuffled, a file cut in mid-line, a byte-order mark, Latin-1 or UTF-16 bytes, CR or
+CRLF line ends, ragged rows, random bytes; the feed is then written as a folder, a zip or a
+truncated zip.
 
 The property: :func:`~ebussim.gtfs.read_feed` (alone, and cut to a service day as
 ``gtfs build`` reads it, followed by the day's trips and stop times that the build takes
