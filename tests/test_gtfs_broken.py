@@ -149,6 +149,38 @@ CASES = {
         [replace_line("trips.txt", 5, "56449767", "123")],
         ("warning", "trips.txt", 5, "service_id", "123"), r"is not in calendar.txt or calendar_dates.txt; the trip never runs", False,
     ),
+    # Found by tests/test_gtfs_fuzz.py: values that overflowed the headway expansion.
+    "end_time a week after midnight": (
+        [lambda f: (f / "frequencies.txt").write_text(
+            f"trip_id,start_time,end_time,headway_secs\n{TRIP},06:00:00,99999999999999999999:00:00,600\n")],
+        ("error", "frequencies.txt", 2, "end_time", "99999999999999999999:00:00"),
+        r"is 168:00:00 or later \(a week after the service day began\); check the hours", True,
+    ),
+    "stop_sequence beyond 32 bits": (
+        [replace_line("stop_times.txt", 4, ",396,3,", ",396,18446744073709551616,")],
+        ("error", "stop_times.txt", 4, "stop_sequence", "18446744073709551616"),
+        r"is larger than 2,147,483,647; give a whole number that fits 32 bits", True,
+    ),
+    # Exact copies of a row are dropped with a warning (as partridge, gtfs-kit and MobilityData's
+    # validator do); a repeated key with other values stays an error.
+    "calendar_dates repeats a row exactly": (
+        [lambda f: (f / "calendar_dates.txt").write_text(
+            "service_id,date,exception_type\n56449780,20180310,2\n56449780,20180311,2\n56449780,20180310,2\n")],
+        ("warning", "calendar_dates.txt", 4, None, None),
+        r"1 row repeats an earlier row exactly \(line 4 = line 2\); the copies are dropped", False,
+    ),
+    "stop_times repeats rows exactly": (
+        [append_line("stop_times.txt", "435227_230218,05:13:20,05:13:20,25438,4,0,0,764"),
+         append_line("stop_times.txt", "435227_230218,05:10:00,05:10:00,606,1,0,1,0")],
+        ("warning", "stop_times.txt", 74, None, None),
+        r"2 rows repeat earlier rows exactly \(line 74 = line 5, line 75 = line 2\); the copies are dropped", False,
+    ),
+    "calendar_dates repeats a key with another exception": (
+        [lambda f: (f / "calendar_dates.txt").write_text(
+            "service_id,date,exception_type\n56449780,20180310,2\n56449780,20180310,1\n")],
+        ("error", "calendar_dates.txt", 3, "date", "20180310"),
+        r"repeats \(duplicate service_id \+ date\); one exception per service_id and date", True,
+    ),
 }
 
 
@@ -208,9 +240,16 @@ def test_all_problems_are_collected_not_just_the_first(tmp_path):
     off = [p for p in problems if p.table == "stop_times.txt" and p.column == "stop_id" and "km from shape" in p.message]
     assert [p.value for p in off] == ["356"] and "5,0" in off[0].message
     assert all(isinstance(p.row, int) or p.row is None for p in problems)
-    # read_feed stops at the first error, in reading order: calendar.txt before trips and stop times.
-    with pytest.raises(GtfsError, match=r"calendar.txt line 3, column 'start_date': '2018-02-23' is not a date"):
+    # read_feed names every error in one GtfsError, in reading order (calendar.txt before trips
+    # and stop times), as validate_feed lists them: a headline with the count, a line each.
+    errors = [p for p in problems if p.severity == "error"]
+    with pytest.raises(GtfsError) as info:
         read_feed(folder)
+    assert info.value.problems == errors and info.value.problem == errors[0]
+    lines = str(info.value).splitlines()
+    assert lines[0] == f"{folder}: {len(errors)} errors in the feed; fix them and read it again:"
+    assert lines[1].startswith("  calendar.txt line 3, column 'start_date': '2018-02-23' is not a date")
+    assert lines[1:] == [f"  {p.text}" for p in errors]
     # Every row of a repeated problem is listed (two bad times in one column, one message each).
     folder2 = broken_copy(
         tmp_path / "two",
@@ -219,7 +258,8 @@ def test_all_problems_are_collected_not_just_the_first(tmp_path):
     )
     bad = [(p.row, p.value) for p in validate_feed(folder2) if p.column == "arrival_time"]
     assert bad == [(5, "25:61:00"), (8, "5:77:00")]
-    with pytest.raises(GtfsError, match=r"line 5, column 'arrival_time': '25:61:00' is not a GTFS time H:MM:SS \(2 rows like it\)"):
+    with pytest.raises(GtfsError, match=r"2 errors in the feed(.|\n)*line 5, column 'arrival_time': '25:61:00' is not a "
+                       r"GTFS time H:MM:SS(.|\n)*line 8, column 'arrival_time': '5:77:00' is not a GTFS time"):
         read_feed(folder2)
 
 
@@ -315,3 +355,76 @@ def test_empty_calendar_and_one_point_shape_are_named_repairs(tmp_path):
     with pytest.warns(UserWarning, match="derived"):
         shape = feed.trip_shape(feed.trips["trip_id"].iloc[0])
     assert shape.attrs["derived"] and len(shape) >= 2
+
+
+def test_build_reads_a_feed_that_repeats_a_calendar_dates_row(tmp_path, capsys):
+    """The report's case: calendar_dates.txt repeats one row exactly; the build warns and goes on."""
+    from ebussim.cli import main
+
+    folder = broken_copy(tmp_path, lambda f: (f / "calendar_dates.txt").write_text(
+        "service_id,date,exception_type\n56449780,20180311,2\n56449780,20180311,2\n"))
+    assert main(["gtfs", "build", str(folder), "--date", "2018-03-04", "--out", str(tmp_path / "s")]) == 0
+    out, err = capsys.readouterr()
+    assert "1 trips in 1 buses" in out
+    assert f"warning: {folder / 'calendar_dates.txt'} line 3: 1 row repeats an earlier row exactly (line 3 = line 2)" in err
+
+
+def every_stop_unplaced(folder):
+    path = folder / "stops.txt"
+    lines = path.read_text(encoding="utf-8").splitlines()
+    header = lines[0].split(",")
+    i, j = header.index("stop_lat"), header.index("stop_lon")
+    rows = [line.split(",") for line in lines[1:]]
+    for r in rows:
+        r[i], r[j] = "north", "east"
+    path.write_text("\n".join([lines[0], *(",".join(r) for r in rows)]) + "\n", encoding="utf-8")
+    return len(rows)
+
+
+def test_build_names_every_fatal_problem_at_once(tmp_path, capsys):
+    from ebussim.cli import main
+    from ebussim.gtfs.problems import MAX_LISTED
+
+    folder = broken_copy(tmp_path, every_stop_unplaced)
+    n_stops = len((folder / "stops.txt").read_text(encoding="utf-8").splitlines()) - 1
+    n = 2 * n_stops  # a latitude and a longitude each
+    assert n > MAX_LISTED
+    # The library: one GtfsError holding every error, as inspect lists them.
+    inspected = inspect_feed(folder).errors
+    assert len(inspected) == n
+    with pytest.raises(GtfsError) as info:
+        read_feed(folder, date="2018-03-04")
+    assert info.value.problems == inspected
+    # The command line: a headline with the count, MAX_LISTED lines, then where to see them all.
+    assert main(["gtfs", "build", str(folder), "--date", "2018-03-04", "--out", str(tmp_path / "s")]) == 2
+    out, err = capsys.readouterr()
+    lines = err.splitlines()
+    assert lines[0] == f"ebussim: error: {folder}: {n} errors in the feed; fix them and read it again:"
+    assert lines[1:1 + MAX_LISTED] == [f"  {p.text}" for p in inspected[:MAX_LISTED]]
+    assert lines[1 + MAX_LISTED:] == [f"  ... and {n - MAX_LISTED} more; `ebussim gtfs inspect {folder}` lists them all"]
+    assert "stops.txt line 2, column 'stop_lat': 'north' is not a number" in lines[1]
+    assert not (tmp_path / "s" / "network").exists()  # refused before any network was built
+    # ... and inspect does list them all.
+    assert main(["gtfs", "inspect", str(folder)]) == 2
+    out, err = capsys.readouterr()
+    assert all(f"  {p}" in out.splitlines() for p in inspected)
+    assert err.splitlines() == [f"ebussim: error: {folder}: {n} errors (listed above); `ebussim gtfs build` and read_feed refuse "
+                                "the feed until they are fixed"]
+
+
+@pytest.mark.parametrize("ends", [b"\r\n", b"\r", b"\r\r\n"], ids=["crlf", "cr", "crcrlf"])
+def test_line_ends_read_alike_with_and_without_a_date(tmp_path, ends):
+    """Found by the fuzz: a date cut preselected lines on \\n alone and lost rows ended by \\r."""
+    folder = broken_copy(tmp_path)
+    for name in ("stop_times.txt", "shapes.txt"):
+        p = folder / name
+        p.write_bytes(p.read_bytes().replace(b"\n", ends))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # \r\r: pandas reads blank lines between the rows
+        for date in (None, "2018-03-04"):
+            got, want = read_feed(folder, date=date), read_feed(ISRAEL, date=date)
+            for table in ("stop_times", "shapes"):
+                a, b = getattr(got, table), getattr(want, table)
+                assert len(a) == len(b) > 0
+                assert (a.drop(columns="shape_dist_traveled_raw", errors="ignore").to_numpy() ==
+                        b.drop(columns="shape_dist_traveled_raw", errors="ignore").to_numpy()).all()
