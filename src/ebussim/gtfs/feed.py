@@ -20,9 +20,11 @@ messages quote it. ``shape_dist_traveled`` is used only when the caller declares
 miles or feet), so by default distances are measured on the shape.
 
 The checks live beside the readers and report to a :class:`~ebussim.gtfs.problems.Checker`:
-:func:`read_feed` raises :class:`~ebussim.errors.GtfsError` at the first error and warns
-(``UserWarning``) once for each kind of warning; :func:`~ebussim.gtfs.validate_feed` runs the
-same checks, collects every problem and adds the stop-to-shape check. With ``routes=`` or
+:func:`read_feed` runs them all, raises one :class:`~ebussim.errors.GtfsError` naming every
+error (a headline with the count, a line each) and warns (``UserWarning``) once for each kind
+of warning; :func:`~ebussim.gtfs.validate_feed` runs the same checks, collects every problem
+and adds the stop-to-shape check. Rows that repeat an earlier row of their table exactly are
+dropped with one warning per table (a repeated key with other values is an error). With ``routes=`` or
 ``date=``, the rows of the other trips in stop_times.txt and shapes.txt are skipped before
 parsing where that is safe, and are not checked (their trip_ids still are).
 
@@ -40,6 +42,7 @@ import io
 import re
 import warnings
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -49,7 +52,7 @@ import pandas as pd
 
 from ebussim.errors import GtfsError, ParameterError
 from ebussim.geodesy import EARTH_RADIUS_M, haversine_m  # noqa: F401 (re-exported)
-from ebussim.gtfs.problems import Checker, Problem, user_stacklevel
+from ebussim.gtfs.problems import Checker, user_stacklevel
 from ebussim.gtfs.service import (
     WEEKDAYS, as_date, expand_frequencies, service_matrix, service_range, services_on, to_day,
 )
@@ -70,6 +73,11 @@ FREQUENCY_COLUMNS = ("trip_id", "start_time", "end_time", "headway_secs")
 SHAPE_DIST_UNITS_M = {"m": 1.0, "km": 1000.0, "mi": 1609.344, "ft": 0.3048}
 
 _TIME_PATTERN = r"^(\d+):([0-5]\d):([0-5]\d)$"
+# A time this long after the service day's midnight is a typo, not a night service (and a
+# headway period that long would expand to millions of departures).
+_TIME_MAX_S = 168 * 3600
+# Sequences, headways and the like are 32-bit in practice; beyond, the value is a typo.
+_INT_MAX = 2**31 - 1
 # A stop this far from its trip's shape is more likely a wrong shape or stop than GPS noise.
 _OFF_SHAPE_WARN_M = 100.0
 # A stop further than this from the median position of all stops, and further than 10 times
@@ -114,35 +122,79 @@ def format_gtfs_time(seconds) -> np.ndarray:
     return np.where(ok, text.to_numpy(dtype=object), "")
 
 
+#: What a feed is, for the messages that refuse a path.
+_WHAT_A_FEED_IS = "give a directory of GTFS .txt tables or a .zip of them"
+# Damaged zips fail in zipfile, zlib or the OS while a member is read.
+_ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError, NotImplementedError,
+               RuntimeError)  # RuntimeError: an encrypted member
+
+
 class _Source:
-    """The tables of a feed directory or zip, by file name."""
+    """The tables of a feed directory or zip, by file name.
+
+    Raises GtfsError for a path that is no feed at all: missing, not a directory or zip, a
+    damaged zip, or one without a single .txt table.
+    """
 
     def __init__(self, path):
         self.path = Path(path)
-        if self.path.is_dir():
-            self.members = {p.name: p for p in self.path.iterdir() if p.suffix == ".txt" and p.is_file()}
+        try:
+            is_dir, is_file = self.path.is_dir(), self.path.is_file()
+        except OSError as e:  # e.g. a name too long
+            raise GtfsError(f"{self.path}: cannot be opened ({e.strerror or e}); {_WHAT_A_FEED_IS}") from None
+        if is_dir:
+            try:
+                self.members = {p.name: p for p in self.path.iterdir() if p.suffix == ".txt" and p.is_file()}
+            except OSError as e:
+                raise GtfsError(f"{self.path}: the folder cannot be read ({e.strerror or e}); check its permissions") from None
             self.zip = None
-        elif self.path.is_file() and zipfile.is_zipfile(self.path):
-            with zipfile.ZipFile(self.path) as zf:
-                names = [n for n in zf.namelist() if n.endswith(".txt") and not n.startswith("__MACOSX/")]
-            # Feeds zipped with their folder keep the tables one level down: take the shallowest copy.
-            self.members = {}
-            for n in sorted(names, key=lambda n: n.count("/")):
-                self.members.setdefault(n.rsplit("/", 1)[-1], n)
+        elif is_file:
+            self.members = self._zip_members()
             self.zip = self.path
         elif self.path.exists():
-            raise GtfsError(f"{self.path}: not a GTFS feed; give a directory of GTFS .txt tables or a .zip of them")
+            raise GtfsError(f"{self.path}: not a GTFS feed (neither a folder nor a file); {_WHAT_A_FEED_IS}")
         else:
-            raise GtfsError(f"{self.path}: GTFS feed not found; give a directory of GTFS .txt tables or a .zip of them")
+            raise GtfsError(f"{self.path}: GTFS feed not found; {_WHAT_A_FEED_IS}")
+        if not self.members:
+            kind = "folder" if self.zip is None else "zip"
+            raise GtfsError(f"{self.path}: the {kind} holds no GTFS .txt tables (stops.txt, routes.txt, trips.txt, "
+                            f"stop_times.txt ...); {_WHAT_A_FEED_IS}")
+
+    def _zip_members(self) -> dict:
+        try:
+            with self.path.open("rb") as f:
+                head = f.read(4)
+            if not zipfile.is_zipfile(self.path):
+                if head.startswith(b"PK"):
+                    raise zipfile.BadZipFile("no central directory at its end")
+                what = "an empty file" if not head else "neither a folder nor a zip"
+                if self.path.suffix == ".txt":
+                    what = "one table; give the folder that holds it and the other tables"
+                raise GtfsError(f"{self.path}: not a GTFS feed ({what}); {_WHAT_A_FEED_IS}")
+            with zipfile.ZipFile(self.path) as zf:
+                names = [n for n in zf.namelist() if n.endswith(".txt") and not n.startswith("__MACOSX/")]
+        except _ZIP_ERRORS as e:
+            raise GtfsError(f"{self.path}: a damaged or truncated zip ({e}); download or zip the feed again") from None
+        # Feeds zipped with their folder keep the tables one level down: take the shallowest copy.
+        members = {}
+        for n in sorted(names, key=lambda n: n.count("/")):
+            members.setdefault(n.rsplit("/", 1)[-1], n)
+        return members
 
     def label(self, name: str) -> str:
         return f"{self.path}:{name}" if self.zip else str(self.path / name)
 
     def read_bytes(self, name: str) -> bytes:
-        if self.zip is None:
-            return self.members[name].read_bytes()
-        with zipfile.ZipFile(self.zip) as zf:
-            return zf.read(self.members[name])
+        try:
+            if self.zip is None:
+                return self.members[name].read_bytes()
+            with zipfile.ZipFile(self.zip) as zf:
+                return zf.read(self.members[name])
+        except _ZIP_ERRORS as e:
+            what = "the file" if self.zip is None else "the zip"
+            fix = "check its permissions" if self.zip is None else "download or zip the feed again"
+            raise GtfsError(f"{self.label(name)}: cannot be read ({getattr(e, 'strerror', None) or e}); "
+                            f"{what} is damaged or unreadable: {fix}") from None
 
 
 def _read_table(src: _Source, name: str, cut=None):
@@ -197,8 +249,8 @@ def _clean(df):
 
 def _preselect(data: bytes, column, keep, known):
     """Line numbers and header + lines of the rows whose ``column`` is in ``keep``, or None if unsafe."""
-    if b'"' in data:
-        return None
+    if b'"' in data or b"\r\r" in data or (b"\r" in data and b"\r\n" not in data):
+        return None  # quoted fields, or lines not ended by \n alone or \r\n: pandas splits them otherwise
     lines = data.split(b"\n")
     header = [h.strip() for h in lines[0].decode("utf-8-sig", errors="replace").lstrip("\ufeff").split(",")]
     if column not in header:
@@ -250,12 +302,41 @@ class _Ctx:
                 )
             return None if cut is None else (None, False)
         try:
-            return _read_table(self.src, name, cut)
+            got = _read_table(self.src, name, cut)
         except GtfsError as e:
-            if not self.chk.collect:
-                raise
-            self.chk.add("error", name, self.src.label(name), None, None, None, str(e).split(": ", 1)[-1], "fix the file")
+            what, _, fix = str(e).split(": ", 1)[-1].rpartition("; ")
+            self.chk.add("error", name, self.src.label(name), None, None, None, what or fix, fix if what else "fix the file",
+                         text=str(e))
             return None if cut is None else (None, False)
+        df, done = got if cut is not None else (got, False)
+        df = self._exact_duplicates(df, name)
+        return (df, done) if cut is not None else df
+
+    def _exact_duplicates(self, df, name):
+        """The table without rows that repeat an earlier row in every column (one warning per file).
+
+        Peers (partridge, gtfs-kit, MobilityData's validator) treat such repeats as a
+        warning: the copy says nothing new. A repeated key with other values stays an error.
+        """
+        if not len(df.columns) or len(df) < 2:
+            return df
+        dup = df.duplicated(keep="first").to_numpy()
+        if not dup.any():
+            return df
+        lines = df.index.to_numpy()
+        first_of = df.groupby(list(df.columns), sort=False, dropna=False).ngroup().to_numpy()
+        first_line = {}
+        for g, line in zip(first_of, lines):
+            first_line.setdefault(g, line)
+        pairs = [f"line {lines[i]} = line {first_line[first_of[i]]}" for i in np.flatnonzero(dup)[:5]]
+        n = int(dup.sum())
+        more = ", ..." if n > len(pairs) else ""
+        what = "1 row repeats an earlier row exactly" if n == 1 else f"{n:,} rows repeat earlier rows exactly"
+        self.chk.add(
+            "warning", name, self.src.label(name), int(lines[np.flatnonzero(dup)[0]]), None, None,
+            f"{what} ({', '.join(pairs)}{more})", "the copies are dropped: remove them from the file",
+        )
+        return df[~dup]
 
     def require(self, df, name, columns) -> bool:
         """Whether ``df`` has all ``columns``; each missing one is reported."""
@@ -268,13 +349,8 @@ class _Ctx:
         label = self.src.label(name)
         what = f"required column {c!r} missing (header: {list(df.columns)})"
         fix = f"GTFS {name} needs {', '.join(columns)}: add the column or fix its spelling"
-        if self.chk.collect:
-            self.chk.add("error", name, label, 1, c, None, what, fix)
-            return
-        # The message of a missing column names the file, not a line.
-        err = GtfsError(f"{label}: {what}; {fix}")
-        err.problem = Problem("error", name, 1, c, None, f"{what}; {fix}")
-        raise err
+        # Its own message names the file, not a line.
+        self.chk.add("error", name, label, 1, c, None, what, fix, text=f"{label}: {what}; {fix}")
 
     def rows(self, df, mask, name, column, what, fix, **kw):
         self.chk.rows(df, mask, name, self.src.label(name), column, what, fix, **kw)
@@ -300,7 +376,9 @@ class _Ctx:
         bad = ~np.isfinite(vals) | (vals < minimum) | (vals != np.floor(vals))
         what = "is not a non-negative integer" if minimum == 0 else f"is not an integer >= {minimum}"
         self.rows(df, bad, name, column, what, f"give a whole number >= {minimum}")
-        return np.where(bad, -1, vals).astype(np.int64)
+        huge = ~bad & (vals > _INT_MAX)
+        self.rows(df, huge, name, column, f"is larger than {_INT_MAX:,}", "give a whole number that fits 32 bits")
+        return np.where(bad | huge, -1, vals).astype(np.int64)
 
     def times(self, df, name, column) -> tuple[np.ndarray, np.ndarray]:
         """Seconds after midnight (NaN where blank or bad) and the blank mask."""
@@ -310,11 +388,15 @@ class _Ctx:
         secs_u = hms[:, 0] * 3600.0 + hms[:, 1] * 60.0 + hms[:, 2] if len(uniq) else np.zeros(0)
         empty_u = np.asarray(uniq == "", dtype=bool) if len(uniq) else np.zeros(0, bool)
         bad_u = np.isnan(secs_u) & ~empty_u
-        secs, empty, bad = secs_u[codes], empty_u[codes], bad_u[codes]
+        late_u = secs_u >= _TIME_MAX_S
+        secs_u[late_u] = np.nan
+        secs, empty, bad, late = secs_u[codes], empty_u[codes], bad_u[codes], late_u[codes]
         self.rows(
             df, bad, name, column, "is not a GTFS time H:MM:SS",
             "minutes and seconds run 00-59, hours may exceed 24 for trips past midnight (25:10:00)",
         )
+        self.rows(df, late, name, column, f"is {_TIME_MAX_S // 3600}:00:00 or later (a week after the service day began)",
+                  "check the hours: times count from the service day's midnight (25:10:00 is 01:10 the next morning)")
         return secs, empty
 
     def dates(self, df, name, column) -> pd.Series:
@@ -553,13 +635,13 @@ def _check_monotonic(ctx, df, name):
     columns = ("arrival_time", "departure_time")
     fix = "times must not decrease along a trip in stop_sequence order: fix the time or the sequence"
     lines = df.index.to_numpy()
-    for k in ks if ctx.chk.collect else ks[:1]:
+    for k in ks:
         column, prev_col = columns[col[k]], columns[col[k - 1]]
         what = (
             f"is before {prev_col} {df[prev_col].iloc[row[k - 1]]!r} (line {lines[row[k - 1]]}) "
             f"of trip {df['trip_id'].iloc[row[k]]!r}"
         )
-        ctx.chk.add("error", name, ctx.src.label(name), lines[row[k]], column, df[column].iloc[row[k]], what, fix, count=len(ks))
+        ctx.chk.add("error", name, ctx.src.label(name), lines[row[k]], column, df[column].iloc[row[k]], what, fix)
 
 
 def _post_checks(ctx: _Ctx, stops, trips, stop_times, shapes):
@@ -628,6 +710,32 @@ def _route_ids(routes: pd.DataFrame, wanted, path) -> list[str]:
     return list(dict.fromkeys(out))
 
 
+def _selection(src, trips, route_tab, calendar, calendar_dates, routes, day):
+    """The route_ids asked for (or None) and the trip_ids to keep, of ``routes`` on ``day``."""
+    read_routes = None
+    sel = trips
+    if routes is not None:
+        if route_tab is None:
+            raise GtfsError(f"{src.path}: routes={routes!r} asked for, but routes.txt is unusable; fix it first")
+        read_routes = tuple(_route_ids(route_tab, routes, src.path))
+        sel = sel[_isin(sel["route_id"], read_routes)]
+    if day is not None:
+        if calendar is None and calendar_dates is None:
+            # Reported as an error above, or the calendar files are unusable.
+            raise GtfsError(f"{src.path}: date={as_date(day)} asked for, but the feed has no usable calendar.txt or "
+                            "calendar_dates.txt; fix them first")
+        sel = sel[_isin(sel["service_id"], services_on(calendar, calendar_dates, day))]
+        if sel.empty:
+            first, last = service_range(calendar, calendar_dates)
+            span = f"{as_date(first)} .. {as_date(last)}" if first is not None else "no readable dates"
+            on = f" on route(s) {list(read_routes)}" if read_routes else ""
+            raise GtfsError(
+                f"{src.path}: no trips{on} run on {as_date(day)} (the calendar spans {span}); pick a service day: "
+                "read_feed(path).service_dates() lists the trips per day"
+            )
+    return read_routes, sel["trip_id"]
+
+
 def _load(path, chk: Checker, *, routes=None, date=None, shape_dist_units=None):
     """Read and check a feed; the Feed, or None when a table it needs is unusable (collect mode)."""
     if shape_dist_units is not None and shape_dist_units not in SHAPE_DIST_UNITS_M:
@@ -660,21 +768,12 @@ def _load(path, chk: Checker, *, routes=None, date=None, shape_dist_units=None):
     keep = None
     read_routes = None
     if trips is not None and (routes is not None or day is not None):
-        sel = trips
-        if routes is not None:
-            read_routes = tuple(_route_ids(route_tab, routes, src.path))
-            sel = sel[_isin(sel["route_id"], read_routes)]
-        if day is not None:
-            sel = sel[_isin(sel["service_id"], services_on(calendar, calendar_dates, day))]
-            if sel.empty:
-                first, last = service_range(calendar, calendar_dates)
-                span = f"{as_date(first)} .. {as_date(last)}" if first is not None else "no readable dates"
-                on = f" on route(s) {list(read_routes)}" if read_routes else ""
-                raise GtfsError(
-                    f"{src.path}: no trips{on} run on {as_date(day)} (the calendar spans {span}); pick a service day: "
-                    "read_feed(path).service_dates() lists the trips per day"
-                )
-        keep = sel["trip_id"]
+        try:
+            read_routes, keep = _selection(src, trips, route_tab, calendar, calendar_dates, routes, day)
+        except GtfsError:
+            if not chk.collect:
+                chk.raise_errors(src.path)  # the errors so far are the likelier cause (a bad date, a lost route)
+            raise
     all_trip_ids = None if trips is None else trips["trip_id"]
     frequencies = _frequencies(ctx, all_trip_ids)
     if keep is not None:
@@ -684,6 +783,8 @@ def _load(path, chk: Checker, *, routes=None, date=None, shape_dist_units=None):
     stop_times = _stop_times(ctx, stops, all_trip_ids, keep) if "stop_times.txt" in src.members else None
     shapes = _shapes(ctx, None if keep is None else trips["shape_id"].unique())
     _post_checks(ctx, stops, trips, stop_times, shapes)
+    if not chk.collect:
+        chk.raise_errors(src.path)
     if any(t is None for t in (stops, route_tab, trips, stop_times)):
         return None
     return Feed(
@@ -720,10 +821,13 @@ def read_feed(path, *, routes=None, date=None, shape_dist_units=None) -> "Feed":
     Raises
     ------
     GtfsError
-        A required file (stops, routes, trips, stop_times) or column is missing, or a value
+        The path is no feed (missing, not a folder or zip, a damaged zip, no tables); or a
+        required file (stops, routes, trips, stop_times) or column is missing, or values
         cannot be used (bad time or date, unknown stop, trip or route, duplicate id,
-        decreasing times, a served stop at (0, 0)); the message names the file, line, column
-        and value, and ``err.problem`` holds the :class:`~ebussim.gtfs.Problem`. Also an
+        decreasing times, a served stop at (0, 0)). One error for all of them: its message
+        names each one's file, line, column and value (one line each, at most
+        :data:`~ebussim.gtfs.problems.MAX_LISTED`, then ``... and N more``); ``err.problems``
+        holds the :class:`~ebussim.gtfs.Problem` of each, ``err.problem`` the first. Also an
         unknown route in ``routes`` or a ``date`` without trips.
 
     Warns
