@@ -164,7 +164,7 @@ def test_a_bug_in_the_child_is_an_internal_error_with_the_childs_traceback_in_a_
     log = Path(e.value.log_path)
     assert log == out / "error.log" and str(log) in str(e.value) and "\n" not in str(e.value)
     text = log.read_text()
-    assert "Traceback (most recent call last)" in text and "AttributeError" in text and "coupled.py" in text
+    assert "Traceback (most recent call last)" in text and "AttributeError" in text and "simulation/plugin.py" in text
     assert read_status(out)["status"] == "failed"
 
 
