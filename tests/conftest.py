@@ -49,6 +49,8 @@ SUMO_USES = {
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
     "test_scenario_folder.py": {"built_007", "test_a_trip_id_007_survives_a_day"},
+    "test_session.py": {"test_a_session_answers_with_a_typed_result_and_stops_at_its_end_time",
+                        "test_a_failing_tool_names_itself_its_exit_code_and_its_stderr"},
     "test_sumo_crosscheck.py": {"*"},
     "test_traffic.py": {"grid"},
 }

@@ -5,7 +5,7 @@ import subprocess
 
 import pytest
 
-from ebussim.errors import ParameterError
+from ebussim.errors import ParameterError, SumoError
 from ebussim.schedule.traffic import background_traffic, lane_km, teleports_from_log
 from ebussim.sumo import sumo_binary
 
@@ -38,6 +38,15 @@ def test_gridlock_guard_and_none(grid, tmp_path):
         background_traffic(grid, tmp_path / "x.rou.xml", vehicles_per_hour=200 * km, begin_s=0, end_s=60)
     r = background_traffic(grid, tmp_path / "n.rou.xml", vehicles_per_hour=0, begin_s=0, end_s=60)
     assert r["vehicles"] == 0 and "<routes" in (tmp_path / "n.rou.xml").read_text()
+
+
+def test_a_failing_random_trips_names_the_tool_the_net_and_its_error(grid, tmp_path):
+    with pytest.raises(SumoError) as e:
+        background_traffic(grid, tmp_path / "x.rou.xml", vehicles_per_hour=600, begin_s=0, end_s=60,
+                           extra_args=["--no-such-option"])
+    head, tail = str(e.value).split("\n", 1)
+    assert head.startswith(f"randomTrips.py failed on {grid} (exit code ") and "(exit code 0)" not in head
+    assert "unrecognized arguments: --no-such-option" in tail  # randomTrips' own stderr
 
 
 def test_teleports_from_log():
