@@ -167,7 +167,8 @@ class SessionSpec:
     jam_watch : the gridlock watch's bounds (:class:`~ebussim.simulation.jam.JamWatch`), None: no watch.
     plugin : the energy plugin's :class:`~ebussim.simulation.plugin.PluginConfig` (None: SUMO alone);
         its series go to ``out_dir``.
-    progress : a progress line on stderr; progress_end_s : the time it counts towards.
+    progress : a progress line on stderr (:class:`ebussim.progress.Progress`, phase ``simulating``:
+        simulated time, buses on the road, lowest SOC, stranded); progress_end_s : the time it counts towards.
     parent_pid : the parent (the child stops when it dies).
     """
 
@@ -211,22 +212,21 @@ class SessionResult:
     series: list = field(default_factory=list)
 
 
-def _bar(t: float, begin: float, end: float, on_road: int, soc_min: float, stranded: int):
-    frac = 0.0 if end <= begin else min(1.0, max(0.0, (t - begin) / (end - begin)))
-    bar = "#" * int(frac * 30)
-    sys.stderr.write(f"\r[{bar:<30}] {100 * frac:3.0f} %  {clock(t)} of {clock(end)}  {on_road:3d} buses on the road  "
-                     f"min SOC {100 * soc_min:5.1f} %  {stranded} stranded ")
-    sys.stderr.flush()
-
-
-def _vehicles_line(ls, t: float, teleports: int):
-    sys.stderr.write(f"\rsimulating {clock(t)} ({ls.vehicle.getIDCount()} vehicles, {teleports} teleports)")
-    sys.stderr.flush()
+def _note(ls, plugin, teleports: int) -> str:
+    """The progress line's note: with the plugin, the buses on the road, the lowest SOC and the
+    stranded buses; without, SUMO's vehicles and teleports."""
+    if plugin is None:
+        return f"{ls.vehicle.getIDCount()} vehicles, {teleports} teleports"
+    return (f"{len(plugin.on_road)} buses on the road, min SOC {100 * plugin.lowest_soc():.1f} %, "
+            f"{len(plugin.stranded)} stranded")
 
 
 def _session_child(spec: SessionSpec, queue):
+    from ebussim.progress import Progress
+
     stop = child_start(spec.parent_pid)  # SIGINT ignored, SIGTERM sets the flag read every step
     plugin = None
+    bar = None
     try:
         t_start = time.perf_counter()
         if spec.out_dir is not None:
@@ -252,11 +252,15 @@ def _session_child(spec: SessionSpec, queue):
         bus_vehicles = set(spec.buses)
         left = len(bus_vehicles) if bus_vehicles else None  # None: until no vehicle is left
         end_s = spec.end_s
-        progress_end = spec.progress_end_s or begin + 1.0
         teleports = steps = 0
         plugin_s = sumo_s = 0.0
         last_print = 0.0
         t = begin
+        # Simulated time against the scenario's end (or the run's own, if earlier).
+        total = min(x for x in (spec.progress_end_s, end_s, float("inf")) if x is not None)
+        bar = Progress("simulating", total=None if total == float("inf") else total, unit="s",
+                       quiet=not spec.progress)
+        bar.start()
         t0 = time.perf_counter()
         while (left is None or left > 0) and ls.simulation.getMinExpectedNumber() > 0 and (end_s is None or t < end_s):
             s0 = time.perf_counter()
@@ -279,12 +283,9 @@ def _session_child(spec: SessionSpec, queue):
                 plugin.step(t, arrived)
                 if steps % plugin.chunk_steps == 0:
                     plugin.flush()
-            if spec.progress and k0 - last_print > 0.5:
+            if spec.progress and k0 - last_print > 0.1:
                 last_print = k0
-                if plugin is not None:
-                    _bar(t, begin, progress_end, len(plugin.on_road), plugin.lowest_soc(), len(plugin.stranded))
-                else:
-                    _vehicles_line(ls, t, teleports)
+                bar.update(t, note=_note(ls, plugin, teleports))
             if plugin is not None:
                 plugin_s += time.perf_counter() - k0
         wall = time.perf_counter() - t0
@@ -292,25 +293,22 @@ def _session_child(spec: SessionSpec, queue):
             if plugin is not None:
                 plugin.flush()
             ls.close()
-            if spec.progress:
-                sys.stderr.write("\n")
+            bar.close(None)  # the stop message is the line the user reads
             if stop.parent_gone:
                 queue.cancel_join_thread()  # nobody reads any more: exit now
                 return
             queue.put(("stopped", {"time_s": t, "chunks": len(plugin.series_files) if plugin else 0}))
             return
+        bar.update(t, note=_note(ls, plugin, teleports))
         ls.close()
         result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
         if plugin is not None:
             plugin.flush()
-            if spec.progress:
-                _bar(t, begin, t, 0, float(plugin.soc.min()), len(plugin.stranded))
             plugin.bank.close(t, plugin._charged)
             result.buses, result.events, result.stranded = plugin.result()
             result.chargers = plugin.bank.table(t - begin)
             result.series = list(plugin.series_files)
-        if spec.progress:
-            sys.stderr.write("\n")
+        bar.close()
         queue.put(("ok", result))
     except Exception as e:  # handed to the parent: the same input error, or an InternalError with the traceback
         if isinstance(e, SumoError) and plugin is not None:  # the jam watch gave up: keep what is computed
@@ -318,8 +316,8 @@ def _session_child(spec: SessionSpec, queue):
                 plugin.flush()
             except Exception:
                 pass
-        if spec.progress:
-            sys.stderr.write("\n")
+        if bar is not None:
+            bar.close(None)  # no final line: the error is the one line
         queue.put(child_failure(e))
 
 
