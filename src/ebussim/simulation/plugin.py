@@ -166,6 +166,7 @@ class EnergyPlugin:
 
     # -- moving state between the per-bus arrays and the compact arrays of the active buses --
     def _scatter(self):
+        """Write the road_* arrays back into the per-bus arrays (before the set on the road changes)."""
         if len(self.road_bus):
             self.soc[self.road_bus] = self.road_soc
             self.charged_j[self.road_bus] = self.road_charged_j
@@ -173,6 +174,7 @@ class EnergyPlugin:
             self.last_state[v] = (float(self.road_speed_mps[j]), float(self.road_height_m[j]), bool(self.road_valid[j]))
 
     def _gather(self):
+        """Build the road_* arrays of the buses on the road now (after the set changed)."""
         i = np.array([self.bus_of_vehicle[v] for v in self.on_road], dtype=np.intp)
         self.road_bus = i
         self.road_soc = self.soc[i]
@@ -188,6 +190,7 @@ class EnergyPlugin:
         self.moving_dirty = True
 
     def _set_offer(self, changes: dict):
+        """Apply the charger bank's new DC offers {bus: W}; a target-SOC charger may extend the stop."""
         for b, p in changes.items():
             self.offer_dc_w[b] = p
         if changes and len(self.road_bus):
@@ -223,11 +226,13 @@ class EnergyPlugin:
         ev["extended_s"] = new_end - until
 
     def _charged(self, b: int) -> float:
+        """DC energy bus ``b`` has taken from chargers so far [J] (what the charger sessions count)."""
         hits = np.flatnonzero(self.road_bus == b)
         return float(self.road_charged_j[hits[0]] if len(hits) else self.charged_j[b])
 
     # -- the step --
     def step(self, t: float, arrived) -> None:
+        """Book the SUMO step that ended at ``t`` (``arrived``: SUMO's arrived vehicles of this step)."""
         ls = self.ls
         dep = ls.simulation.getDepartedIDList()
         if dep:
@@ -359,6 +364,7 @@ class EnergyPlugin:
         self.buf_sumo_power_w.clear()
 
     def _stop_start(self, v: str, t: float):
+        """Vehicle ``v`` started a stop: record the event, stop reading it, plug it in at a charger."""
         stops = self.ls.vehicle.getStops(v, 1)
         if not stops:
             return
@@ -376,6 +382,7 @@ class EnergyPlugin:
             self._set_offer(self.bank.arrive(b, sd.stoppingPlaceID, t, self._charged(b)))
 
     def _stop_end(self, v: str, t: float):
+        """Vehicle ``v`` left its stop: close the event, read it again, unplug it."""
         ev = self.open_stop.pop(v)
         if v in self.at_stop:
             self.at_stop.discard(v)
@@ -418,12 +425,22 @@ class EnergyPlugin:
         self.series.flush(on_rows=self._add_totals)
 
     def _add_totals(self, codes, d):
+        """Add a chunk's rows (bus codes, series columns) to the per-bus totals and SOC minima."""
         for k, x in step_amounts(d, self.dt_s, self.options.gravity_mps2).items():
             add = np.bincount(codes, weights=x, minlength=self.n_buses)
             self.totals[k] = self.totals[k] + add if k in self.totals else add
         np.minimum.at(self.soc_min, codes, d["soc"])
 
+    def finish(self, t_s: float, begin_s: float):
+        """End of the run at ``t_s``: the last chunk written, the charger sessions closed. Returns
+        (buses, events, stranded, chargers): :meth:`result` and the charger bank's table."""
+        self.flush()
+        self.bank.close(t_s, self._charged)
+        buses, events, stranded = self.result()
+        return buses, events, stranded, self.bank.table(t_s - begin_s)
+
     def result(self):
+        """The run's tables: per bus (energies [kWh], distance, SOC, counters), the stop events, the stranded."""
         self._scatter()
         zero = np.zeros(self.n_buses)
         tot = {k: self.totals.get(k, zero) for k in (*ENERGY_TERMS, "charge_as", "distance_m", "v3_dt", "ke_pos_j_per_kg",

@@ -303,10 +303,7 @@ def _session_child(spec: SessionSpec, queue):
         ls.close()
         result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
         if plugin is not None:
-            plugin.flush()
-            plugin.bank.close(t, plugin._charged)
-            result.buses, result.events, result.stranded = plugin.result()
-            result.chargers = plugin.bank.table(t - begin)
+            result.buses, result.events, result.stranded, result.chargers = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
         bar.close()
         queue.put(("ok", result))
