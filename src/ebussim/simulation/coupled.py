@@ -56,6 +56,7 @@ class CoupledRun:
     dt_s: float = 1.0
     sumo_s: float = 0.0  # of the wall time, inside libsumo's simulationStep
     params: object = None  # the BusParameters the buses ran with, one row per bus of ``buses``
+    sessions: pd.DataFrame | None = None  # every stop-charger session (ChargerBank.session_table)
 
 
 def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None, options=None, chargers=(),
@@ -159,7 +160,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
     if r.buses is not None:
         r.buses.insert(1, "soc_start", float(soc_start))
     return CoupledRun(out, r.buses, r.events, r.chargers, r.stranded, [Path(s) for s in r.series], r.steps, r.begin_s,
-                      r.end_s, r.wall_s, r.plugin_s, bool(sumo_energy), r.dt_s, r.sumo_s, params)
+                      r.end_s, r.wall_s, r.plugin_s, bool(sumo_energy), r.dt_s, r.sumo_s, params, r.sessions)
 
 
 def catalogue_params(first: pd.DataFrame, vehicle_id=None):

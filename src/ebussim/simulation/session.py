@@ -210,6 +210,7 @@ class SessionResult:
     chargers: object = None
     stranded: object = None
     series: list = field(default_factory=list)
+    sessions: object = None  # the charger sessions, where the plugin's finish gives them
 
 
 def _note(ls, plugin, teleports: int) -> str:
