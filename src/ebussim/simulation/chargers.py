@@ -171,6 +171,7 @@ def chargers_from_records(items, stops: pd.DataFrame | None = None, source: str 
 class _Session:
     start_s: float  # plugged in (current flows from start_s + connect_s)
     energy_start_ws: float
+    bus_stop: str = ""
 
 
 @dataclass
@@ -195,20 +196,24 @@ class ChargerBank:
     ``tick(t, energy_of)`` return the buses whose offered charger power changes, as
     ``{bus: power_w}`` (0 = unplugged); ``energy_of(bus)`` gives any bus's counter.
     ``energy_ws`` is the bus's charged-energy counter (DC, W s), so each session's energy is
-    the counter's difference between unplug and plug.
+    the counter's difference between unplug and plug. Every session (plug to unplug) is kept in
+    :attr:`sessions_log` (:meth:`session_table`).
     """
 
     def __init__(self, chargers):
         self.states = {c.id: ChargerState(c) for c in chargers if not c.depot}
         self.at_stop = {bs: self.states[c.id] for c in chargers if not c.depot for bs in c.bus_stops}
         self.where: dict[int, ChargerState] = {}  # bus -> charger it stands at (plugged, queued or done)
+        self.stop_of: dict[int, str] = {}  # bus -> the busStop it stands at (a queued bus is plugged in there)
         self.timers: list = []  # (t, "on" | "off", bus): connection delays ending, session limits
+        self.sessions_log: list[dict] = []
 
     def arrive(self, bus: int, bus_stop: str, t: float, energy_ws: float) -> dict:
         st = self.at_stop.get(bus_stop)
         if st is None:
             return {}
         self.where[bus] = st
+        self.stop_of[bus] = bus_stop
         if len(st.plugged) < st.charger.points:
             return self._plug(st, bus, t, energy_ws)
         st.waited += 1
@@ -216,7 +221,7 @@ class ChargerBank:
         return {}
 
     def _plug(self, st: ChargerState, bus: int, t: float, energy_ws: float) -> dict:
-        st.plugged[bus] = _Session(t, energy_ws)
+        st.plugged[bus] = _Session(t, energy_ws, self.stop_of.get(bus, ""))
         st.sessions += 1
         c = st.charger
         if math.isfinite(c.max_session_s):
@@ -248,6 +253,8 @@ class ChargerBank:
         s = st.plugged.pop(bus)
         st.plugged_s += t - s.start_s
         st.energy_dc_ws += energy_ws - s.energy_start_ws
+        self.sessions_log.append({"bus": bus, "charger": st.charger.id, "bus_stop": s.bus_stop, "start_s": s.start_s,
+                                  "end_s": t, "energy_dc_ws": energy_ws - s.energy_start_ws})
         self.timers = [x for x in self.timers if x[2] != bus]
         return {bus: 0.0}
 
@@ -298,3 +305,19 @@ class ChargerBank:
         return pd.DataFrame(rows, columns=["charger", "bus_stops", "power_kw", "points", "efficiency", "sessions",
                                            "energy_dc_kwh", "energy_grid_kwh", "plugged_h", "occupancy", "buses_waited",
                                            "wait_h", "left_uncharged"])
+
+    def session_table(self, names) -> pd.DataFrame:
+        """Every session, in the order they ended: bus (``names[bus]``), charger, bus_stop, start_s
+        (plugged in), end_s (unplugged), energy_dc_kwh (DC into the bus) and mean_kw over the session."""
+        rows = []
+        for s in self.sessions_log:
+            span_s = s["end_s"] - s["start_s"]
+            kwh = s["energy_dc_ws"] / 3.6e6
+            rows.append({"bus": names[s["bus"]], "charger": s["charger"], "bus_stop": s["bus_stop"],
+                         "start_s": s["start_s"], "end_s": s["end_s"], "energy_dc_kwh": kwh,
+                         "mean_kw": kwh / (span_s / 3600.0) if span_s > 0 else 0.0})
+        return pd.DataFrame(rows, columns=SESSION_COLUMNS)
+
+
+#: The columns of a charger-session table (stop chargers here, the depot's in :mod:`ebussim.day`).
+SESSION_COLUMNS = ["bus", "charger", "bus_stop", "start_s", "end_s", "energy_dc_kwh", "mean_kw"]

@@ -95,6 +95,7 @@ class CoupledRun:
     dt_s: float = 1.0
     sumo_s: float = 0.0  # of the wall time, inside libsumo's simulationStep
     params: object = None  # the BusParameters the buses ran with, one row per bus of ``buses``
+    sessions: pd.DataFrame | None = None  # every stop-charger session (ChargerBank.session_table)
 
 
 def scenario_buses(sumocfg) -> pd.DataFrame:
@@ -633,7 +634,7 @@ def _child(cfg: dict, queue):
             return
         ls.close()
         if plugin is None:
-            queue.put(("ok", (None, None, None, None, [], steps, begin, t, wall, 0.0, dt, sumo_s)))
+            queue.put(("ok", (None, None, None, None, [], steps, begin, t, wall, 0.0, dt, sumo_s, None)))
             return
         plugin.flush()
         if cfg["progress"]:
@@ -642,8 +643,9 @@ def _child(cfg: dict, queue):
         plugin.bank.close(t, plugin._charged)
         buses, events, stranded = plugin.result()
         chargers = plugin.bank.table(t - begin)
+        sessions = plugin.bank.session_table(plugin.names)
         queue.put(("ok", (buses, events, chargers, stranded, plugin.series_files, steps, begin, t, wall, kernel_s, dt,
-                          sumo_s)))
+                          sumo_s, sessions)))
     except Exception as e:  # handed to the parent: the same input error, or an InternalError with the traceback
         if isinstance(e, SumoError) and plugin is not None:  # the jam watch gave up: keep what is computed
             try:
@@ -746,11 +748,11 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
         raise RunStopped(f"simulation stopped at {clock(payload.get('time_s'))} simulated; {n} series chunks kept in {out}")
     if status != "ok":
         raise_child_failure(payload, cfg, out)
-    buses, events, chargers_t, stranded, series, steps, begin, end, wall, kernel_s, dt, sumo_s = payload
+    buses, events, chargers_t, stranded, series, steps, begin, end, wall, kernel_s, dt, sumo_s, sessions = payload
     if buses is not None:
         buses.insert(1, "soc_start", float(soc_start))
     return CoupledRun(out, buses, events, chargers_t, stranded, [Path(s) for s in series], steps, begin, end, wall,
-                      kernel_s, bool(sumo_energy), dt, sumo_s, params)
+                      kernel_s, bool(sumo_energy), dt, sumo_s, params, sessions)
 
 
 def net_has_elevation(sumocfg) -> bool:
