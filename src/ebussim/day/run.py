@@ -1,21 +1,26 @@
 """A whole service day, depot to depot, in traffic: the coupled run, overnight charging, the tables.
 
-:func:`simulate_day` takes a scenario folder of ``ebussim gtfs build`` and
+:func:`simulate_day` takes a scenario folder of ``ebussim gtfs build`` (read by
+:func:`ebussim.schedule.folder.read_scenario`) and a :class:`~ebussim.day.config.DayConfig`, and
 
-1. writes ``run.sumocfg`` in the output folder (the scenario's files by absolute path, SUMO's
+1. keeps the run's record (:mod:`ebussim.day.record`): the inputs copied into ``inputs/``,
+   ``run.json`` with the config, vehicles, versions and input hashes;
+2. writes ``run.sumocfg`` in the output folder (the copied inputs by relative paths, SUMO's
    outputs into the output folder, background traffic as built, none, or regenerated at
    another level with its own seed);
-2. runs it with the energy plugin (:func:`ebussim.simulation.coupled.run_coupled`): stop
+3. runs it with the energy plugin (:func:`ebussim.simulation.coupled.run_coupled`): stop
    chargers, stranded buses, per-step series;
-3. charges every bus overnight at the depot (:mod:`ebussim.day.overnight`);
-4. writes ``trips.csv``, ``blocks.csv``, ``chargers.csv``, ``stranded.csv``, ``overnight.csv``
-   and ``summary.json`` beside the series (``series/part-*.parquet``).
+4. charges every bus overnight at the depot (:mod:`ebussim.day.overnight`);
+5. writes ``trips.csv``, ``blocks.csv``, ``chargers.csv``, ``stranded.csv``, ``overnight.csv``,
+   ``stop_events.csv``, ``charger_sessions.csv`` and ``summary.json`` beside the series
+   (``series/part-*.parquet``).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,11 +29,12 @@ import numpy as np
 import pandas as pd
 from lxml import etree
 
+from ebussim.day.config import DayConfig
 from ebussim.day.overnight import overnight_charging
-from ebussim.day.tables import SeriesIndex, block_table, energy_closure, energy_summary, trip_table
-from ebussim.energy.auxiliary import check_ambient_c
+from ebussim.day.tables import (SeriesIndex, block_table, energy_closure, energy_summary, stop_event_table,
+                                trip_table)
 from ebussim.errors import ParameterError, SumoError
-from ebussim.simulation.chargers import Charger, default_depot, read_chargers
+from ebussim.simulation.chargers import SESSION_COLUMNS, Charger, default_depot, read_chargers
 from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled
 
 
@@ -47,54 +53,55 @@ class DayResult:
 
 def scenario_config(scenario) -> Path:
     """The ``.sumocfg`` of a scenario folder (or the file itself)."""
-    p = Path(scenario)
-    if p.is_file():
-        return p
-    if not p.is_dir():
-        raise ParameterError(f"{p}: no such scenario folder; build one with `ebussim gtfs build FEED --date ... --out DIR`")
-    cfgs = sorted(p.glob("*.sumocfg"))
-    cfgs = [c for c in cfgs if c.name != "run.sumocfg"] or cfgs
-    if len(cfgs) != 1:
-        raise ParameterError(f"{p}: expected one .sumocfg, found {len(cfgs)}; give the file itself")
-    return cfgs[0]
+    from ebussim.schedule.folder import find_sumocfg
+
+    return find_sumocfg(scenario)
 
 
-def write_run_config(cfg: Path, out: Path, *, traffic=None, traffic_seed: int = 0) -> tuple[Path, dict]:
-    """``out/run.sumocfg``: the scenario by absolute path, outputs into ``out``, traffic as asked.
+def write_run_config(scen, out: Path, *, traffic=None, traffic_seed: int = 0) -> tuple[Path, dict]:
+    """``out/run.sumocfg``: the scenario's files (a :class:`~ebussim.schedule.folder.Scenario`, or
+    a folder or sumocfg to read) by paths relative to ``out``, outputs into ``out``, traffic as asked.
+    Relative paths: a run folder holding its inputs (``inputs/``) runs the same wherever it is moved.
 
     traffic : None (as built), ``"none"``, ``"light"``, ``"heavy"`` or vehicles per hour.
     """
+    from ebussim.schedule.folder import read_scenario
     from ebussim.schedule.traffic import day_traffic, traffic_level
 
-    root = etree.parse(str(cfg)).getroot()
-    base = cfg.parent.resolve()
+    scen = read_scenario(scen)
+    out = Path(out)
+    base = out.resolve()
+    root = scen.config()
     inp = root.find("input")
 
-    def absolute(tag):
+    def rel(p) -> str:
+        return os.path.relpath(Path(p).resolve(), base)
+
+    def point(tag, paths):
         el = inp.find(tag)
         if el is not None:
-            el.set("value", ",".join(str((base / v.strip()).resolve()) for v in el.get("value").split(",") if v.strip()))
+            el.set("value", ",".join(rel(p) for p in paths))
         return el
 
-    net_el = absolute("net-file")
-    absolute("additional-files")
-    routes = absolute("route-files")
+    point("net-file", [scen.net_file])
+    point("additional-files", scen.additional_files)
+    routes = point("route-files", scen.route_files)
     info = {"traffic": "as built"}
     if traffic is not None:
-        kept = [r for r in routes.get("value").split(",") if not Path(r).name.startswith("traffic.rou")]
-        trips = pd.read_csv(base / "trips.csv")
+        kept = [rel(r) for r in scen.route_files if not Path(r).name.startswith("traffic.rou")]
+        trips = scen.trips
         tf = out / "traffic.rou.xml"
-        s = day_traffic(Path(net_el.get("value")), tf, traffic, first_departure_s=trips["start_s"].min(),
+        s = day_traffic(scen.net_file, tf, traffic, first_departure_s=trips["start_s"].min(),
                         last_arrival_s=trips["end_s"].max(), seed=traffic_seed)
         if s is None:
             info = {"traffic": "none"}
         else:
-            kept.append(str(tf.resolve()))
+            kept.append(tf.name)
             info = {"traffic": traffic_level(traffic), "traffic_seed": traffic_seed,
                     **{k: v for k, v in s.items() if np.isscalar(v)}}
         routes.set("value", ",".join(kept))
     for el in root.find("output") if root.find("output") is not None else []:
-        el.set("value", str((out / Path(el.get("value")).name).resolve()))
+        el.set("value", Path(el.get("value")).name)
     run = out / "run.sumocfg"
     etree.ElementTree(root).write(str(run), pretty_print=True, xml_declaration=True, encoding="UTF-8")
     return run, info
@@ -108,55 +115,61 @@ def _chargers(chargers, stops: pd.DataFrame) -> list[Charger]:
     return list(chargers)
 
 
-def simulate_day(scenario, out_dir, *, chargers=None, traffic=None, traffic_seed: int | None = None,
-                 vehicle_id: str | None = None, params=None, options=None, soc_start: float = 1.0,
-                 reserve_soc: float = 0.2, seed: int = 42, ambient_c: float = 20.0, sumo_energy: bool = False,
-                 closure: bool = True, progress: bool = False, end_s: float | None = None, chunk_steps: int = 3600,
-                 timeout_s: float = 7200.0, overwrite: bool = False, jam_watch: bool | dict = True) -> DayResult:
+def simulate_day(scenario, out_dir, config: DayConfig | None = None, *, overwrite: bool = False,
+                 progress: bool = False, **options) -> DayResult:
     """Run a scenario's day in traffic with charging; write and return the tables.
 
-    chargers : a chargers JSON file, a list of :class:`~ebussim.simulation.chargers.Charger`,
-        or None (no stop chargers; a depot charger with one point per bus is added whenever
-        none is given: :data:`~ebussim.simulation.chargers.DEFAULT_DEPOT_POWER_KW`).
-    seed : SUMO's seed; ``traffic_seed`` (default: ``seed``) seeds regenerated traffic.
-    closure : also compute the battery energy from the SOC path for the energy closure
-        (reads the whole series back).
+    scenario : a scenario folder (or its sumocfg, or a read
+        :class:`~ebussim.schedule.folder.Scenario`) with the tables of ``ebussim gtfs build``.
+    config : a :class:`~ebussim.day.config.DayConfig` (chargers, traffic, vehicle, SOC, seeds,
+        ambient, ...); instead, its fields may be given as keywords (``simulate_day(s, out,
+        ambient_c=10)``), not both. Without chargers no stop charges; a depot charger with one
+        point per bus is added whenever none is given
+        (:data:`~ebussim.simulation.chargers.DEFAULT_DEPOT_POWER_KW`).
     overwrite : ``out_dir`` may hold an earlier run (it carries ``run_status.json``), which is
         cleared first; a folder with anything else in it, or the scenario's own, is always refused
         (:class:`ebussim.runfolder.RunFolder`). The marker says ``running`` until the day ends as
         ``complete``, ``stopped`` (SIGINT/SIGTERM: :class:`~ebussim.errors.RunStopped`) or ``failed``.
-    jam_watch : see :func:`~ebussim.simulation.coupled.run_coupled`.
+
+    The run folder keeps its record (:mod:`ebussim.day.record`): ``inputs/`` (copies of the
+    scenario's files and the chargers file, which ``run.sumocfg`` names by relative paths) and
+    ``run.json`` (config, vehicles, software versions, input hashes), so ``ebussim rerun`` can run
+    it again from the folder alone.
     """
     from ebussim.runfolder import RunFolder
+    from ebussim.schedule.folder import read_scenario
 
-    check_ambient_c(ambient_c)
-
-    cfg = scenario_config(scenario)
-    folder = cfg.parent
-    for need in ("trips.csv", "blocks.csv", "stops.csv"):
-        if not (folder / need).is_file():
-            raise ParameterError(f"{folder}: {need} is missing; simulate a scenario written by `ebussim gtfs build`")
-    rf = RunFolder.claim(out_dir, "simulate", overwrite=overwrite, protect=(folder,))
+    if config is None:
+        config = DayConfig(**options)  # checked (ambient, SOC, ...) before the scenario is looked at
+    elif options:
+        raise TypeError(f"simulate_day: give a DayConfig or its fields as keywords, not both ({', '.join(options)})")
+    elif not isinstance(config, DayConfig):
+        raise ParameterError(f"config: give a DayConfig, not {type(config).__name__}")
+    scen = read_scenario(scenario)
+    scen.require("trips", "blocks", "stops", purpose="simulating a day")
+    rf = RunFolder.claim(out_dir, "simulate", overwrite=overwrite, protect=(scen.folder,))
     with rf.running():
-        return _simulate_day(cfg, folder, rf.path, chargers=chargers, traffic=traffic, traffic_seed=traffic_seed,
-                             vehicle_id=vehicle_id, params=params, options=options, soc_start=soc_start,
-                             reserve_soc=reserve_soc, seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy,
-                             closure=closure, progress=progress, end_s=end_s, chunk_steps=chunk_steps,
-                             timeout_s=timeout_s, jam_watch=jam_watch)
+        return _simulate_day(scen, rf.path, config, progress)
 
 
-def _simulate_day(cfg, folder, out, *, chargers, traffic, traffic_seed, vehicle_id, params, options, soc_start,
-                  reserve_soc, seed, ambient_c, sumo_energy, closure, progress, end_s, chunk_steps, timeout_s,
-                  jam_watch) -> DayResult:
-    trips = pd.read_csv(folder / "trips.csv", dtype={"trip_id": str, "bus": str, "block": str, "route_id": str})
-    blocks = pd.read_csv(folder / "blocks.csv", dtype={"bus": str, "block": str})
-    stops = pd.read_csv(folder / "stops.csv", dtype={"stop_id": str, "bus_stop": str})
-    run_cfg, traffic_info = write_run_config(cfg, out, traffic=traffic, traffic_seed=seed if traffic_seed is None else traffic_seed)
-    charger_list = _chargers(chargers, stops)
-    run = run_coupled(run_cfg, out, vehicle_id=vehicle_id, params=params, options=options,
-                      chargers=[c for c in charger_list if not c.depot], soc_start=soc_start, reserve_soc=reserve_soc,
-                      seed=seed, ambient_c=ambient_c, sumo_energy=sumo_energy, chunk_steps=chunk_steps, end_s=end_s,
-                      progress=progress, timeout_s=timeout_s, jam_watch=jam_watch)
+def _simulate_day(scen, out: Path, c: DayConfig, progress: bool) -> DayResult:
+    from ebussim.day.record import copy_inputs, write_record
+
+    folder = scen.folder
+    trips, blocks, stops = scen.trips, scen.blocks, scen.stops
+    local, chargers_file, chargers_content = copy_inputs(scen, out, c.chargers)
+    write_record(out, folder, local, c, c.chargers, chargers_content)
+    run_cfg, traffic_info = write_run_config(local, out, traffic=c.traffic,
+                                             traffic_seed=c.seed if c.traffic_seed is None else c.traffic_seed)
+    # The chargers as given (a list is used as it is; a file is read from its copy, the same bytes).
+    charger_list = _chargers(c.chargers if isinstance(c.chargers, tuple) else chargers_file, stops)
+    options = c.options
+    run = run_coupled(run_cfg, out, vehicle_id=c.vehicle_id, params=c.params, options=options,
+                      chargers=[x for x in charger_list if not x.depot], soc_start=c.soc_start,
+                      reserve_soc=c.reserve_soc, seed=c.seed, ambient_c=c.ambient_c, sumo_energy=c.sumo_energy,
+                      chunk_steps=c.chunk_steps, end_s=c.end_s, progress=progress, timeout_s=c.timeout_s,
+                      jam_watch=c.jam_watch)
+    closure, reserve_soc, seed = c.closure, c.reserve_soc, c.seed
     buses = run.buses
     params = run.params
     names = list(buses["bus"])
@@ -166,11 +179,13 @@ def _simulate_day(cfg, folder, out, *, chargers, traffic, traffic_seed, vehicle_
     soc_e = None
     if closure and series is not None:
         soc_e = energy_closure(series, dict(zip(buses["bus"], buses["soc_start"])), params, names, run.dt_s)
+    index = SeriesIndex(series, run.dt_s) if series is not None else None
     if series is not None:
-        tt = trip_table(run.events, trips, SeriesIndex(series, run.dt_s))
+        tt = trip_table(run.events, trips, index)
     else:
         tt = trip_table(run.events.iloc[0:0], trips, None)
-    del series
+    stop_events = stop_event_table(run.events, index)
+    del series, index
     bt = block_table(buses, tt, blocks, night, soc_e, run.stranded, reserve_soc)
     ch = run.chargers.copy()
     depot_row = {"charger": depot.id, "bus_stops": "(depot, overnight)", "power_kw": depot.power_w / 1000.0,
@@ -205,10 +220,27 @@ def _simulate_day(cfg, folder, out, *, chargers, traffic, traffic_seed, vehicle_
     ch.to_csv(out / "chargers.csv", index=False)
     run.stranded.to_csv(out / "stranded.csv", index=False)
     night.to_csv(out / "overnight.csv", index=False)
+    stop_events.to_csv(out / "stop_events.csv", index=False)
+    charger_sessions(run.sessions, night, depot).to_csv(out / "charger_sessions.csv", index=False)
     night_soc.to_csv(out / "overnight_soc.csv", index=False)
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
     if summary["stranded"]:
         warnings.warn(f"{summary['stranded']} bus(es) reached the {100 * reserve_soc:.0f} % SOC reserve: see stranded.csv")
     if run.steps == 0:
-        raise SumoError(f"{cfg}: the simulation made no step")
+        raise SumoError(f"{scen.sumocfg}: the simulation made no step")
     return DayResult(out, tt, bt, ch, run.stranded, night, night_soc, summary, run)
+
+
+def charger_sessions(stop_sessions, night: pd.DataFrame, depot: Charger) -> pd.DataFrame:
+    """``charger_sessions.csv``: every stop-charger session of the run, then each bus's overnight
+    charge at the depot (bus_stop ``(depot)``; start after any wait for a point, end when full or
+    when it must leave); columns :data:`~ebussim.simulation.chargers.SESSION_COLUMNS`."""
+    n = night[night["charge_h"] > 0]
+    hours = n["charge_h"].to_numpy()
+    dep = pd.DataFrame({"bus": n["bus"].to_numpy(), "charger": depot.id, "bus_stop": "(depot)",
+                        "start_s": n["start_s"].to_numpy(), "end_s": n["end_s"].to_numpy(),
+                        "energy_dc_kwh": n["energy_dc_kwh"].to_numpy(),
+                        "mean_kw": n["energy_dc_kwh"].to_numpy() / hours}, columns=SESSION_COLUMNS)
+    stops = stop_sessions if stop_sessions is not None else pd.DataFrame(columns=SESSION_COLUMNS)
+    parts = [t for t in (stops, dep) if len(t)]
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=SESSION_COLUMNS)

@@ -102,6 +102,31 @@ class SeriesIndex:
         return out
 
 
+    def soc_at(self, bus: str, t: float) -> float:
+        """The bus's SOC after the last step at or before ``t`` (NaN before its first step)."""
+        if bus not in self.span:
+            return np.nan
+        a, _ = self.span[bus]
+        i = self.position(bus, t)
+        return float(self.soc[i - 1]) if i > a else np.nan
+
+
+#: The columns of ``stop_events.csv``: one row per stop a bus made (SUMO's stop events).
+STOP_EVENT_COLUMNS = ["bus", "vehicle", "trip_id", "bus_stop", "arrive_s", "depart_s", "until_s", "extended_s",
+                      "soc_arrive", "soc_depart"]
+
+
+def stop_event_table(events: pd.DataFrame, index: SeriesIndex | None) -> pd.DataFrame:
+    """Every stop: bus, vehicle, trip, busStop, arrival and departure (NaN: still standing when the
+    run ended), timetabled departure (``until_s``), dwell a charger added, and the SOC at arrival and
+    at departure (from the series; NaN without one)."""
+    ev = events.copy()
+    soc_of = (lambda b, t: index.soc_at(str(b), t) if index is not None and np.isfinite(t) else np.nan)  # noqa: E731
+    ev["soc_arrive"] = [soc_of(b, t) for b, t in zip(ev["bus"], ev["arrive_s"])]
+    ev["soc_depart"] = [soc_of(b, t) for b, t in zip(ev["bus"], ev["depart_s"])]
+    return ev.reindex(columns=STOP_EVENT_COLUMNS)
+
+
 def trip_table(events: pd.DataFrame, trips: pd.DataFrame, index: SeriesIndex) -> pd.DataFrame:
     """One row per timetabled trip (``trips``: the scenario's trips.csv) with what it took."""
     rows = []

@@ -1,0 +1,158 @@
+"""What a day is run with, as data: :class:`DayConfig`.
+
+:func:`ebussim.day.simulate_day` takes one frozen ``DayConfig`` instead of a keyword per
+option. The CLI builds it from its arguments, a later scenario file from TOML; ``to_dict`` /
+``from_dict`` give and take plain JSON types (paths as strings), which is also what a run's
+``run.json`` records (:mod:`ebussim.day.record`) and ``ebussim rerun`` reads back.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ebussim.energy.auxiliary import check_ambient_c
+from ebussim.errors import ParameterError
+from ebussim.simulation.chargers import Charger, chargers_from_records
+
+
+def charger_record(c: Charger) -> dict:
+    """A :class:`Charger` as a record of the chargers file (busStops by SUMO id, defaults left out)."""
+    rec = {"id": c.id, "power_kw": c.power_w / 1000.0, "efficiency": c.efficiency, "points": c.points}
+    if c.depot:
+        rec["depot"] = True
+    if c.bus_stops:
+        rec["bus_stops"] = list(c.bus_stops)
+    if math.isfinite(c.max_session_s):
+        rec["max_session_s"] = c.max_session_s
+    if c.connect_s:
+        rec["connect_s"] = c.connect_s
+    if c.target_soc is not None:
+        rec["target_soc"] = c.target_soc
+    if c.max_extension_s != 1800.0:
+        rec["max_extension_s"] = c.max_extension_s
+    return rec
+
+
+def _params_dict(params) -> dict:
+    """BusParameters as lists per field (the run's vehicle values as used); an efficiency map
+    cannot be written as plain data and is refused."""
+    if getattr(params, "efficiency_map", None) is not None:
+        raise ParameterError("params: BusParameters with an efficiency map cannot be recorded as data; "
+                             "give params without one, or a vehicle_id from the catalogue")
+    return {f.name: np.asarray(getattr(params, f.name)).tolist() for f in dataclasses.fields(params)
+            if f.name != "efficiency_map"}
+
+
+@dataclass(frozen=True)
+class DayConfig:
+    """Everything a day's run depends on besides the scenario (see :func:`ebussim.day.simulate_day`).
+
+    chargers : a chargers JSON file (path), a tuple of :class:`~ebussim.simulation.chargers.Charger`,
+        or None (no stop chargers; a default depot).
+    traffic : None (as built), ``"none"``, ``"light"``, ``"heavy"`` or vehicles per hour;
+        ``traffic_seed`` (default: ``seed``) seeds regenerated traffic, ``seed`` is SUMO's.
+    vehicle_id : catalogue bus for every bus (default: each bus's vType); ``params``: a
+        :class:`~ebussim.energy.kernel.BusParameters` instead of the catalogue.
+    options : :class:`~ebussim.energy.kernel.KernelOptions` (None: the defaults).
+    closure : also compute the energy closure (reads the whole series back).
+    end_s : stop the simulation at this time (None: the scenario's end).
+    jam_watch : see :func:`~ebussim.simulation.coupled.run_coupled`.
+    """
+
+    chargers: str | tuple | None = None
+    traffic: str | float | None = None
+    traffic_seed: int | None = None
+    vehicle_id: str | None = None
+    params: object = None
+    options: object = None
+    soc_start: float = 1.0
+    reserve_soc: float = 0.2
+    seed: int = 42
+    ambient_c: float = 20.0
+    sumo_energy: bool = False
+    closure: bool = True
+    end_s: float | None = None
+    chunk_steps: int = 3600
+    timeout_s: float = 7200.0
+    jam_watch: bool | dict = True
+
+    def __post_init__(self):
+        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen: normalise once here)
+        check_ambient_c(self.ambient_c)
+        if isinstance(self.chargers, Path):
+            set_("chargers", str(self.chargers))
+        elif self.chargers is not None and not isinstance(self.chargers, str):
+            items = tuple(self.chargers)
+            if not all(isinstance(c, Charger) for c in items):
+                raise ParameterError("chargers: give a chargers JSON file, a list of Charger, or None")
+            set_("chargers", items)
+        if self.traffic is not None:
+            from ebussim.schedule.traffic import traffic_level
+
+            set_("traffic", traffic_level(self.traffic))
+        for name in ("soc_start", "reserve_soc"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and not isinstance(v, bool) and 0.0 <= v <= 1.0):
+                raise ParameterError(f"{name} = {v!r}: give a state of charge in [0, 1]")
+            set_(name, float(v))
+        for name in ("seed", "traffic_seed"):
+            v = getattr(self, name)
+            if v is not None and not (isinstance(v, (int, np.integer)) and not isinstance(v, bool)):
+                raise ParameterError(f"{name} = {v!r}: give a whole number")
+        if not (isinstance(self.chunk_steps, int) and self.chunk_steps >= 1):
+            raise ParameterError(f"chunk_steps = {self.chunk_steps!r}: give a whole number of steps >= 1")
+        if not (isinstance(self.timeout_s, (int, float)) and self.timeout_s > 0):
+            raise ParameterError(f"timeout_s = {self.timeout_s!r}: give a time > 0 s")
+        if self.end_s is not None and not (isinstance(self.end_s, (int, float)) and math.isfinite(self.end_s)):
+            raise ParameterError(f"end_s = {self.end_s!r}: give a simulation time in s, or None for the scenario's end")
+        if not isinstance(self.jam_watch, (bool, dict)):
+            raise ParameterError(f"jam_watch = {self.jam_watch!r}: give True, False or a dict of its bounds")
+
+    def replace(self, **changes) -> "DayConfig":
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        """Plain JSON types: chargers as the file's path or its records, params as lists per field,
+        options as their fields (a non-dataclass ``options`` is kept as its repr, not re-runnable)."""
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        if isinstance(self.chargers, tuple):
+            d["chargers"] = [charger_record(c) for c in self.chargers]
+        if self.params is not None:
+            d["params"] = _params_dict(self.params)
+        if self.options is not None:
+            d["options"] = (dataclasses.asdict(self.options) if dataclasses.is_dataclass(self.options)
+                            else {"unrecordable": repr(self.options)})
+        if isinstance(self.jam_watch, dict):
+            d["jam_watch"] = dict(self.jam_watch)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "DayConfig":
+        """The inverse of :meth:`to_dict`; unknown keys are refused (a typo would silently be a default)."""
+        from ebussim.energy.kernel import BusParameters, KernelOptions
+
+        if not isinstance(d, dict):
+            raise ParameterError(f"day config: expected an object of options, got {type(d).__name__}")
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(d) - known)
+        if unknown:
+            raise ParameterError(f"day config: unknown key(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
+        d = dict(d)
+        if isinstance(d.get("chargers"), list):
+            d["chargers"] = tuple(chargers_from_records(d["chargers"], source="day config chargers"))
+        if isinstance(d.get("params"), dict):
+            d["params"] = BusParameters(**{k: np.asarray(v, dtype=float) for k, v in d["params"].items()})
+        if isinstance(d.get("options"), dict):
+            if "unrecordable" in d["options"]:
+                raise ParameterError(f"day config: options {d['options']['unrecordable']} were not recorded as data; "
+                                     "this run cannot be re-run from its record")
+            d["options"] = KernelOptions(**d["options"])
+        return cls(**d)
+
+
+__all__ = ["DayConfig", "charger_record"]

@@ -1,0 +1,259 @@
+"""The run record: what a day's run folder keeps so the run can be known and run again.
+
+:func:`ebussim.day.simulate_day` writes, before the simulation starts,
+
+* ``inputs/scenario/``: a copy of the scenario's files (its sumocfg and every file it names,
+  and the tables ``trips.csv``, ``blocks.csv``, ``stops.csv``, ``fleet.csv``), and
+  ``inputs/chargers.json``: the chargers as given. ``run.sumocfg`` names them by paths relative
+  to the run folder, so a folder moved to another machine runs the same files;
+* ``run.json``: the resolved config (:class:`~ebussim.day.config.DayConfig`, chargers as
+  ``inputs/chargers.json``), the chargers file's content, the vehicles and their catalogue
+  values as used, the software versions, and the SHA-256 of every file under ``inputs/``.
+  The run's status lives in one place, ``run_status.json`` (:mod:`ebussim.runfolder`), which
+  ``run.json`` names (``status_file``).
+
+:func:`rerun` runs a run folder again from its record alone (``ebussim rerun RUN``).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import hashlib
+import json
+import math
+import os
+import platform
+import shutil
+from pathlib import Path
+
+import numpy as np
+
+from ebussim.errors import ParameterError
+
+RECORD = "run.json"
+INPUTS = "inputs"
+SCENARIO_COPY = f"{INPUTS}/scenario"
+CHARGERS_COPY = f"{INPUTS}/chargers.json"
+#: Bumped when run.json changes in a way an older reader would misread.
+FORMAT = 1
+_TABLE_FILES = ("trips.csv", "blocks.csv", "stops.csv", "fleet.csv")
+
+
+def file_sha256(path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while chunk := f.read(1 << 20):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def software_versions() -> dict:
+    """ebussim, SUMO (the eclipse-sumo and libsumo packages: read without importing libsumo, which
+    would set SUMO_HOME in this process), numpy, pandas, pyarrow, lxml and Python."""
+    from importlib import metadata
+
+    import ebussim
+
+    out = {"ebussim": ebussim.__version__}
+    for dist in ("eclipse-sumo", "libsumo", "numpy", "pandas", "pyarrow", "lxml"):
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = None
+    out["python"] = platform.python_version()
+    return out
+
+
+def plain(v):
+    """``v`` in plain JSON types (numpy scalars and arrays, tuples, paths); non-finite floats as strings."""
+    if isinstance(v, dict):
+        return {str(k): plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [plain(x) for x in v]
+    if isinstance(v, np.ndarray):
+        return plain(v.tolist())
+    if isinstance(v, np.generic):
+        return plain(v.item())
+    if isinstance(v, float) and not math.isfinite(v):
+        return str(v)
+    if v is None or isinstance(v, (bool, int, float, str)):
+        return v
+    return str(v)
+
+
+def copy_inputs(scen, out: Path, chargers) -> tuple:
+    """Copy the scenario's files into ``out/inputs/scenario`` (same relative layout; a file the
+    sumocfg names outside its folder goes to ``external/`` and the copied sumocfg names it there)
+    and the chargers file to ``out/inputs/chargers.json``; returns (the copy as a Scenario, the
+    copied chargers file or None, the chargers' content as parsed)."""
+    from ebussim.day.config import charger_record
+    from ebussim.schedule.folder import read_scenario
+
+    dest = out / SCENARIO_COPY
+    dest.mkdir(parents=True)
+    folder = scen.folder.resolve()
+    moved = {}
+    named = [scen.net_file, *scen.route_files, *scen.additional_files]
+    for i, p in enumerate(named):
+        p = Path(p).resolve()
+        try:
+            rel = p.relative_to(folder)
+        except ValueError:
+            rel = Path("external") / f"{i}_{p.name}"
+            moved[p] = rel
+        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(p, dest / rel)
+    for name in _TABLE_FILES:
+        if (folder / name).is_file():
+            shutil.copyfile(folder / name, dest / name)
+    if moved:  # the copy's sumocfg names the files where they now are
+        root = scen.config()
+        for tag, paths in (("net-file", [scen.net_file]), ("route-files", scen.route_files),
+                           ("additional-files", scen.additional_files)):
+            el = root.find(f"input/{tag}")
+            if el is not None:
+                el.set("value", ",".join(str(moved.get(Path(p).resolve()) or Path(p).resolve().relative_to(folder))
+                                         for p in paths))
+        from lxml import etree
+
+        etree.ElementTree(root).write(str(dest / scen.sumocfg.name), pretty_print=True, xml_declaration=True,
+                                      encoding="UTF-8")
+    else:
+        shutil.copyfile(scen.sumocfg, dest / scen.sumocfg.name)
+    local = read_scenario(dest / scen.sumocfg.name)
+    if chargers is None:
+        return local, None, None
+    target = out / CHARGERS_COPY
+    if isinstance(chargers, (str, Path)):
+        src = Path(chargers)
+        if not src.is_file():
+            raise ParameterError(f"{src}: no such chargers file")
+        shutil.copyfile(src, target)
+        try:
+            content = json.loads(target.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            content = None  # read_chargers gives the error naming the file
+        return local, target, content
+    content = {"chargers": [charger_record(c) for c in chargers]}
+    target.write_text(json.dumps(content, indent=1))
+    return local, target, content
+
+
+def vehicles_used(scen, config) -> dict:
+    """The catalogue buses the run takes (``vehicle_id``, else each bus's vType) with their values;
+    ``{"params": "given"}`` when the config gives BusParameters (they are in the config itself).
+    A vType the catalogue lacks is left to the run to refuse (with its own message)."""
+    from ebussim.errors import VehicleError
+    from ebussim.vehicle import get_vehicle
+
+    if config.params is not None:
+        return {"given": "params (see config.params, one value per bus)"}
+    first = scen.buses.drop_duplicates("bus")
+    keys = [config.vehicle_id or vt for vt in first["vtype"]]
+    out = {}
+    for key in dict.fromkeys(keys):
+        try:
+            v = get_vehicle(key)
+        except VehicleError:
+            continue
+        out[key] = {"buses": keys.count(key), "parameters": plain(dict(v.values))}
+    return out
+
+
+def _vehicle_files() -> dict:
+    from importlib import resources
+
+    out = {}
+    for name in ("vehicles.csv", "class_defaults.csv"):
+        with resources.as_file(resources.files("ebussim").joinpath("data").joinpath(name)) as p:
+            out[f"ebussim/data/{name}"] = file_sha256(p)
+    return out
+
+
+def write_record(out: Path, source, local, config, chargers_source, chargers_content) -> dict:
+    """``out/run.json`` (see the module docs); returns it."""
+    from ebussim.runfolder import MARKER
+
+    cfg = config.to_dict()
+    if config.chargers is not None:
+        cfg["chargers"] = CHARGERS_COPY
+    inputs = {}
+    for p in sorted((out / INPUTS).rglob("*")):
+        if p.is_file():
+            inputs[p.relative_to(out).as_posix()] = file_sha256(p)
+    rec = {
+        "format": FORMAT,
+        "command": "simulate",
+        "created_utc": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds").replace("+00:00", "Z"),
+        "status_file": MARKER,
+        "scenario": {"source": str(source), "copy": SCENARIO_COPY, "sumocfg": f"{SCENARIO_COPY}/{local.sumocfg.name}"},
+        "config": plain(cfg),
+        "chargers": None if config.chargers is None else {
+            "file": CHARGERS_COPY, "source": str(chargers_source) if isinstance(chargers_source, (str, Path)) else "given as a list",
+            "content": plain(chargers_content)},
+        "vehicles": vehicles_used(local, config),
+        "software": software_versions(),
+        "inputs": inputs,
+        "vehicle_files": _vehicle_files(),
+    }
+    tmp = out / (RECORD + ".part")
+    tmp.write_text(json.dumps(rec, indent=1))
+    os.replace(tmp, out / RECORD)
+    return rec
+
+
+def read_record(run_dir) -> dict:
+    """A run folder's ``run.json``; ParameterError naming the folder when it has none or it is unreadable."""
+    run = Path(run_dir)
+    p = run / RECORD
+    if not run.is_dir():
+        raise ParameterError(f"{run}: no such run folder; give a folder written by `ebussim simulate`")
+    if not p.is_file():
+        raise ParameterError(f"{run}: holds no {RECORD}, so it is not a run folder of `ebussim simulate` that can be "
+                             "re-run (runs of earlier releases have no record)")
+    try:
+        rec = json.loads(p.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:
+        raise ParameterError(f"{p}: not readable as JSON ({e}); the record is damaged") from None
+    if not isinstance(rec, dict) or rec.get("format") != FORMAT or rec.get("command") != "simulate":
+        raise ParameterError(f"{p}: not a run record of `ebussim simulate` (format {FORMAT})")
+    return rec
+
+
+def check_inputs(run_dir, rec: dict) -> None:
+    """Every input the record names is there with its recorded SHA-256 (else ParameterError naming it)."""
+    run = Path(run_dir)
+    for rel, digest in rec.get("inputs", {}).items():
+        p = run / rel
+        if not p.is_file():
+            raise ParameterError(f"{run}: input {rel} is missing; the run folder is incomplete and cannot be re-run")
+        if file_sha256(p) != digest:
+            raise ParameterError(f"{run}: input {rel} changed since the run (SHA-256 differs from run.json); "
+                                 "a re-run would not be the same run")
+
+
+def default_rerun_folder(run_dir) -> Path:
+    run = Path(run_dir)
+    return run.parent / f"{run.name}-rerun"
+
+
+def rerun(run_dir, out_dir=None, *, overwrite: bool = False, progress: bool = False):
+    """Run a run folder's day again from its record alone: the copied scenario and chargers, the
+    recorded config (inputs checked against their hashes first). ``out_dir`` default: ``RUN-rerun``
+    beside it. Returns the :class:`~ebussim.day.DayResult`."""
+    from ebussim.day.config import DayConfig
+    from ebussim.day.run import simulate_day
+
+    run = Path(run_dir)
+    rec = read_record(run)
+    check_inputs(run, rec)
+    cfg = dict(rec["config"])
+    if cfg.get("chargers") is not None:
+        cfg["chargers"] = str(run / cfg["chargers"])
+    config = DayConfig.from_dict(cfg)
+    out = default_rerun_folder(run) if out_dir is None else Path(out_dir)
+    return simulate_day(run / rec["scenario"]["copy"], out, config, overwrite=overwrite, progress=progress)
+
+
+__all__ = ["RECORD", "copy_inputs", "write_record", "read_record", "check_inputs", "rerun", "software_versions",
+           "file_sha256", "default_rerun_folder"]
