@@ -336,7 +336,7 @@ SCENARIO_MODULES = {"schedule/folder.py", "schedule/scenario.py"}
 #: Still reading scenario files themselves until they switch to read_scenario (issue 11; the lead
 #: switches day/ and simulation/ after the branches merge, the CLI's glob goes with it). Remove an
 #: entry when its module is switched.
-NOT_YET_ON_THE_READER = {"day/run.py", "simulation/coupled.py", "cli.py"}
+NOT_YET_ON_THE_READER = {"simulation/coupled.py"}
 #: Modules that only look whether a folder is a scenario (to refuse writing a run into one) and read nothing of it.
 PRESENCE_ONLY = {"runfolder.py"}
 _TABLE_FILES = {"trips.csv", "blocks.csv", "stops.csv", "fleet.csv"}

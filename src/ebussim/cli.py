@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import errno
 import math
 import os
@@ -492,18 +493,22 @@ def cmd_optimise(args) -> int:
     if args.scheduler and not _SCHEDULER.match(args.scheduler):
         raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address [PROTOCOL://]HOST:PORT, "
                              "e.g. tcp://10.0.0.5:8786")
-    scenario = Path(args.network).is_dir() and any(Path(args.network).glob("*.sumocfg"))
+    from ebussim.schedule.folder import is_scenario
+
+    scenario = Path(args.network).is_dir() and is_scenario(args.network)
     if args.routes and (args.network.startswith("virtual") or args.network.lower().endswith(".json") or scenario):
         raise ParameterError(f"--routes {' '.join(args.routes)}: only a GTFS feed has route ids to choose from; "
                              f"{args.network} is taken whole")
     from ebussim.runfolder import RunFolder
 
+    settings = _optimise_settings(args)
     rf = RunFolder.claim(args.out, "optimise", overwrite=args.overwrite)
     with rf.running():
-        return _optimise(args, rf.path)
+        rf.write_record({"network": args.network, "settings": dataclasses.asdict(settings)})
+        return _optimise(args, rf.path, settings)
 
 
-def _optimise(args, out: Path) -> int:
+def _optimise(args, out: Path, settings) -> int:
     from ebussim.optimise.study import RESULT_FILES, optimise_network
     from ebussim.report.optimise_figures import write_optimise_figures
 
@@ -520,7 +525,7 @@ def _optimise(args, out: Path) -> int:
             _print_optimise_stage(stage, r)
 
         try:
-            r = optimise_network(args.network, _optimise_settings(args), out, on_stage=report)
+            r = optimise_network(args.network, settings, out, on_stage=report)
         finally:
             flush()
     if not r.feasible:
@@ -596,33 +601,55 @@ def cmd_gtfs_build(args) -> int:
     return 0
 
 
+def _day_config(args):
+    """``ebussim simulate``'s options as :class:`~ebussim.day.config.DayConfig`."""
+    from ebussim.day.config import DayConfig
+
+    return DayConfig(chargers=args.chargers, traffic=args.traffic, traffic_seed=args.traffic_seed,
+                     vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
+                     ambient_c=args.ambient_c, end_s=args.end_s)
+
+
 def cmd_simulate(args) -> int:
     """A whole day in traffic with the energy plugin, charging, tables and the SOC figures."""
     from ebussim.day import simulate_day
-    from ebussim.report.day_figure import write_day_figures
 
     _check_vehicle(args.vehicle)  # an unknown --vehicle is named as such, not as the scenario's vType
     if args.reserve_soc >= args.soc_start:
         raise ParameterError(f"--reserve-soc {args.reserve_soc:g} is not below --soc-start {args.soc_start:g}: "
                              "every bus would start stranded; give a reserve below the SOC at pull-out")
+    config = _day_config(args)
+    return _run_day(lambda: simulate_day(args.scenario, args.out, config, overwrite=args.overwrite,
+                                         progress=not args.quiet), args.no_figures)
+
+
+def cmd_rerun(args) -> int:
+    """A run folder's day again, from its record alone (run.json and inputs/)."""
+    from ebussim.day.record import default_rerun_folder, rerun
+
+    out = args.out if args.out is not None else default_rerun_folder(args.run)
+    return _run_day(lambda: rerun(args.run, out, overwrite=args.overwrite, progress=not args.quiet), args.no_figures)
+
+
+def _run_day(run, no_figures: bool) -> int:
+    """Run a day (``run()`` returns its DayResult), write its SOC figures and print what it gave."""
+    from ebussim.report.day_figure import write_day_figures
+
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            r = simulate_day(args.scenario, args.out, chargers=args.chargers, traffic=args.traffic,
-                             traffic_seed=args.traffic_seed, vehicle_id=args.vehicle, soc_start=args.soc_start,
-                             reserve_soc=args.reserve_soc, seed=args.seed, ambient_c=args.ambient_c,
-                             progress=not args.quiet, end_s=args.end_s, overwrite=args.overwrite)
+            r = run()
         finally:  # a stopped or failed run's warnings (a jam) still reach the user
             for w in caught:
                 print(f"warning: {w.message}", file=sys.stderr)
     s = r.summary
     figs = []
-    if not args.no_figures:
+    if not no_figures:
         from ebussim.runfolder import stop_signals
 
         try:
             with stop_signals():  # the run is complete; a signal now only leaves figures/ unfinished
-                figs = write_day_figures(r, reserve_soc=args.reserve_soc)
+                figs = write_day_figures(r, reserve_soc=s["reserve_soc"])
         except KeyboardInterrupt:
             raise RunStopped(f"stopped while writing the SOC figures: the run in {r.folder} is complete, its figures/ "
                              "is not") from None
@@ -643,7 +670,8 @@ def cmd_simulate(args) -> int:
     print(r.blocks[[c for c in cols if c in r.blocks]].to_string(index=False, float_format=lambda x: f"{x:.3f}"))
     print(r.chargers[["charger", "power_kw", "points", "sessions", "energy_dc_kwh", "plugged_h", "buses_waited",
                       "left_uncharged"]].to_string(index=False, float_format=lambda x: f"{x:.2f}"))
-    print(f"\ntables, series and summary.json -> {r.folder}/" + (f"; {len(figs)} SOC figures in figures/" if figs else ""))
+    print(f"\ntables, series, summary.json and the run's record (run.json, inputs/) -> {r.folder}/"
+          + (f"; {len(figs)} SOC figures in figures/" if figs else ""))
     return 0
 
 
@@ -859,6 +887,14 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
     sm.add_argument("--quiet", action="store_true", help="no progress bar")
     sm.set_defaults(func=cmd_simulate)
+
+    rr = sub.add_parser("rerun", help="run a run folder of `simulate` again from its record alone (run.json, inputs/)")
+    rr.add_argument("run", help="run folder of `ebussim simulate` (it holds run.json and inputs/)")
+    rr.add_argument("--out", help="folder for the new run (default: RUN-rerun beside RUN; new or empty)")
+    rr.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
+    rr.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
+    rr.add_argument("--quiet", action="store_true", help="no progress bar")
+    rr.set_defaults(func=cmd_rerun)
     return p
 
 

@@ -13,6 +13,11 @@ While the run lasts the marker says ``running``; it ends as ``complete``, ``stop
 SIGTERM: :class:`ebussim.errors.RunStopped`) or ``failed`` (an error, with its message). The
 marker is a JSON object so later work can record more about a run in it (:meth:`RunFolder.update`).
 
+Beside the marker, :meth:`RunFolder.write_record` keeps ``run.json``, what the run was: its
+command's config, the software versions (:func:`software_versions`) and whatever the command
+adds (``simulate``: its inputs and their SHA-256, :mod:`ebussim.day.record`). The status is not
+repeated there: ``run.json`` names the marker (``status_file``), the one place it is kept.
+
 :func:`stop_signals` turns SIGINT and SIGTERM into :class:`Interrupted` (a ``KeyboardInterrupt``)
 for the duration of a run, so the code that supervises child processes stops them and flushes
 what is computed instead of dying with a traceback or leaving them orphaned.
@@ -22,8 +27,11 @@ from __future__ import annotations
 
 import contextlib
 import datetime as dt
+import hashlib
 import json
+import math
 import os
+import platform
 import shutil
 import signal
 import threading
@@ -33,6 +41,9 @@ from ebussim.errors import ParameterError, RunStopped
 
 MARKER = "run_status.json"
 STATUSES = ("running", "complete", "stopped", "failed")
+#: A run's record (see the module docs); ``RECORD_FORMAT`` is bumped when an older reader would misread it.
+RECORD = "run.json"
+RECORD_FORMAT = 1
 
 
 class Interrupted(KeyboardInterrupt):
@@ -57,6 +68,47 @@ def read_status(folder) -> dict | None:
     except (OSError, ValueError):
         return {"status": "unreadable"}
     return d if isinstance(d, dict) else {"status": "unreadable"}
+
+
+def file_sha256(path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while chunk := f.read(1 << 20):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def software_versions() -> dict:
+    """ebussim, SUMO (the eclipse-sumo and libsumo packages, read without importing libsumo, which
+    would point SUMO_HOME elsewhere in this process), numpy, pandas, pyarrow, lxml and Python."""
+    from importlib import metadata
+
+    import ebussim
+
+    out = {"ebussim": ebussim.__version__}
+    for dist in ("eclipse-sumo", "libsumo", "numpy", "pandas", "pyarrow", "lxml"):
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = None
+    out["python"] = platform.python_version()
+    return out
+
+
+def plain(v):
+    """``v`` in plain JSON types (numpy scalars and arrays, tuples, paths as strings); a non-finite
+    float as its string (``"inf"``), since JSON has none."""
+    if isinstance(v, dict):
+        return {str(k): plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [plain(x) for x in v]
+    if hasattr(v, "tolist") and hasattr(v, "dtype"):  # numpy arrays and scalars, without importing numpy here
+        return plain(v.tolist())
+    if isinstance(v, float) and not math.isfinite(v):
+        return str(v)
+    if v is None or isinstance(v, (bool, int, float, str)):
+        return v
+    return str(v)
 
 
 def is_scenario_folder(folder) -> bool:
@@ -140,6 +192,16 @@ class RunFolder:
         """Record more about the run in the marker (kept on every later status change)."""
         self.status.update(fields)
         self._write()
+
+    def write_record(self, record: dict) -> dict:
+        """Write ``run.json``: ``record`` (plain JSON types, :func:`plain`) with the command, the
+        record's format, its time, the software versions and the name of the status marker."""
+        rec = {"format": RECORD_FORMAT, "command": self.command, "created_utc": _now(), "status_file": MARKER,
+               **plain(record), "software": software_versions()}
+        tmp = self.path / (RECORD + ".part")
+        tmp.write_text(json.dumps(rec, indent=1))
+        os.replace(tmp, self.path / RECORD)  # never a half-written record
+        return rec
 
     def finish(self, status: str, message: str = "") -> None:
         if status not in STATUSES:
@@ -246,5 +308,5 @@ def die_with_parent(sig: int = signal.SIGTERM) -> None:
         pass
 
 
-__all__ = ["MARKER", "STATUSES", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
+__all__ = ["MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
            "signals_blocked", "child_signals", "die_with_parent"]

@@ -17,68 +17,16 @@
 
 from __future__ import annotations
 
-import datetime as dt
-import hashlib
 import json
-import math
-import os
-import platform
 import shutil
 from pathlib import Path
 
-import numpy as np
-
 from ebussim.errors import ParameterError
+from ebussim.runfolder import RECORD, RECORD_FORMAT, file_sha256, plain
 
-RECORD = "run.json"
 INPUTS = "inputs"
 SCENARIO_COPY = f"{INPUTS}/scenario"
 CHARGERS_COPY = f"{INPUTS}/chargers.json"
-#: Bumped when run.json changes in a way an older reader would misread.
-FORMAT = 1
-_TABLE_FILES = ("trips.csv", "blocks.csv", "stops.csv", "fleet.csv")
-
-
-def file_sha256(path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while chunk := f.read(1 << 20):
-            h.update(chunk)
-    return h.hexdigest()
-
-
-def software_versions() -> dict:
-    """ebussim, SUMO (the eclipse-sumo and libsumo packages: read without importing libsumo, which
-    would set SUMO_HOME in this process), numpy, pandas, pyarrow, lxml and Python."""
-    from importlib import metadata
-
-    import ebussim
-
-    out = {"ebussim": ebussim.__version__}
-    for dist in ("eclipse-sumo", "libsumo", "numpy", "pandas", "pyarrow", "lxml"):
-        try:
-            out[dist] = metadata.version(dist)
-        except metadata.PackageNotFoundError:
-            out[dist] = None
-    out["python"] = platform.python_version()
-    return out
-
-
-def plain(v):
-    """``v`` in plain JSON types (numpy scalars and arrays, tuples, paths); non-finite floats as strings."""
-    if isinstance(v, dict):
-        return {str(k): plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [plain(x) for x in v]
-    if isinstance(v, np.ndarray):
-        return plain(v.tolist())
-    if isinstance(v, np.generic):
-        return plain(v.item())
-    if isinstance(v, float) and not math.isfinite(v):
-        return str(v)
-    if v is None or isinstance(v, (bool, int, float, str)):
-        return v
-    return str(v)
 
 
 def copy_inputs(scen, out: Path, chargers) -> tuple:
@@ -87,7 +35,7 @@ def copy_inputs(scen, out: Path, chargers) -> tuple:
     and the chargers file to ``out/inputs/chargers.json``; returns (the copy as a Scenario, the
     copied chargers file or None, the chargers' content as parsed)."""
     from ebussim.day.config import charger_record
-    from ebussim.schedule.folder import read_scenario
+    from ebussim.schedule.folder import TABLES, read_scenario
 
     dest = out / SCENARIO_COPY
     dest.mkdir(parents=True)
@@ -103,7 +51,7 @@ def copy_inputs(scen, out: Path, chargers) -> tuple:
             moved[p] = rel
         (dest / rel).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(p, dest / rel)
-    for name in _TABLE_FILES:
+    for name in (file for file, *_ in TABLES.values()):  # the reader's tables, as it names them
         if (folder / name).is_file():
             shutil.copyfile(folder / name, dest / name)
     if moved:  # the copy's sumocfg names the files where they now are
@@ -170,36 +118,24 @@ def _vehicle_files() -> dict:
     return out
 
 
-def write_record(out: Path, source, local, config, chargers_source, chargers_content) -> dict:
-    """``out/run.json`` (see the module docs); returns it."""
-    from ebussim.runfolder import MARKER
-
+def write_record(rf, source, local, config, chargers_source, chargers_content) -> dict:
+    """``run.json`` of a day's run folder ``rf`` (:class:`~ebussim.runfolder.RunFolder`; see the module docs)."""
+    out = rf.path
     cfg = config.to_dict()
     if config.chargers is not None:
         cfg["chargers"] = CHARGERS_COPY
-    inputs = {}
-    for p in sorted((out / INPUTS).rglob("*")):
-        if p.is_file():
-            inputs[p.relative_to(out).as_posix()] = file_sha256(p)
-    rec = {
-        "format": FORMAT,
-        "command": "simulate",
-        "created_utc": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds").replace("+00:00", "Z"),
-        "status_file": MARKER,
-        "scenario": {"source": str(source), "copy": SCENARIO_COPY, "sumocfg": f"{SCENARIO_COPY}/{local.sumocfg.name}"},
-        "config": plain(cfg),
+    inputs = {p.relative_to(out).as_posix(): file_sha256(p) for p in sorted((out / INPUTS).rglob("*")) if p.is_file()}
+    return rf.write_record({
+        "scenario": {"source": str(Path(source).resolve()), "copy": SCENARIO_COPY, "sumocfg": f"{SCENARIO_COPY}/{local.sumocfg.name}"},
+        "config": cfg,
         "chargers": None if config.chargers is None else {
-            "file": CHARGERS_COPY, "source": str(chargers_source) if isinstance(chargers_source, (str, Path)) else "given as a list",
-            "content": plain(chargers_content)},
+            "file": CHARGERS_COPY,
+            "source": str(chargers_source) if isinstance(chargers_source, (str, Path)) else "given as a list",
+            "content": chargers_content},
         "vehicles": vehicles_used(local, config),
-        "software": software_versions(),
         "inputs": inputs,
         "vehicle_files": _vehicle_files(),
-    }
-    tmp = out / (RECORD + ".part")
-    tmp.write_text(json.dumps(rec, indent=1))
-    os.replace(tmp, out / RECORD)
-    return rec
+    })
 
 
 def read_record(run_dir) -> dict:
@@ -215,8 +151,8 @@ def read_record(run_dir) -> dict:
         rec = json.loads(p.read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
         raise ParameterError(f"{p}: not readable as JSON ({e}); the record is damaged") from None
-    if not isinstance(rec, dict) or rec.get("format") != FORMAT or rec.get("command") != "simulate":
-        raise ParameterError(f"{p}: not a run record of `ebussim simulate` (format {FORMAT})")
+    if not isinstance(rec, dict) or rec.get("format") != RECORD_FORMAT or rec.get("command") != "simulate":
+        raise ParameterError(f"{p}: not a run record of `ebussim simulate` (format {RECORD_FORMAT})")
     return rec
 
 
@@ -255,5 +191,4 @@ def rerun(run_dir, out_dir=None, *, overwrite: bool = False, progress: bool = Fa
     return simulate_day(run / rec["scenario"]["copy"], out, config, overwrite=overwrite, progress=progress)
 
 
-__all__ = ["RECORD", "copy_inputs", "write_record", "read_record", "check_inputs", "rerun", "software_versions",
-           "file_sha256", "default_rerun_folder"]
+__all__ = ["copy_inputs", "write_record", "read_record", "check_inputs", "rerun", "default_rerun_folder"]

@@ -149,16 +149,17 @@ def simulate_day(scenario, out_dir, config: DayConfig | None = None, *, overwrit
     scen.require("trips", "blocks", "stops", purpose="simulating a day")
     rf = RunFolder.claim(out_dir, "simulate", overwrite=overwrite, protect=(scen.folder,))
     with rf.running():
-        return _simulate_day(scen, rf.path, config, progress)
+        return _simulate_day(scen, rf, config, progress)
 
 
-def _simulate_day(scen, out: Path, c: DayConfig, progress: bool) -> DayResult:
+def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     from ebussim.day.record import copy_inputs, write_record
 
+    out = rf.path
     folder = scen.folder
     trips, blocks, stops = scen.trips, scen.blocks, scen.stops
     local, chargers_file, chargers_content = copy_inputs(scen, out, c.chargers)
-    write_record(out, folder, local, c, c.chargers, chargers_content)
+    write_record(rf, folder, local, c, c.chargers, chargers_content)
     run_cfg, traffic_info = write_run_config(local, out, traffic=c.traffic,
                                              traffic_seed=c.seed if c.traffic_seed is None else c.traffic_seed)
     # The chargers as given (a list is used as it is; a file is read from its copy, the same bytes).
