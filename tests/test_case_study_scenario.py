@@ -203,7 +203,7 @@ def test_without_the_depot_road_the_depot_is_off_the_network(tool, tmp_path):
     feed = tool.write_feed(tmp_path / "gtfs")
     with warnings.catch_warnings(), pytest.raises(ParameterError, match="no bus edge within 500 m"):
         warnings.simplefilter("ignore")
-        build_gtfs_scenario(feed, tool.SERVICE_DATE, tmp_path / "s", depot_lonlat=tool.depot_lonlat())
+        build_gtfs_scenario(feed, tmp_path / "s", date=tool.SERVICE_DATE, depot_lonlat=tool.depot_lonlat())
 
 
 def test_extra_roads_are_checked(tool, tmp_path):
@@ -222,7 +222,7 @@ def test_extra_roads_are_checked(tool, tmp_path):
     with pytest.raises(ParameterError, match="meets no bus road"):
         network_from_shapes(feed, tmp_path / "n", extra_roads=[[(11.60, 52.10), (11.61, 52.10)]])
     with pytest.raises(ParameterError, match="only for networks from shapes"):
-        build_gtfs_scenario(feed_path, tool.SERVICE_DATE, tmp_path / "s", osm="x.osm", extra_roads=[tool.depot_road_lonlat()])
+        build_gtfs_scenario(feed_path, tmp_path / "s", date=tool.SERVICE_DATE, osm="x.osm", extra_roads=[tool.depot_road_lonlat()])
 
 
 def test_extra_road_joins_the_route_as_a_two_way_road(tool, files):

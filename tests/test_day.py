@@ -291,7 +291,7 @@ def test_slopes_come_from_the_heights_on_a_graded_network(tmp_path):
     z = 100 + 0.03 * (la.ravel() - 32.34) * 111_195.0
     pd.DataFrame({"lat": la.ravel(), "lon": lo.ravel(), "elevation_m": z}).to_csv(dem, index=False)
     feed = Path(__file__).resolve().parent / "data" / "gtfs" / "israel_route_2126"
-    scen, _ = build_gtfs_scenario(feed, "2018-03-04", tmp_path / "s", dem=dem)
+    scen, _ = build_gtfs_scenario(feed, tmp_path / "s", date="2018-03-04", dem=dem)
     assert net_has_elevation(scen.sumocfg) and not net_has_elevation(ISRAEL / "scenario.sumocfg")
     r = simulate_day(scen.folder, tmp_path / "out")
     s = read_series(r.folder)

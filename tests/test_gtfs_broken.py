@@ -302,7 +302,7 @@ def test_empty_calendar_and_one_point_shape_are_named_repairs(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         with pytest.raises(EbussimError, match="no trips"):
-            build_gtfs_scenario(cal, "2018-03-04", tmp_path / "out")
+            build_gtfs_scenario(cal, tmp_path / "out", date="2018-03-04")
 
     one = tmp_path / "one"
     shutil.copytree(src, one)

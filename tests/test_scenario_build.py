@@ -23,7 +23,7 @@ DATA = Path(__file__).parent / "data" / "gtfs"
 def build(feed, date, out, **kw):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return build_gtfs_scenario(DATA / feed, date, out, **kw)
+        return build_gtfs_scenario(DATA / feed, out, date=date, **kw)
 
 
 def run_sumo(scen):
@@ -108,7 +108,7 @@ def test_cairns_whole_weekday_in_libsumo(tmp_path):
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        scen, nb = build_gtfs_scenario(SHARED / "cairns_gtfs.zip", "2014-06-10", tmp_path)
+        scen, nb = build_gtfs_scenario(SHARED / "cairns_gtfs.zip", tmp_path, date="2014-06-10")
     assert len(scen.trips) == 622
     day = run_day(scen.sumocfg)
     r = stops_reached(scen.folder)

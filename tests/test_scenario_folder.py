@@ -304,7 +304,7 @@ def built_007(tmp_path_factory):
         (feed / name).write_text(text.replace(ISRAEL_TRIP, "007"), encoding="utf-8")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        scen, _ = build_gtfs_scenario(feed, "2018-03-04", tmp / "scenario")
+        scen, _ = build_gtfs_scenario(feed, tmp / "scenario", date="2018-03-04")
     return scen
 
 

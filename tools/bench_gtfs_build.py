@@ -36,7 +36,7 @@ def main(argv=None):
         read_s = time.perf_counter() - t0
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
-            scen, nb = build_gtfs_scenario(args.feed, args.date, tmp, osm=args.osm)
+            scen, nb = build_gtfs_scenario(args.feed, tmp, date=args.date, osm=args.osm)
             total_s = time.perf_counter() - t0
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"{args.feed} on {args.date}: {len(scen.trips)} trips, {scen.blocks['bus'].nunique()} buses "

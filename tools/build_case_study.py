@@ -235,8 +235,8 @@ def build(out_dir=DEST, *, run: bool = True, progress: bool = False) -> dict:
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp, warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        _, nb = build_gtfs_scenario(feed, SERVICE_DATE, tmp, depot_lonlat=depot_lonlat(), extra_roads=[depot_road_lonlat()],
-                                       vehicle=VEHICLE, speed_kmh=SPEED_KMH, name="scenario")
+        _, nb = build_gtfs_scenario(feed, tmp, date=SERVICE_DATE, depot_lonlat=depot_lonlat(),
+                                    extra_roads=[depot_road_lonlat()], vehicle=VEHICLE, speed_kmh=SPEED_KMH, name="scenario")
         for f in Path(tmp).iterdir():
             if f.is_file():
                 shutil.copy2(f, dest / f.name)
@@ -410,7 +410,7 @@ energy drawn (section 5.4); overnight charging 30 kW for 2.4 h.
 ## How it was built
 
 `python tools/build_case_study.py` (constants with their sources at its top): writes the feed to
-`gtfs/`, builds it with `ebussim.schedule.build.build_gtfs_scenario(feed, "{SERVICE_DATE}", ...,
+`gtfs/`, builds it with `ebussim.schedule.build.build_gtfs_scenario(feed, out, date="{SERVICE_DATE}",
 depot_lonlat=<depot>, extra_roads=[<depot road>], vehicle="{VEHICLE}", speed_kmh=50)`, i.e.
 `ebussim gtfs build` plus the depot's access road (a network from shapes has only the roads the
 buses drive in service), writes `chargers.json`, runs the whole day in libsumo and writes this

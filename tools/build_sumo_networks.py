@@ -76,7 +76,7 @@ def build_one(name, spec, shared: Path):
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp, warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        scen, nb = build_gtfs_scenario(shared / "data" / spec["feed"], spec["date"], tmp, **kw)
+        scen, nb = build_gtfs_scenario(shared / "data" / spec["feed"], tmp, date=spec["date"], **kw)
         build_s = time.perf_counter() - t0
         if dest.exists():
             shutil.rmtree(dest)

@@ -550,6 +550,7 @@ def cmd_gtfs_inspect(args) -> int:
 
 def cmd_gtfs_build(args) -> int:
     from ebussim.schedule.build import build_gtfs_scenario
+    from ebussim.schedule.config import BuildConfig
 
     _check_out_folder("--out", args.out)
     feed = Path(args.feed)
@@ -566,13 +567,13 @@ def cmd_gtfs_build(args) -> int:
         tls = [_lat_lon("--tls", p.strip()) for p in args.tls.split(";") if p.strip()]
         if not tls:
             raise ParameterError(f"--tls {args.tls!r}: give LAT,LON;LAT,LON;... of the junctions to signalise")
+    config = BuildConfig(date=args.date, routes=args.routes, osm=args.osm, dem=args.dem, depot_lonlat=depot,
+                         traffic=args.traffic, seed=args.seed, min_layover_s=args.min_layover_s,
+                         max_deadhead_m=args.max_deadhead_m, vehicle=args.vehicle, lanes=args.lanes,
+                         speed_kmh=args.speed_kmh, tls_lonlat=tls, name=args.name)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        scen, nb = build_gtfs_scenario(
-            args.feed, args.date, args.out, routes=args.routes, osm=args.osm, dem=args.dem, depot_lonlat=depot,
-            traffic=args.traffic, seed=args.seed, min_layover_s=args.min_layover_s, max_deadhead_m=args.max_deadhead_m,
-            vehicle=args.vehicle, lanes=args.lanes, speed_kmh=args.speed_kmh, tls_lonlat=tls, name=args.name,
-        )
+        scen, nb = build_gtfs_scenario(args.feed, args.out, config)
     shown = 0
     for w in caught:
         if shown < 12:

@@ -10,7 +10,6 @@ pull-in, optional background traffic, and write the files with
 from __future__ import annotations
 
 import dataclasses
-import datetime as dt
 import warnings
 from pathlib import Path
 
@@ -19,6 +18,7 @@ import pandas as pd
 from ebussim.errors import ParameterError
 from ebussim.progress import Progress
 from ebussim.schedule.blocks import chain_trips, check_blocks
+from ebussim.schedule.config import BuildConfig
 from ebussim.schedule.scenario import Scenario, write_scenario
 from ebussim.schedule.traffic import day_traffic
 
@@ -61,28 +61,12 @@ def day_trips(feed, date, routes=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     return t.reset_index(), st
 
 
-def build_gtfs_scenario(
-    feed_path,
-    date,
-    out_dir,
-    *,
-    routes=None,
-    osm=None,
-    dem=None,
-    depot_lonlat=None,
-    traffic: str | float = "none",
-    seed: int = 0,
-    min_layover_s: float = 300.0,
-    max_deadhead_m: float = 1000.0,
-    vehicle: str = "solaris_urbino12_platon",
-    lanes: int = 1,
-    speed_kmh: float = 50.0,
-    tls_lonlat=None,
-    extra_roads=None,
-    name: str = "scenario",
-) -> tuple[Scenario, object]:
+def build_gtfs_scenario(feed_path, out_dir, config: BuildConfig | None = None, **options) -> tuple[Scenario, object]:
     """Build the scenario; returns (Scenario, NetworkBuild).
 
+    config : a :class:`~ebussim.schedule.config.BuildConfig` (the date and every option);
+        instead, its fields may be given as keywords (``build_gtfs_scenario(feed, out,
+        date="2018-03-04")``), not both.
     traffic : ``none``, ``light``, ``heavy`` (vehicles per hour per lane-km, see
         :data:`ebussim.schedule.traffic.LEVELS`) or a number of vehicles per hour.
     depot_lonlat : (lon, lat) of the depot; default: each block starts and ends at its first
@@ -101,11 +85,15 @@ def build_gtfs_scenario(
     from ebussim.gtfs import read_feed
     from ebussim.network import network_from_osm, network_from_shapes
 
-    if isinstance(date, str):
-        try:
-            date = dt.date.fromisoformat(date)
-        except ValueError:
-            raise ParameterError(f"--date {date!r}: give YYYY-MM-DD") from None
+    if config is None:
+        config = BuildConfig(**options)
+    elif options:
+        raise TypeError(f"build_gtfs_scenario: give a BuildConfig or its fields as keywords, not both ({', '.join(options)})")
+    c = config
+    date, routes, osm, dem, depot_lonlat, traffic, seed = c.date, c.routes, c.osm, c.dem, c.depot_lonlat, c.traffic, c.seed
+    min_layover_s, max_deadhead_m, vehicle, lanes, speed_kmh = (c.min_layover_s, c.max_deadhead_m, c.vehicle, c.lanes,
+                                                                c.speed_kmh)
+    tls_lonlat, extra_roads, name = c.tls_lonlat, c.extra_roads, c.name
     out = Path(out_dir)
     with Progress("gtfs feed", note=f"{Path(feed_path).name}, {date}"):
         feed = read_feed(feed_path, routes=routes, date=date)
