@@ -49,6 +49,8 @@ class DayResult:
     overnight_soc: pd.DataFrame
     summary: dict
     run: CoupledRun
+    stop_events: pd.DataFrame | None = None  # stop_events.csv
+    charger_sessions: pd.DataFrame | None = None  # charger_sessions.csv
 
 
 def scenario_config(scenario) -> Path:
@@ -158,12 +160,13 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     out = rf.path
     folder = scen.folder
     trips, blocks, stops = scen.trips, scen.blocks, scen.stops
-    local, chargers_file, chargers_content = copy_inputs(scen, out, c.chargers)
+    local, _, chargers_content = copy_inputs(scen, out, c.chargers)
     write_record(rf, folder, local, c, c.chargers, chargers_content)
     run_cfg, traffic_info = write_run_config(local, out, traffic=c.traffic,
                                              traffic_seed=c.seed if c.traffic_seed is None else c.traffic_seed)
-    # The chargers as given (a list is used as it is; a file is read from its copy, the same bytes).
-    charger_list = _chargers(c.chargers if isinstance(c.chargers, tuple) else chargers_file, stops)
+    # The chargers as given: a list as it is, a file from where the user has it (its errors name
+    # that file; inputs/chargers.json holds the same bytes).
+    charger_list = _chargers(c.chargers, stops)
     options = c.options
     run = run_coupled(run_cfg, out, vehicle_id=c.vehicle_id, params=c.params, options=options,
                       chargers=[x for x in charger_list if not x.depot], soc_start=c.soc_start,
@@ -174,7 +177,7 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     buses = run.buses
     params = run.params
     names = list(buses["bus"])
-    depot = next((c for c in charger_list if c.depot), None) or default_depot(len(names))
+    depot = next((x for x in charger_list if x.depot), None) or default_depot(len(names))
     night, night_soc = overnight_charging(buses, params, depot, options=options)
     series = read_series(out) if run.series else None
     soc_e = None
@@ -221,15 +224,16 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     ch.to_csv(out / "chargers.csv", index=False)
     run.stranded.to_csv(out / "stranded.csv", index=False)
     night.to_csv(out / "overnight.csv", index=False)
+    sessions = charger_sessions(run.sessions, night, depot)
     stop_events.to_csv(out / "stop_events.csv", index=False)
-    charger_sessions(run.sessions, night, depot).to_csv(out / "charger_sessions.csv", index=False)
+    sessions.to_csv(out / "charger_sessions.csv", index=False)
     night_soc.to_csv(out / "overnight_soc.csv", index=False)
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
     if summary["stranded"]:
         warnings.warn(f"{summary['stranded']} bus(es) reached the {100 * reserve_soc:.0f} % SOC reserve: see stranded.csv")
     if run.steps == 0:
         raise SumoError(f"{scen.sumocfg}: the simulation made no step")
-    return DayResult(out, tt, bt, ch, run.stranded, night, night_soc, summary, run)
+    return DayResult(out, tt, bt, ch, run.stranded, night, night_soc, summary, run, stop_events, sessions)
 
 
 def charger_sessions(stop_sessions, night: pd.DataFrame, depot: Charger) -> pd.DataFrame:
