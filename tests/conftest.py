@@ -46,7 +46,7 @@ SUMO_USES = {
                                   "test_uniform_three_percent_grade_gives_three_percent_slopes_in_sumo"},
     "test_network_osm.py": {"build_and_progress", "test_elevation_reaches_the_osm_nodes"},
     "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
-    "test_run_record.py": {"runs"},
+    "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
     "test_scenario_folder.py": {"built_007", "test_a_trip_id_007_survives_a_day"},

@@ -194,3 +194,25 @@ def test_optimise_records_its_settings(tmp_path):
     rec = json.loads((out / "run.json").read_text())
     assert rec["command"] == "optimise" and rec["network"] == "virtual"
     assert (rec["settings"]["variants"], rec["settings"]["seed"], rec["settings"]["workers"]) == (2000, 5, 1)
+
+
+def test_a_scenario_naming_files_outside_its_folder_is_copied_whole(tmp_path):
+    from ebussim.day import simulate_day
+    from ebussim.day.record import rerun
+
+    scen = tmp_path / "scenario"
+    shutil.copytree(ISRAEL, scen)
+    cfg = next(scen.glob("*.sumocfg"))
+    net = read_scenario(scen).net_file
+    (tmp_path / "shared_net").mkdir()
+    shutil.move(net, tmp_path / "shared_net" / net.name)
+    cfg.write_text(cfg.read_text().replace(f'value="{net.name}"', f'value="../shared_net/{net.name}"'))
+    assert read_scenario(scen).net_file.resolve() == (tmp_path / "shared_net" / net.name).resolve()
+    first = simulate_day(scen, tmp_path / "run", closure=False)
+    shutil.rmtree(scen)
+    shutil.rmtree(tmp_path / "shared_net")
+    copied = read_scenario(tmp_path / "run" / "inputs" / "scenario")
+    assert copied.net_file.parent.name == "external" and copied.net_file.is_file()
+    again = rerun(tmp_path / "run", tmp_path / "again")
+    pd.testing.assert_frame_equal(first.trips, again.trips)
+    pd.testing.assert_frame_equal(first.stop_events, again.stop_events)

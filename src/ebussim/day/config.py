@@ -83,7 +83,7 @@ class DayConfig:
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen: normalise once here)
-        check_ambient_c(self.ambient_c)
+        set_("ambient_c", check_ambient_c(self.ambient_c))
         if isinstance(self.chargers, Path):
             set_("chargers", str(self.chargers))
         elif self.chargers is not None and not isinstance(self.chargers, str):
