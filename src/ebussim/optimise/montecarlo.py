@@ -209,6 +209,9 @@ def _pool_chunks(model, seeds, sizes, keep, max_density, workers):
             p.join(timeout=5)
             if p.is_alive():
                 p.kill()
+        # With its workers gone the pool's manager thread ends at once; joining it here leaves nothing
+        # for the interpreter's exit hook, which otherwise races the closed pipes ("Bad file descriptor").
+        pool.shutdown(wait=True)
         raise
     else:
         pool.shutdown(wait=True)
