@@ -312,7 +312,7 @@ def built_007(tmp_path_factory):
         (feed / name).write_text(text.replace(ISRAEL_TRIP, "007"), encoding="utf-8")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        scen, _ = build_gtfs_scenario(feed, "2018-03-04", tmp / "scenario")
+        scen, _ = build_gtfs_scenario(feed, tmp / "scenario", date="2018-03-04")
     return scen
 
 
@@ -344,7 +344,7 @@ SCENARIO_MODULES = {"schedule/folder.py", "schedule/scenario.py"}
 #: Still reading scenario files themselves until they switch to read_scenario (issue 11; the lead
 #: switches day/ and simulation/ after the branches merge, the CLI's glob goes with it). Remove an
 #: entry when its module is switched.
-NOT_YET_ON_THE_READER = {"day/run.py", "cli.py"}
+NOT_YET_ON_THE_READER = set()  # every module reads scenario files through the reader
 #: Modules that only look whether a folder is a scenario (to refuse writing a run into one) and read nothing of it.
 PRESENCE_ONLY = {"runfolder.py"}
 _TABLE_FILES = {"trips.csv", "blocks.csv", "stops.csv", "fleet.csv"}

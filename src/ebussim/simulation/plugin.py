@@ -433,11 +433,12 @@ class EnergyPlugin:
 
     def finish(self, t_s: float, begin_s: float):
         """End of the run at ``t_s``: the last chunk written, the charger sessions closed. Returns
-        (buses, events, stranded, chargers): :meth:`result` and the charger bank's table."""
+        (buses, events, stranded, chargers, sessions): :meth:`result`, the charger bank's table and
+        every charger session."""
         self.flush()
         self.bank.close(t_s, self._charged)
         buses, events, stranded = self.result()
-        return buses, events, stranded, self.bank.table(t_s - begin_s)
+        return buses, events, stranded, self.bank.table(t_s - begin_s), self.bank.session_table(self.bus_names)
 
     def result(self):
         """The run's tables: per bus (energies [kWh], distance, SOC, counters), the stop events, the stranded."""

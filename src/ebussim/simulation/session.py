@@ -210,7 +210,7 @@ class SessionResult:
     chargers: object = None
     stranded: object = None
     series: list = field(default_factory=list)
-    sessions: object = None  # the charger sessions, where the plugin's finish gives them
+    sessions: object = None  # every charger session (ChargerBank.session_table)
 
 
 def _note(ls, plugin, teleports: int) -> str:
@@ -304,7 +304,7 @@ def _session_child(spec: SessionSpec, queue):
         ls.close()
         result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
         if plugin is not None:
-            result.buses, result.events, result.stranded, result.chargers = plugin.finish(t, begin)
+            result.buses, result.events, result.stranded, result.chargers, result.sessions = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
         bar.close()
         queue.put(("ok", result))
