@@ -115,3 +115,19 @@ def test_the_childs_jam_warnings_reach_the_caller_on_cairns_with_light_traffic(t
     assert all("worst edge e" in j and "stuck for over 30 s" in j for j in jams)
     hhmm = [int(j[15:17]) * 3600 + int(j[18:20]) * 60 for j in jams]
     assert hhmm[0] <= first_departure_s + 900 and hhmm == sorted(hhmm)
+
+
+def test_one_bus_standing_still_off_its_stops_for_ten_minutes_is_a_jam_of_its_own():
+    """On a bus network the jam shows first as one bus held on an edge (Cairns, light traffic:
+    bus C007 from 07:04 on edge e285, warned at 07:15); cars alone would stay below min_stuck."""
+    ls = FakeSumo()
+    ls.cars(2, 400.0, "E5")  # two cars: far below min_stuck
+    ls.wait["bus_7"], ls.edge["bus_7"] = 550.0, "E5"
+    watch = JamWatch(ls, {"bus_7": "C007"})
+    assert watch.check(7 * 3600, teleports=0) is None  # 9 min 10 s: a long red light or a blocked lane, not yet news
+    ls.wait["bus_7"] = 660.0
+    w = watch.check(7 * 3600 + 60, teleports=0)
+    assert w.startswith("traffic jam at 07:01: 3 vehicles stuck for over 3 min (worst edge E5, 3 vehicles)")
+    assert w.endswith("1 bus standing still for over 10 min (longest C007, 11 min on edge E5)")
+    ls.wait["bus_7"] = 720.0
+    assert watch.check(7 * 3600 + 120, teleports=0) is None  # the same bus still there: said already

@@ -9,9 +9,11 @@ simulated seconds (not every step: a check reads every vehicle once) and
   moved, not counting a planned stop) for more than ``stuck_s``, and the edge with most of them;
 * takes the teleports so far (counted every step by the caller, one integer);
 * counts the buses more than ``late_s`` behind the timetabled departure of their next stop;
+* counts the buses standing still off their stops for more than ``bus_stuck_s`` (a bus held
+  that long is the jam's first sign on a bus network, before it spreads to many cars);
 
 and returns a warning when one of these escalates (first at ``min_stuck`` stuck vehicles,
-``min_teleports`` teleports or ``min_late`` late buses, then each time a count doubles): one
+``min_teleports`` teleports, ``min_late`` late buses or one stuck bus, then each time a count doubles): one
 warning per escalation, not one per check (one late bus alone is a timetable tight for the
 network, as on Terre Haute's shapes network; the trip table shows its delay). A bus standing still for ``abort_s`` or that far behind its
 timetable cannot finish its block: :meth:`check` then raises a :class:`~ebussim.errors.SumoError`.
@@ -26,10 +28,12 @@ from ebussim.errors import SumoError
 
 #: Defaults: check every 60 simulated s; stuck = standing > 180 s (longer than any signal
 #: cycle; SUMO's default teleport after 300 s ends most jams sooner); late = 10 min behind the
-#: timetable; a bus 1 h stuck or behind cannot serve its block.
+#: timetable; a bus standing 10 min off its stops is warned about on its own; a bus 1 h stuck or
+#: behind cannot serve its block. (All chosen, not sourced.)
 EVERY_S = 60.0
 STUCK_S = 180.0
 LATE_S = 600.0
+BUS_STUCK_S = 600.0
 ABORT_S = 3600.0
 
 
@@ -54,18 +58,20 @@ class JamWatch:
     """Watches one libsumo run (``ls``); ``buses`` maps SUMO vehicle ids to bus names."""
 
     def __init__(self, ls, buses: dict, *, every_s: float = EVERY_S, stuck_s: float = STUCK_S, late_s: float = LATE_S,
-                 abort_s: float = ABORT_S, min_stuck: int = 25, min_teleports: int = 25, min_late: int = 3):
+                 abort_s: float = ABORT_S, bus_stuck_s: float = BUS_STUCK_S, min_stuck: int = 25,
+                 min_teleports: int = 25, min_late: int = 3):
         self.ls = ls
         self.buses = buses
         self.every_s = float(every_s)
         self.stuck_s = float(stuck_s)
         self.late_s = float(late_s)
         self.abort_s = float(abort_s)
+        self.bus_stuck_s = float(bus_stuck_s)
         self.min_stuck = int(min_stuck)
         self.min_teleports = int(min_teleports)
         self.min_late = int(min_late)
         self.next_s = -math.inf
-        self.levels = (0, 0, 0)  # stuck, teleports, late buses: the highest warned
+        self.levels = (0, 0, 0, 0)  # stuck vehicles, teleports, late buses, stuck buses: the highest warned
         self.worst_stuck = 0
         self.checks = 0
 
@@ -82,8 +88,11 @@ class JamWatch:
         self.worst_stuck = max(self.worst_stuck, len(stuck))
         edges = Counter(veh.getRoadID(v) for v in stuck)
         late = []
+        stuck_buses = []
         for v in (x for x in stuck if x in self.buses):
             w = wait(v)
+            if w > self.bus_stuck_s:
+                stuck_buses.append((w, v))
             if w > self.abort_s:
                 raise SumoError(f"the simulation stopped at {_clock(t)}: bus {self.buses[v]} (SUMO vehicle {v}) has stood "
                                 f"still for {w / 60:.0f} min on edge {veh.getRoadID(v)} and cannot finish its block; "
@@ -100,11 +109,12 @@ class JamWatch:
                                 f"{behind / 60:.0f} min behind its timetable and cannot finish its block; "
                                 f"{len(stuck):,} vehicles stuck, {teleports:,} teleports: the network cannot carry this "
                                 "traffic (give less, e.g. --traffic none or a number of vehicles per hour)")
-        levels = (_level(len(stuck), self.min_stuck), _level(teleports, self.min_teleports), _level(len(late), self.min_late))
+        levels = (_level(len(stuck), self.min_stuck), _level(teleports, self.min_teleports), _level(len(late), self.min_late),
+                  _level(len(stuck_buses), 1))
         if not any(a > b for a, b in zip(levels, self.levels)):
             return None
         self.levels = tuple(max(a, b) for a, b in zip(levels, self.levels))
-        jam = levels[0] > 0 or levels[1] > 0
+        jam = levels[0] > 0 or levels[1] > 0 or levels[3] > 0
         where = ""
         if edges:
             edge, n = edges.most_common(1)[0]
@@ -115,6 +125,10 @@ class JamWatch:
         if late:
             behind, v = max(late)
             text += f" (worst {self.buses[v]}, {behind / 60:.0f} min)"
+        if stuck_buses:
+            w, v = max(stuck_buses)
+            text += (f"; {_n(len(stuck_buses), 'bus', 'buses')} standing still for over {_span(self.bus_stuck_s)} "
+                     f"(longest {self.buses[v]}, {w / 60:.0f} min on edge {veh.getRoadID(v)})")
         return text
 
     def _buses_on_road(self):
