@@ -69,7 +69,7 @@ def test_day_config_refuses_bad_values_and_unknown_keys_with_typed_errors():
                        (dict(chunk_steps=0), "chunk_steps = 0"), (dict(chargers=[1]), "chargers")]:
         with pytest.raises(ParameterError, match=match):
             DayConfig(**bad)
-    with pytest.raises(ParameterError, match="unknown key.*ambient"):
+    with pytest.raises(ParameterError, match=r"unknown key\(s\) ambient \(did you mean ambient_c\?\)"):
         DayConfig.from_dict({"ambient": 10})
     with pytest.raises(TypeError, match="not both"):
         from ebussim.day import simulate_day
@@ -86,7 +86,7 @@ def test_build_config_round_trips_and_checks_its_values():
         BuildConfig(date="4.3.2018")
     with pytest.raises(ParameterError, match="lanes = 0"):
         BuildConfig(date="2018-03-04", lanes=0)
-    with pytest.raises(ParameterError, match="unknown key.*dat"):
+    with pytest.raises(ParameterError, match=r"unknown key\(s\) dat \(did you mean date\?\)"):
         BuildConfig.from_dict({"dat": "2018-03-04"})
 
 

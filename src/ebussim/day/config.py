@@ -136,12 +136,9 @@ class DayConfig:
         """The inverse of :meth:`to_dict`; unknown keys are refused (a typo would silently be a default)."""
         from ebussim.energy.kernel import BusParameters, KernelOptions
 
-        if not isinstance(d, dict):
-            raise ParameterError(f"day config: expected an object of options, got {type(d).__name__}")
-        known = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ParameterError(f"day config: unknown key(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
+        from ebussim.schedule.config import check_keys
+
+        check_keys(cls, d, "day config")
         d = dict(d)
         if isinstance(d.get("chargers"), list):
             d["chargers"] = tuple(chargers_from_records(d["chargers"], source="day config chargers"))

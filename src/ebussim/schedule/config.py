@@ -25,6 +25,23 @@ def _pair(where: str, v) -> tuple:
     return lon, lat
 
 
+
+def check_keys(cls, d, what: str) -> None:
+    """``d`` is a dict whose keys are all fields of the dataclass ``cls``; a ParameterError naming
+    each unknown key and the nearest known one otherwise (a typo would silently be a default)."""
+    import difflib
+
+    if not isinstance(d, dict):
+        raise ParameterError(f"{what}: expected an object of options, got {type(d).__name__}")
+    known = sorted(f.name for f in dataclasses.fields(cls))
+    unknown = sorted(set(d) - set(known))
+    if unknown:
+        hints = []
+        for k in unknown:
+            near = difflib.get_close_matches(str(k), known, n=1)
+            hints.append(f"{k} (did you mean {near[0]}?)" if near else str(k))
+        raise ParameterError(f"{what}: unknown key(s) {', '.join(hints)}; known: {', '.join(known)}")
+
 @dataclass(frozen=True)
 class BuildConfig:
     """Everything a scenario build depends on besides the feed (see :func:`~ebussim.schedule.build.build_gtfs_scenario`).
@@ -109,12 +126,7 @@ class BuildConfig:
     @classmethod
     def from_dict(cls, d: dict) -> "BuildConfig":
         """The inverse of :meth:`to_dict`; unknown keys are refused (a typo would silently be a default)."""
-        if not isinstance(d, dict):
-            raise ParameterError(f"build config: expected an object of options, got {type(d).__name__}")
-        known = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ParameterError(f"build config: unknown key(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
+        check_keys(cls, d, "build config")
         if "date" not in d:
             raise ParameterError("build config: no date; give the service day as YYYY-MM-DD")
         return cls(**d)
