@@ -44,8 +44,6 @@ def _run(case, tmp):
 @pytest.mark.parametrize("case", [c for c in corpus.CASES if corpus.applies(c)], ids=corpus.case_id)
 def test_bad_input_is_one_clear_line(case, bad_files):
     rc, err, problems = _run(case, bad_files)
-    if problems and case.owner and rc == 0 and "Traceback" not in err:
-        pytest.xfail(f"exit code 0: {case.owner} (another part of issue 10)")
     assert not problems, f"{' '.join(case.args(bad_files))}\n{problems}\nstderr:\n{err}"
 
 
@@ -69,7 +67,7 @@ def test_corpus_table(bad_files):
     print("\n" + corpus.matrix(RESULTS))  # shown with -s
     assert len({c.command for c in RESULTS}) >= 8 and len({c.kind for c in RESULTS}) >= 8
     assert not [c for c, (_, p) in RESULTS.items() if "a traceback on stderr" in p]
-    assert not [c for c, (_, p) in RESULTS.items() if p and not c.owner]
+    assert not [c for c, (_, p) in RESULTS.items() if p]
 
 
 def test_the_checker_catches_what_it_should():

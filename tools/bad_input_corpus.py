@@ -46,17 +46,14 @@ class Case:
     argv: tuple
     note: str = ""
     #: the part of issue 10 another branch fixes (the case may still exit 0 before that merge)
-    owner: str = ""
 
     def args(self, tmp: Path) -> list[str]:
         return [a.format(tmp=tmp, repo=REPO) for a in self.argv]
 
 
-def _c(command, kind, *argv, note="", owner=""):
-    return Case(command, kind, tuple(command.split()) + tuple(argv), note, owner)
+def _c(command, kind, *argv, note=""):
+    return Case(command, kind, tuple(command.split()) + tuple(argv), note)
 
-
-_GTFS_INSPECT = "gtfs: inspect's exit code"
 
 CASES = [
     # vehicles --show (reads vehicle files, writes nothing)
@@ -116,11 +113,11 @@ CASES = [
     _c("optimise", "malformed value", "virtual", "--out", "{tmp}/opt", "--scheduler", "cluster"),
     _c("optimise", "unknown id", "virtual", "--out", "{tmp}/opt", "--vehicle", "nobus"),
     _c("optimise", "unknown id", "virtual", "--out", "{tmp}/opt", "--routes", "R1", note="virtual has no GTFS routes"),
-    # gtfs inspect (prints a report; the feed problems' exit code is the GTFS part of issue 10)
-    _c("gtfs inspect", "missing file", "{tmp}/nope.zip", owner=_GTFS_INSPECT),
-    _c("gtfs inspect", "empty file", "{tmp}/empty.zip", owner=_GTFS_INSPECT),
-    _c("gtfs inspect", "binary file", "{tmp}/binary.zip", owner=_GTFS_INSPECT),
-    _c("gtfs inspect", "directory", "{tmp}/folder", owner=_GTFS_INSPECT),
+    # gtfs inspect
+    _c("gtfs inspect", "missing file", "{tmp}/nope.zip"),
+    _c("gtfs inspect", "empty file", "{tmp}/empty.zip"),
+    _c("gtfs inspect", "binary file", "{tmp}/binary.zip"),
+    _c("gtfs inspect", "directory", "{tmp}/folder"),
     _c("gtfs inspect", "out of range", _FEED, "--max-routes", "-1"),
     _c("gtfs inspect", "malformed value", _FEED, "--max-problems", "many"),
     # gtfs build
@@ -278,8 +275,7 @@ def main(argv=None) -> int:
           f"({'subprocesses' if a.subprocess else 'in-process'}): {len(results) - len(bad)} clean, "
           f"{len(bad)} not ('!' in the table), {tracebacks} tracebacks")
     for c, p in bad.items():
-        print(f"  {c.command} {c.kind}: {' '.join(c.argv[len(c.command.split()):])}: {'; '.join(p)}"
-              + (f" [{c.owner}]" if c.owner else ""))
+        print(f"  {c.command} {c.kind}: {' '.join(c.argv[len(c.command.split()):])}: {'; '.join(p)}")
     return 1 if bad else 0
 
 
