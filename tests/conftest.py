@@ -62,6 +62,7 @@ SLOW = {
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s
+    "test_gtfs_fuzz.py": {"test_corrupted_feeds_give_a_feed_or_a_typed_error"},  # 25-33 s (150 hypothesis cases)
     "test_install.py": {"test_wheel_and_sdist_ship_the_examples"},  # 8-10 s (builds an sdist and a wheel)
     "test_network_osm.py": {"build_and_progress",  # 11.8 s
                             "test_osm_net_is_cropped_bus_only_and_loads_in_sumo",  # 6.5 s
