@@ -46,7 +46,7 @@ SUMO_USES = {
                                   "test_uniform_three_percent_grade_gives_three_percent_slopes_in_sumo"},
     "test_network_osm.py": {"build_and_progress", "test_elevation_reaches_the_osm_nodes"},
     "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
-    "test_optimise_day_input.py": {"case_run", "th_run"},
+    "test_optimise_day_input.py": {"case_run", "th_run", "crate_run"},
     "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
@@ -69,7 +69,8 @@ SLOW = {
                             "test_elevation_reaches_the_osm_nodes"},  # 4.3-4.6 s
     "test_optimise.py": {"test_exact_optimum_is_never_worse_than_monte_carlo"},  # 4.0 s
     "test_optimise_day_input.py": {"case_run",  # 8.2 s
-                                   "th_run"},  # 11.7 s
+                                   "th_run",  # 11.7 s
+                                   "crate_run"},  # 9 s
     "test_optimise_exact.py": {"default_case"},  # 3.5 s
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s

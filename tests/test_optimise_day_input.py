@@ -4,6 +4,7 @@ Haute day without stop chargers (its buses run empty)."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 from pathlib import Path
@@ -36,6 +37,19 @@ def th_run(tmp_path_factory):
     with pytest.warns(UserWarning, match="reached the 20 % SOC reserve"):  # depot charging only: they run empty
         simulate_day(TH, out, DayConfig())
     return out
+
+
+@pytest.fixture(scope="module")
+def crate_run(tmp_path_factory):
+    """The case study with a 199 kWh bus at 1C (iveco_heuliez_gx337_elec, LFP OCV curve) under a 300 kW
+    terminal charger with a 10 s connection delay: the battery's C-rate, not the charger, limits charging."""
+    d = tmp_path_factory.mktemp("crate")
+    chargers = d / "chargers.json"
+    chargers.write_text(json.dumps({"chargers": [
+        {"id": "terminal_1", "stop_ids": ["T1"], "power_kw": 300, "points": 1, "connect_s": 10},
+        {"id": "depot", "depot": True, "power_kw": 30, "points": 5}]}))
+    simulate_day(CASE, d / "run", DayConfig(chargers=str(chargers), vehicle_id="iveco_heuliez_gx337_elec"))
+    return d / "run", chargers
 
 
 @pytest.fixture(scope="module")
@@ -119,6 +133,23 @@ def test_block_soc_reproduces_the_case_study_day(case, case_run):
     assert (high["soc_min"] < med.blocks.set_index("bus")["soc_min"]).all()  # P95 is the cautious one
 
 
+def test_block_soc_where_the_battery_limits_the_charging(crate_run):
+    """C-rate (199 kW < 300 kW), CC-CV taper and connect_s modelled: min SOC per block within 0.3 pp with
+    the observed energies (measured 0.105 pp; beyond the case study's simplifications, SOC is the nominal
+    199 kWh per unit where the simulation counts charge on the LFP OCV curve)."""
+    run, chargers = crate_run
+    d = DayDemand.from_runs(run)
+    assert d.fleet["vehicle_id"].eq("iveco_heuliez_gx337_elec").all() and d.fleet["battery_kwh"].eq(199.0).all()
+    b = block_soc(d, Layout.read(chargers, d.stops), quantile="observed").blocks.set_index("bus")
+    sim = _sim_blocks(run)
+    assert (b["soc_min"] - sim.loc[b.index, "soc_min"]).abs().max() < 3e-3
+    np.testing.assert_allclose(b["charged_kwh"].sum(), sim["charged_kwh"].sum(), rtol=0.01)
+    # the limit matters here: without it the model charges at 300 kW and misses the simulated minimum
+    unlimited = dataclasses.replace(d, fleet=d.fleet.assign(max_charge_c_rate=np.inf, cv_start_soc=1.0))
+    u = block_soc(unlimited, Layout.read(chargers, d.stops), quantile="observed").blocks.set_index("bus")
+    assert (u["soc_min"] - sim.loc[u.index, "soc_min"]).abs().min() > 3e-3
+
+
 def test_without_the_terminal_charger_the_case_study_falls_short(case):
     """No stop charger: every block falls by its whole day's energy, ~320 kWh of a 240 kWh battery (the
     dwells that charged in the simulation count their auxiliaries alone: their simulated loss was the charging's)."""
@@ -199,6 +230,9 @@ def test_only_complete_simulate_runs_are_read(case_run, tmp_path):
     (stopped / "run_status.json").write_text(json.dumps({**st, "status": "stopped", "message": "stopped at 07:00"}))
     with pytest.raises(ParameterError, match=r"status is 'stopped', not 'complete' \(stopped at 07:00\)"):
         DayDemand.from_runs(stopped)
+    (stopped / "run_status.json").write_text(json.dumps({**st, "status": "running"}))
+    with pytest.raises(ParameterError, match="'running', not 'complete': wait until it has finished"):
+        read_run(stopped)
     opt = _light_copy(case_run, tmp_path / "opt")
     (opt / "run_status.json").write_text(json.dumps({**st, "command": "optimise"}))
     with pytest.raises(ParameterError, match="run of `ebussim optimise`"):

@@ -109,6 +109,9 @@ def read_run(folder) -> RunRecord:
     if status.get("command") not in (None, "simulate"):
         raise ParameterError(f"{run}: is a run of `ebussim {status.get('command')}`, not of `ebussim simulate`; "
                              "give a simulate run folder")
+    if status.get("status") == "running":
+        raise ParameterError(f"{run}: the run's status is 'running', not 'complete': wait until it has finished "
+                             "(a run killed without a chance to say so stays 'running': run it again)")
     if status.get("status") != "complete":
         msg = status.get("message") or ""
         raise ParameterError(f"{run}: the run's status is {status.get('status')!r}, not 'complete'"

@@ -156,7 +156,8 @@ def _charge(soc, t_on, t_off, power_kw, aux_kw, cap_kwh, v) -> tuple:
     t = t_on
     while t < t_off - 1e-9:
         h = min(CHARGE_STEP_S, t_off - t)
-        limit = min(c_max, c_max * max(v["soc_max"] - soc, 0.0) / span)
+        taper = min(max(v["soc_max"] - soc, 0.0) / span, 1.0)  # CC-CV (charge_acceptance_taper)
+        limit = c_max * taper if taper > 0 else 0.0  # (an infinite C-rate times 0 is no charging)
         net_kw = min(dc - aux_kw, limit)  # > 0 into the battery
         soc += (net_kw - v["loss_at_1c"] * net_kw * net_kw / p1c) * h / 3600.0 / cap_kwh
         charged += min(dc, net_kw + aux_kw) * h / 3600.0
