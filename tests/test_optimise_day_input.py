@@ -98,6 +98,10 @@ def test_two_runs_pool_their_traversals(case_run, case):
     assert (b["traversals"] == 2 * a["traversals"]).all() and (b["runs"] == 2).all()
     np.testing.assert_allclose(b["energy_kwh_median"], a["energy_kwh_median"])
     assert sorted(two.legs["run"].unique()) == [0, 1]
+    r = block_soc(two, Layout(), quantile="observed")
+    per = r.per_bus().set_index("bus")
+    assert (per["runs"] == 2).all() and (per["runs_feasible"] == 0).all() and not per["feasible"].any()
+    np.testing.assert_allclose(per["soc_min"], r.blocks.groupby("bus")["soc_min"].min().loc[per.index])
 
 
 def test_dwells_and_layovers_are_the_stop_events(case, case_run):

@@ -30,7 +30,8 @@ at candidate stops) and a battery size. :func:`block_soc` walks every bus of eve
 Result (:class:`BlockSoc`): ``blocks``, one row per (run, bus): ``soc_min``, where (``soc_min_stop``,
 ``soc_min_stop_id``, ``soc_min_time_s``), ``soc_end``, ``feasible`` (never below ``reserve_soc``),
 ``shortfall_kwh`` = (reserve - min SOC) x battery_kwh where below, ``charged_kwh``, ``energy_kwh``
-and the simulated ``sim_soc_min`` for comparison; ``legs``: the legs with ``soc_after`` and
+and the simulated ``sim_soc_min`` for comparison; :meth:`BlockSoc.per_bus` the worst run of each
+bus; ``legs``: the legs with ``energy_kwh_model`` (a drive's energy as walked), ``soc_after`` and
 ``charged_kwh_model``.
 
 API for the block-based optimiser (MILP, Monte-Carlo, verification rounds) building on this:
@@ -123,8 +124,20 @@ class Layout:
 
 @dataclass(frozen=True)
 class BlockSoc:
-    blocks: pd.DataFrame
+    blocks: pd.DataFrame  # one row per (run, bus)
     legs: pd.DataFrame
+
+    def per_bus(self) -> pd.DataFrame:
+        """The worst run of each bus: lowest ``soc_min`` (and its run, stop, time), ``runs``, ``runs_feasible``,
+        ``feasible`` (in every run) and the largest ``shortfall_kwh``."""
+        b = self.blocks
+        worst = b.loc[b.groupby("bus")["soc_min"].idxmin()].set_index("bus")
+        g = b.groupby("bus")
+        out = worst[["run", "soc_min", "soc_min_stop", "soc_min_stop_id", "soc_min_time_s", "reserve_soc"]].copy()
+        out["runs"], out["runs_feasible"] = g.size(), g["feasible"].sum()
+        out["feasible"] = out["runs_feasible"] == out["runs"]
+        out["shortfall_kwh"] = g["shortfall_kwh"].max()
+        return out.reset_index()
 
 
 def plug_windows(dwells: pd.DataFrame, layout: Layout, delay_s: float = 0.0) -> dict:
