@@ -17,7 +17,7 @@ from ebussim.day import DayConfig, simulate_day
 from ebussim.day.folder import RUN_TABLES, read_run
 from ebussim.errors import ParameterError
 from ebussim.optimise.blocks import Layout, Station, block_soc, plug_windows
-from ebussim.optimise.day_input import DEPOT, DayDemand
+from ebussim.optimise.day_input import DEPOT, DayDemand, _mark_overlaps, segment_table
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ROOT / "sumo_networks" / "platon_case_study"
@@ -102,6 +102,26 @@ def test_two_runs_pool_their_traversals(case_run, case):
     per = r.per_bus().set_index("bus")
     assert (per["runs"] == 2).all() and (per["runs_feasible"] == 0).all() and not per["feasible"].any()
     np.testing.assert_allclose(per["soc_min"], r.blocks.groupby("bus")["soc_min"].min().loc[per.index])
+
+
+def test_two_vehicles_of_a_block_on_the_road_at_once_are_flagged_and_not_pooled():
+    """Seen on the shipped Cairns day: bus_C029.4 reached its first stop while bus_C029.3 still drove; the
+    legs in between pair stops of two vehicles, so they are flagged and left out of the segments."""
+    from types import SimpleNamespace
+
+    ev = pd.DataFrame({"bus": "C1", "vehicle": ["v.1", "v.1", "v.2", "v.1", "v.2"], "arrive_s": [0.0, 50.0, 90.0, 100.0, 200.0],
+                       "depart_s": [10.0, 60.0, 95.0, 110.0, 210.0]})
+    t = [0.0, 10.0, 50.0, 60.0, 90.0, 95.0, 100.0, 110.0, 200.0, 210.0]
+    legs = pd.DataFrame({"run": 0, "bus": "C1", "seq": range(9), "kind": ["dwell", "drive"] * 4 + ["dwell"],
+                         "leg": "trip", "from_stop": list("AABBXXCCY"), "to_stop": list("ABBXXCCYY"),
+                         "from_stop_id": "", "to_stop_id": "", "t_start_s": t[:-1], "t_end_s": t[1:],
+                         "duration_s": 1.0, "distance_km": 1.0, "needed_kwh": 1.0, "energy_kwh": 1.0, "unmet_kwh": 0.0,
+                         "run_": 0}).drop(columns="run_")
+    with pytest.warns(UserWarning, match="two vehicles on the road at once.*C1 90-110 s"):
+        _mark_overlaps(legs, [SimpleNamespace(stop_events=ev, folder="r")])
+    assert legs.loc[legs["overlap"], "t_start_s"].tolist() == [60.0, 90.0, 95.0, 100.0, 110.0]
+    pairs = set(zip(segment_table(legs)["from_stop"], segment_table(legs)["to_stop"]))
+    assert pairs == {("A", "B")}
 
 
 def test_dwells_and_layovers_are_the_stop_events(case, case_run):

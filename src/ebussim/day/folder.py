@@ -91,10 +91,12 @@ class RunRecord:
     @property
     def dt_s(self) -> float:
         """The simulation step [s]: the smallest positive time step of any bus in the series."""
-        s = self.series()
-        d = s.sort_values(["bus", "time_s"]).groupby("bus", observed=True)["time_s"].diff()
-        d = d[d > 0]
-        return float(d.min()) if len(d) else 1.0
+        if "dt_s" not in self._cache:
+            s = self.series()
+            d = s.sort_values(["bus", "time_s"]).groupby("bus", observed=True)["time_s"].diff()
+            d = d[d > 0]
+            self._cache["dt_s"] = float(d.min()) if len(d) else 1.0
+        return self._cache["dt_s"]
 
 
 def read_run(folder) -> RunRecord:

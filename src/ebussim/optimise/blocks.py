@@ -202,6 +202,8 @@ def block_soc(demand, layout: Layout, battery_kwh=None, *, soc_start=None, reser
     else:
         seg = demand.segments.set_index(["from_stop", "to_stop"])[col]
         drive_kwh = seg.reindex(pd.MultiIndex.from_arrays([legs["from_stop"], legs["to_stop"]])).to_numpy()
+        own = legs["energy_kwh"].to_numpy()
+        drive_kwh = np.where(np.isnan(drive_kwh), own, drive_kwh)  # a stop pair only seen in an overlap: its own
     windows = plug_windows(demand.dwells, layout, demand.dt_s)
     stop_id = dict(zip(legs["to_stop"], legs["to_stop_id"]))
     soc_after = np.full(len(legs), np.nan)

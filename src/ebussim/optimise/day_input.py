@@ -17,7 +17,10 @@ say) become what a block-based charging model needs:
   ``unmet_kwh`` (what an empty battery could not give), ``loss_kwh`` (the battery's internal
   loss), ``charged_kwh`` (charger DC accepted), and ``energy_kwh`` = needed + loss: what the
   drive or the standing takes out of the battery's charge, the amount the SOC falls by without a
-  charger. ``soc_start``/``soc_end``/``soc_min`` the simulated SOC.
+  charger. ``soc_start``/``soc_end``/``soc_min`` the simulated SOC. ``overlap``: the leg lies where
+  its bus had two SUMO vehicles on the road at once (seen on the shipped Cairns day, a late
+  vehicle of a block still driving when the block's next vehicle set off): those legs are
+  warned about and left out of ``segments``.
 * ``segments``: the drives pooled per (``from_stop``, ``to_stop``) over all buses, trips and runs:
   ``traversals``, ``runs``, ``legs`` (which kinds), median ``distance_km`` and ``time_s``, and
   ``needed_kwh``/``energy_kwh``/``unmet_kwh`` as median (``*_median``) and high quantile
@@ -54,7 +57,7 @@ DEPOT = "(depot)"
 
 LEG_COLUMNS = ["run", "bus", "vehicle_id", "seq", "kind", "leg", "trip_id", "from_stop", "to_stop", "from_stop_id",
                "to_stop_id", "t_start_s", "t_end_s", "duration_s", "distance_km", "needed_kwh", "unmet_kwh", "loss_kwh",
-               "energy_kwh", "charged_kwh", "soc_start", "soc_end", "soc_min", "extended_s"]
+               "energy_kwh", "charged_kwh", "soc_start", "soc_end", "soc_min", "extended_s", "overlap"]
 _FLEET_VALUES = {"battery_kwh": "battery_capacity_kwh", "max_charge_c_rate": "max_charge_c_rate",
                  "charge_efficiency": "charge_efficiency", "cv_start_soc": "cv_start_soc",
                  "loss_at_1c": "internal_resistance_loss_at_1c", "soc_max": "soc_max"}
@@ -90,6 +93,7 @@ class DayDemand:
         stop_id[DEPOT] = DEPOT
         fleet = _fleet(records[0])
         legs = pd.concat([_legs(i, r, fleet) for i, r in enumerate(records)], ignore_index=True)
+        _mark_overlaps(legs, records)
         legs["from_stop_id"] = legs["from_stop"].map(stop_id).fillna("")
         legs["to_stop_id"] = legs["to_stop"].map(stop_id).fillna("")
         legs = legs.reindex(columns=LEG_COLUMNS)
@@ -174,9 +178,37 @@ def _legs(run: int, rec, fleet: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=[c for c in LEG_COLUMNS if c not in ("from_stop_id", "to_stop_id")])
 
 
+def _mark_overlaps(legs: pd.DataFrame, records) -> None:
+    """``overlap``: the leg lies where its bus had two SUMO vehicles on the road at once (a block's next
+    vehicle, e.g. ``bus_C029.4``, reached its first stop before the previous one, ``bus_C029.3``, left
+    its last). The series then books both under one bus, so such a leg's stop pair is no real segment
+    and its energy holds both vehicles' steps; warned about, kept out of ``segments``."""
+    import warnings
+
+    legs["overlap"] = False
+    hit = []
+    for i, rec in enumerate(records):
+        ev = rec.stop_events
+        if "vehicle" not in ev or not len(ev):
+            continue
+        span = ev.groupby(["bus", "vehicle"]).agg(first=("arrive_s", "min"), last=("depart_s", "max")).reset_index()
+        for bus, g in span.sort_values(["bus", "first"]).groupby("bus"):
+            f, la = g["first"].to_numpy(), g["last"].to_numpy()
+            for k in np.flatnonzero(f[1:] < la[:-1]):
+                w0, w1 = float(f[k + 1]), float(la[k])
+                m = (legs["run"] == i) & (legs["bus"] == str(bus)) & (legs["t_end_s"] >= w0) & (legs["t_start_s"] <= w1)
+                legs.loc[m, "overlap"] = True
+                hit.append(f"{bus} {w0:.0f}-{w1:.0f} s")
+    if hit:
+        warnings.warn(f"{len(hit)} time(s) a block had two vehicles on the road at once (e.g. {', '.join(hit[:3])}, run "
+                      f"{records[0].folder}): the series books both under one bus, so those {int(legs['overlap'].sum())} "
+                      "legs (legs.overlap) are left out of the segments and their SOC is the two vehicles' mix")
+
+
 def segment_table(legs: pd.DataFrame, high: float = HIGH_QUANTILE) -> pd.DataFrame:
-    """The drives pooled per (from_stop, to_stop): medians and the ``high`` quantile (see the module docs)."""
-    d = legs[legs["kind"] == "drive"]
+    """The drives pooled per (from_stop, to_stop): medians and the ``high`` quantile (see the module docs);
+    legs where a bus had two vehicles on the road (``overlap``) are left out."""
+    d = legs[(legs["kind"] == "drive") & ~legs.get("overlap", pd.Series(False, index=legs.index)).astype(bool)]
     g = d.groupby(["from_stop", "to_stop"], sort=True)
     out = g.agg(from_stop_id=("from_stop_id", "first"), to_stop_id=("to_stop_id", "first"),
                 traversals=("seq", "size"), runs=("run", "nunique"),
