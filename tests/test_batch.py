@@ -1,0 +1,128 @@
+"""The runner of many days (ebussim.day.batch.run_many): one table on a process pool and on a
+two-worker Dask LocalCluster (whose workers are daemonic), resuming a killed batch, reuse only of
+complete runs of the same config.
+
+Scenario: the shipped ``israel_2126_shapes`` (one bus, one trip; a day in about 1.5 s of wall
+time, mostly the libsumo child's start)."""
+
+import json
+import multiprocessing as mp
+import warnings
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ebussim.day import DayConfig
+from ebussim.day.batch import HEADLINE, TABLE, TIME_COLUMNS, Job, run_many
+from ebussim.errors import ParameterError
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = ROOT / "sumo_networks" / "israel_2126_shapes"
+#: Chosen: four temperatures across the auxiliary model's range and two SOCs at pull-out.
+AMBIENT_C = (-10.0, 0.0, 20.0, 35.0)
+SOC_START = (1.0, 0.8)
+
+
+def eight_jobs():
+    return [Job(f"t{a:+g}_soc{s:g}", SCENARIO, DayConfig(ambient_c=a, soc_start=s))
+            for a in AMBIENT_C for s in SOC_START]
+
+
+def results_only(table: pd.DataFrame) -> pd.DataFrame:
+    return table.drop(columns=list(TIME_COLUMNS)).reset_index(drop=True)
+
+
+def start_times(root: Path, names) -> dict:
+    return {n: json.loads((root / n / "run_status.json").read_text())["start_utc"] for n in names}
+
+
+def _daemon() -> bool:
+    return mp.current_process().daemon
+
+
+def test_pool_and_dask_give_the_same_table(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    jobs = eight_jobs()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no job may fail or warn
+        pool = run_many(jobs, tmp_path / "pool", workers=2, progress=False)
+    assert pool.simulated == [j.name for j in jobs] and pool.reused == [] and pool.failed == []
+    t = pool.table
+    assert list(t["name"]) == [j.name for j in jobs]
+    assert {"ambient_c", "soc_start"} <= set(t.columns) and "seed" not in t.columns  # only what varies
+    assert (t["status"] == "complete").all() and not t["reused"].any()
+    assert t[list(HEADLINE)].notna().all().all()
+    # the jobs differ in what they should: a lower SOC at pull-out ends lower, and the table is on disk
+    by = t.set_index(["ambient_c", "soc_start"])
+    for a in AMBIENT_C:
+        assert by.loc[(a, 0.8), "soc_min"] < by.loc[(a, 1.0), "soc_min"]
+    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "pool" / TABLE), t)
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  silence_logs=40) as cluster, distributed.Client(cluster) as client:
+        assert all(client.run(_daemon).values())  # Dask's workers are daemonic: the case the runner must handle
+        dask = run_many(jobs, tmp_path / "dask", scheduler=client, progress=False)
+    assert dask.simulated == [j.name for j in jobs] and dask.failed == []
+    pd.testing.assert_frame_equal(results_only(dask.table), results_only(t))
+
+
+def _pool_worker_daemonic() -> bool:
+    import concurrent.futures as cf
+
+    with cf.ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+        return pool.submit(_daemon).result()
+
+
+def test_pool_workers_may_have_children():
+    assert _pool_worker_daemonic() is False  # so simulate_day's libsumo child can start in a pool worker
+
+
+def test_a_killed_batch_resumes_with_exactly_the_remaining_runs(tmp_path):
+    jobs = eight_jobs()
+    first = run_many(jobs[:3], tmp_path, workers=2, progress=False)  # a batch "killed" after 3 runs
+    assert first.simulated == [j.name for j in jobs[:3]]
+    before = start_times(tmp_path, first.simulated)
+    # one more run was cut short: its folder says stopped, so it is run again
+    stopped = tmp_path / jobs[3].name
+    stopped.mkdir()
+    (stopped / "run_status.json").write_text(json.dumps({"status": "stopped", "command": "simulate",
+                                                         "start_utc": "2026-01-01T00:00:00Z"}))
+    again = run_many(jobs, tmp_path, workers=2, progress=False)
+    assert again.reused == [j.name for j in jobs[:3]]
+    assert again.simulated == [j.name for j in jobs[3:]]
+    assert list(again.table["reused"]) == [True] * 3 + [False] * 5
+    assert (again.table["status"] == "complete").all()
+    assert start_times(tmp_path, again.reused) == before  # the reused folders were not touched
+    assert start_times(tmp_path, [jobs[3].name])[jobs[3].name] != "2026-01-01T00:00:00Z"
+    # the reused rows are the runs' own numbers: the same as the first batch found
+    pd.testing.assert_frame_equal(results_only(again.table.iloc[:3]).drop(columns="reused"),
+                                  results_only(first.table).drop(columns="reused"), check_dtype=False)
+
+    # a third call simulates nothing; a changed config is simulated again (into its folder, overwritten)
+    third = run_many(jobs, tmp_path, workers=2, progress=False)
+    assert third.simulated == [] and len(third.reused) == 8
+    changed = [*jobs[:7], Job(jobs[7].name, SCENARIO, jobs[7].config.replace(reserve_soc=0.25))]
+    fourth = run_many(changed, tmp_path, workers=1, progress=False)
+    assert fourth.simulated == [jobs[7].name] and len(fourth.reused) == 7
+
+
+def test_bad_jobs_are_refused_before_anything_runs(tmp_path):
+    with pytest.raises(ParameterError, match="given twice"):
+        run_many([Job("a", SCENARIO), Job("a", SCENARIO)], tmp_path)
+    with pytest.raises(ParameterError, match="folder name"):
+        Job("../x", SCENARIO)
+    with pytest.raises(ParameterError, match="DayConfig"):
+        Job("x", SCENARIO, {"ambient_c": 3})
+    with pytest.raises(ParameterError, match="scenario folder"):
+        run_many([Job("a", SCENARIO)], SCENARIO)
+    assert not any(tmp_path.iterdir())
+
+
+def test_a_failing_job_is_a_row_and_the_others_run(tmp_path):
+    jobs = [Job("ok", SCENARIO), Job("missing", tmp_path / "no_such_scenario")]
+    with pytest.warns(UserWarning, match="1 of 2 jobs failed"):
+        r = run_many(jobs, tmp_path / "runs", workers=1, progress=False)
+    assert r.simulated == ["ok"] and r.failed == ["missing"]
+    row = r.table.set_index("name").loc["missing"]
+    assert row["status"] == "failed" and "no_such_scenario" in row["message"]
