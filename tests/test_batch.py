@@ -126,3 +126,67 @@ def test_a_failing_job_is_a_row_and_the_others_run(tmp_path):
     assert r.simulated == ["ok"] and r.failed == ["missing"]
     row = r.table.set_index("name").loc["missing"]
     assert row["status"] == "failed" and "no_such_scenario" in row["message"]
+
+
+STOP_SCRIPT = """
+import sys
+from ebussim.day import DayConfig
+from ebussim.day.batch import Job, run_many
+from ebussim.errors import RunStopped
+
+if __name__ == "__main__":
+    jobs = [Job(f"s{i}", sys.argv[2], DayConfig(seed=i)) for i in range(6)]
+    try:
+        run_many(jobs, sys.argv[1], workers=2, progress=False)
+    except RunStopped as e:
+        print(e, file=sys.stderr)
+        sys.exit(130)
+"""
+
+
+def test_a_stopped_batch_keeps_its_finished_runs_and_resumes(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    script = tmp_path / "batch.py"
+    script.write_text(STOP_SCRIPT)
+    root = tmp_path / "runs"
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    proc = subprocess.Popen([sys.executable, str(script), str(root), str(SCENARIO)], env=env,
+                            stderr=subprocess.PIPE, text=True)
+    names = [f"s{i}" for i in range(6)]
+
+    def statuses():
+        out = {}
+        for n in names:
+            try:
+                out[n] = json.loads((root / n / "run_status.json").read_text())["status"]
+            except (OSError, ValueError, KeyError):
+                out[n] = None
+        return out
+
+    deadline = time.monotonic() + 120
+    while "complete" not in statuses().values() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.1)
+    complete_before = list(statuses().values()).count("complete")
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=90)
+    assert proc.returncode == 130, err
+    assert "batch stopped" in err and "run the same jobs again" in err
+    st = statuses()
+    assert "running" not in st.values()  # every run the signal caught is marked stopped
+    done = [n for n in names if st[n] == "complete"]
+    assert 1 <= len(done) < len(names)
+    # the stop starts no further job: only the two running when it came have folders besides the finished ones
+    assert "stopped" in st.values()
+    assert sum(v is not None for v in st.values()) <= complete_before + 2
+    table = pd.read_parquet(root / TABLE)  # the table so far is written
+    assert list(table.loc[table["status"] == "complete", "name"]) == done
+
+    jobs = [Job(f"s{i}", SCENARIO, DayConfig(seed=i)) for i in range(6)]
+    again = run_many(jobs, root, workers=2, progress=False)
+    assert again.reused == done and again.simulated == [n for n in names if n not in done]
+    assert (again.table["status"] == "complete").all()

@@ -188,6 +188,23 @@ def _run_job(job: Job, out: str) -> dict:
             "warnings": [str(w.message) for w in caught]}
 
 
+#: Set in a pool worker once a signal stopped one of its jobs: the jobs the pool had already
+#: queued for it are then not started (the pool cannot take back what it queued).
+_WORKER_STOPPED = False
+
+
+def _pool_job(job: Job, out: str) -> dict:
+    """A pool worker's job: :func:`_run_job`, unless an earlier job of this worker was stopped."""
+    global _WORKER_STOPPED
+    if _WORKER_STOPPED:
+        return {"name": job.name, "status": "cancelled", "message": "the batch was stopped before this job started",
+                "wall_s": math.nan, "warnings": []}
+    outcome = _run_job(job, out)
+    if outcome["status"] == "stopped":
+        _WORKER_STOPPED = True
+    return outcome
+
+
 def _worker_start():
     """A pool worker: SIGINT ignored (the parent stops the pool), SIGTERM ends it between jobs
     (during a job ``simulate_day``'s own handler turns it into a ``stopped`` run), and so does its
@@ -266,7 +283,7 @@ def _pool(jobs, out_root: Path, workers: int):
     pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_start)
     try:
         with signals_blocked():  # workers start on the submits; they take over the signals themselves
-            futs = {pool.submit(_run_job, j, str(out_root / j.name)): j for j in jobs}
+            futs = {pool.submit(_pool_job, j, str(out_root / j.name)): j for j in jobs}
         for f in cf.as_completed(futs):
             yield _outcome(f, futs[f])
     except BaseException:
