@@ -16,16 +16,20 @@ import pytest
 from ebussim.day import DayConfig
 from ebussim.day.batch import HEADLINE, TABLE, TIME_COLUMNS, Job, run_many
 from ebussim.errors import ParameterError
+from ebussim.report.batch_figures import write_batch_figures
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "sumo_networks" / "israel_2126_shapes"
-#: Chosen: four temperatures across the auxiliary model's range and two SOCs at pull-out.
+#: Chosen: four temperatures (heating below 18 degC, none between the set-points, cooling above
+#: 24 degC) and two SOCs at pull-out; byd_k9 has the 12 m class's HVAC (vehicles.csv), so the
+#: temperature shows in kWh/km (the scenario's own bus, the reference's, has none).
 AMBIENT_C = (-10.0, 0.0, 20.0, 35.0)
 SOC_START = (1.0, 0.8)
+VEHICLE = "byd_k9"
 
 
 def eight_jobs():
-    return [Job(f"t{a:+g}_soc{s:g}", SCENARIO, DayConfig(ambient_c=a, soc_start=s))
+    return [Job(f"t{a:+g}_soc{s:g}", SCENARIO, DayConfig(vehicle_id=VEHICLE, ambient_c=a, soc_start=s))
             for a in AMBIENT_C for s in SOC_START]
 
 
@@ -53,11 +57,18 @@ def test_pool_and_dask_give_the_same_table(tmp_path):
     assert {"ambient_c", "soc_start"} <= set(t.columns) and "seed" not in t.columns  # only what varies
     assert (t["status"] == "complete").all() and not t["reused"].any()
     assert t[list(HEADLINE)].notna().all().all()
-    # the jobs differ in what they should: a lower SOC at pull-out ends lower, and the table is on disk
+    # the jobs differ in what they should: a lower SOC at pull-out ends lower, heating and cooling
+    # cost energy next to mild weather, and the table is on disk
     by = t.set_index(["ambient_c", "soc_start"])
     for a in AMBIENT_C:
         assert by.loc[(a, 0.8), "soc_min"] < by.loc[(a, 1.0), "soc_min"]
+    for s in SOC_START:
+        e = by.xs(s, level="soc_start")["revenue_kwh_per_km"]
+        assert e[-10.0] > e[0.0] > e[20.0] < e[35.0]
     pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "pool" / TABLE), t)
+    figs = write_batch_figures(t, tmp_path / "figures")
+    assert [p.name for p in figs] == ["batch_soc_start.png", "batch_ambient_c.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in figs)
 
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                   silence_logs=40) as cluster, distributed.Client(cluster) as client:

@@ -449,7 +449,7 @@ def run_many(jobs, out_root, *, workers: int | None = None, scheduler=None, prog
     ran, simulated, failed = {}, [], []  # ran: the outcome of each job run now
     n_workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
     where = ("Dask" if scheduler is not None else "this process" if n_workers == 1 else f"{n_workers} processes")
-    bar = Progress("batch", total=len(jobs), note=f"{len(reused)} reused, {len(todo)} to run on {where}",
+    bar = Progress("batch", total=len(jobs), note=f"{len(reused)} reused, {len(todo)} to run" + (f" on {where}" if todo else ""),
                    quiet=not progress)
     bar.start()
     done = len(reused)
