@@ -30,7 +30,8 @@ SHARED = ROOT.parent / "shared"
 #: module -> tests and fixtures that start SUMO / libsumo / netconvert ("*": every test of the module).
 SUMO_USES = {
     "test_batch.py": {"test_pool_and_dask_give_the_same_table", "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",
-                      "test_a_failing_job_is_a_row_and_the_others_run", "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},
+                      "test_a_failing_job_is_a_row_and_the_others_run", "test_a_stopped_batch_keeps_its_finished_runs_and_resumes",
+                      "test_a_dask_job_stops_when_the_batch_stops"},
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
@@ -60,7 +61,9 @@ SUMO_USES = {
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
 SLOW = {
-    "test_batch.py": {"test_pool_and_dask_give_the_same_table",  # 25 s
+    "test_batch.py": {"dask_client",  # 3 s (a two-worker LocalCluster)
+                      "test_pool_and_dask_give_the_same_table",  # 25 s
+                      "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 22.6 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 20-30 s
     "test_cli.py": {"test_demo_runs"},  # 5.7 s

@@ -45,8 +45,16 @@ def _daemon() -> bool:
     return mp.current_process().daemon
 
 
-def test_pool_and_dask_give_the_same_table(tmp_path):
+@pytest.fixture(scope="module")
+def dask_client():
+    """A two-worker Dask LocalCluster with default (daemonic) worker processes."""
     distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  silence_logs=40) as cluster, distributed.Client(cluster) as client:
+        yield client
+
+
+def test_pool_and_dask_give_the_same_table(tmp_path, dask_client):
     jobs = eight_jobs()
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no job may fail or warn
@@ -70,12 +78,38 @@ def test_pool_and_dask_give_the_same_table(tmp_path):
     assert [p.name for p in figs] == ["batch_soc_start.png", "batch_ambient_c.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in figs)
 
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                                  silence_logs=40) as cluster, distributed.Client(cluster) as client:
-        assert all(client.run(_daemon).values())  # Dask's workers are daemonic: the case the runner must handle
-        dask = run_many(jobs, tmp_path / "dask", scheduler=client, progress=False)
+    assert all(dask_client.run(_daemon).values())  # Dask's workers are daemonic: the case the runner must handle
+    dask = run_many(jobs, tmp_path / "dask", scheduler=dask_client, progress=False)
     assert dask.simulated == [j.name for j in jobs] and dask.failed == []
     pd.testing.assert_frame_equal(results_only(dask.table), results_only(t))
+
+
+def test_a_dask_job_stops_when_the_batch_stops(tmp_path, dask_client):
+    """The batch's stop event (set by run_many on SIGINT/SIGTERM): a task not yet begun does not
+    run; a running day is SIGTERMed in its process and marks its folder stopped."""
+    import time
+
+    from distributed import Event
+
+    from ebussim.day.batch import _dask_job
+
+    job = Job("th", ROOT / "sumo_networks" / "terre_haute_shapes")  # a 9-bus day: about 4 s in SUMO
+    stop = Event("test-batch-stop-before", client=dask_client)
+    stop.set()
+    early = dask_client.submit(_dask_job, job, str(tmp_path / "early"), stop.name, pure=False).result()
+    assert early["status"] == "cancelled" and not (tmp_path / "early").exists()
+
+    stop = Event("test-batch-stop-during", client=dask_client)
+    fut = dask_client.submit(_dask_job, job, str(tmp_path / "during"), stop.name, pure=False)
+    deadline = time.monotonic() + 60
+    while not (tmp_path / "during" / "run.sumocfg").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(1.0)  # the libsumo child is stepping by now
+    stop.set()
+    out = fut.result(timeout=60)
+    assert out["status"] == "stopped", out
+    marker = json.loads((tmp_path / "during" / "run_status.json").read_text())
+    assert marker["status"] == "stopped", marker
 
 
 def _pool_worker_daemonic() -> bool:

@@ -188,6 +188,11 @@ def _run_job(job: Job, out: str) -> dict:
             "warnings": [str(w.message) for w in caught]}
 
 
+def _cancelled(job: Job) -> dict:
+    return {"name": job.name, "status": "cancelled", "message": "the batch was stopped before this job's run began",
+            "wall_s": math.nan, "warnings": []}
+
+
 #: Set in a pool worker once a signal stopped one of its jobs: the jobs the pool had already
 #: queued for it are then not started (the pool cannot take back what it queued).
 _WORKER_STOPPED = False
@@ -197,8 +202,7 @@ def _pool_job(job: Job, out: str) -> dict:
     """A pool worker's job: :func:`_run_job`, unless an earlier job of this worker was stopped."""
     global _WORKER_STOPPED
     if _WORKER_STOPPED:
-        return {"name": job.name, "status": "cancelled", "message": "the batch was stopped before this job started",
-                "wall_s": math.nan, "warnings": []}
+        return _cancelled(job)
     outcome = _run_job(job, out)
     if outcome["status"] == "stopped":
         _WORKER_STOPPED = True
@@ -234,6 +238,8 @@ def _dask_job(job: Job, out: str, stop_event: str, poll_s: float = 0.5) -> dict:
     from distributed import Event
 
     stop = Event(stop_event)
+    if stop.is_set():  # the batch stopped before this task started
+        return _cancelled(job)
     fd, result_path = tempfile.mkstemp(prefix="ebussim-job-", suffix=".pickle")
     os.close(fd)
     try:
@@ -250,6 +256,8 @@ def _dask_job(job: Job, out: str, stop_event: str, poll_s: float = 0.5) -> dict:
                     proc.send_signal(signal.SIGTERM)  # the day flushes and marks its folder stopped
                     asked = True
         data = Path(result_path).read_bytes()
+        if not data and asked:  # stopped before its run began (or before it could answer)
+            return _cancelled(job)
         if not data:
             return {"name": job.name, "status": "failed", "wall_s": math.nan, "warnings": [],
                     "message": f"the job's process ended (exit code {proc.returncode}) without a result"}
@@ -471,7 +479,7 @@ def run_many(jobs, out_root, *, workers: int | None = None, scheduler=None, prog
                         warnings.warn(f"job {o['name']}: {w}", stacklevel=2)
                     if o["status"] == "complete":
                         simulated.append(o["name"])
-                    elif o["status"] == "stopped":
+                    elif o["status"] in ("stopped", "cancelled"):  # a signal reached a job (not through us): stop
                         raise KeyboardInterrupt("a job was stopped")
                     else:
                         failed.append(o["name"])
