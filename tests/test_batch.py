@@ -235,3 +235,15 @@ def test_a_stopped_batch_keeps_its_finished_runs_and_resumes(tmp_path):
     again = run_many(jobs, root, workers=2, progress=False)
     assert again.reused == done and again.simulated == [n for n in names if n not in done]
     assert (again.table["status"] == "complete").all()
+
+
+def test_the_table_has_a_row_per_job_even_without_runs(tmp_path):
+    from ebussim.day.batch import batch_table
+
+    jobs = [Job("a", SCENARIO, DayConfig(traffic="light")), Job("b", SCENARIO, DayConfig(traffic=100.0)),
+            Job("c", SCENARIO)]
+    t = batch_table(jobs, tmp_path)
+    assert list(t["name"]) == ["a", "b", "c"] and list(t["status"]) == ["missing"] * 3
+    assert list(t.columns[:2]) == ["name", "traffic"]  # only the varying field
+    assert t.loc[0, "traffic"] == "light" and t.loc[1, "traffic"] == "100.0"  # a word and a number: as text
+    t.to_parquet(tmp_path / "t.parquet")  # one type per column

@@ -311,11 +311,19 @@ def _pool(jobs, out_root: Path, workers: int):
 
 
 def _dask(jobs, out_root: Path, scheduler):
-    """Outcomes as the jobs finish on a Dask cluster; interrupted, the stop event is set, the
-    running jobs get up to 60 s to mark their folders ``stopped``, the rest are cancelled."""
+    """Outcomes as the jobs finish on a Dask cluster; interrupted, the stop event is set: tasks
+    not begun return at once, running jobs get up to 60 s to mark their folders ``stopped``, then
+    whatever is left is cancelled."""
     from dask.distributed import Client, Event, as_completed, wait
 
-    client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+    if isinstance(scheduler, Client):
+        client = scheduler
+    else:
+        try:
+            client = Client(scheduler)
+        except (OSError, TimeoutError, ValueError) as e:
+            raise ParameterError(f"scheduler {scheduler!r}: cannot connect ({e}); give the address of a running Dask "
+                                 "scheduler (tcp://host:8786) or a distributed.Client") from None
     stop = Event(f"ebussim-batch-stop-{uuid.uuid4().hex}", client=client)
     futs = []
     try:
@@ -325,11 +333,10 @@ def _dask(jobs, out_root: Path, scheduler):
             yield _outcome(f, futs[f])
     except BaseException:
         try:
-            stop.set()
-            running = [f for f in futs if not f.done()]
-            client.cancel([f for f in running if f.status == "pending"])
-            wait(running, timeout=60)
-            client.cancel(running)
+            stop.set()  # queued tasks return at once (cancelled), running ones SIGTERM their day
+            left = [f for f in futs if not f.done()]
+            wait(left, timeout=60)
+            client.cancel([f for f in left if not f.done()])
         except Exception:  # the cluster is gone: nothing left to stop there
             pass
         raise
@@ -426,6 +433,10 @@ def batch_table(jobs, out_root, reused=(), outcomes=None) -> pd.DataFrame:
         row["wall_s"] = math.nan if w is None else float(w)
         rows.append(row)
     t = pd.DataFrame(rows)
+    for k in fields:  # a field given as a number in one job and a word in another (traffic): all as text
+        kinds = {type(v) for v in t[k] if v is not None and v == v}
+        if len(kinds - {int, float}) and len(kinds) > 1:
+            t[k] = [None if v is None else str(v) for v in t[k]]
     for k in ("stranded", "buses_with_unmet", "trips", "trips_complete", "teleports"):
         t[k] = t[k].astype("Int64") if t[k].isna().any() else t[k].astype("int64")
     return t
