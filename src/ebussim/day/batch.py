@@ -32,7 +32,9 @@ have children):
   ourselves, and running libsumo in the worker's own process would make a worker's second job a
   second libsumo start in one process, which libsumo does not support (it silently replaces the
   first; :func:`~ebussim.simulation.session.start_libsumo` refuses it). The cost is one
-  interpreter start per job (about a second), small next to a day in traffic.
+  interpreter start with its imports per job: eight one-bus days of ``israel_2126_shapes`` took
+  19 s on two Dask workers against 11 s on a two-process pool (about 2 s more per job, on two
+  shared cores), small next to a city's day in traffic.
 
 Stopping: SIGINT or SIGTERM during :func:`run_many` (under
 :func:`ebussim.runfolder.stop_signals`) cancels the jobs not yet started, asks the running ones
@@ -243,8 +245,12 @@ def _dask_job(job: Job, out: str, stop_event: str, poll_s: float = 0.5) -> dict:
     fd, result_path = tempfile.mkstemp(prefix="ebussim-job-", suffix=".pickle")
     os.close(fd)
     try:
+        import ebussim
+
+        here = str(Path(ebussim.__file__).resolve().parents[1])  # the process imports the ebussim this worker has
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)}
         proc = subprocess.Popen([sys.executable, "-c", "from ebussim.day.batch import _job_process_main as m; m()"],
-                                stdin=subprocess.PIPE)
+                                stdin=subprocess.PIPE, env=env)
         proc.stdin.write(pickle.dumps((job, out, result_path)))
         proc.stdin.close()
         asked = False
