@@ -62,10 +62,10 @@ SUMO_USES = {
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
 SLOW = {
     "test_batch.py": {"dask_client",  # 3 s (a two-worker LocalCluster)
-                      "test_pool_and_dask_give_the_same_table",  # 25 s
+                      "test_pool_and_dask_give_the_same_table",  # 24-42 s (8 days on the pool, 8 on Dask)
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
-                      "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 22.6 s
-                      "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 20-30 s
+                      "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
+                      "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
     "test_cli.py": {"test_demo_runs"},  # 5.7 s
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
