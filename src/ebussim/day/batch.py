@@ -66,6 +66,7 @@ from pathlib import Path
 import pandas as pd
 
 from ebussim.day.config import DayConfig, charger_record
+from ebussim.day.folder import read_run
 from ebussim.errors import EbussimError, InternalError, ParameterError, RunStopped
 
 #: The batch's table, beside the run folders.
@@ -145,22 +146,16 @@ def reusable(job: Job, folder) -> bool:
     scenario folder, the same config (``DayConfig.to_dict()``, chargers compared by content) and
     its ``summary.json`` is there."""
     from ebussim.day.record import CHARGERS_COPY
-    from ebussim.runfolder import RECORD, read_status
 
-    folder = Path(folder)
-    st = read_status(folder)
-    if not st or st.get("status") != "complete" or not (folder / "summary.json").is_file():
-        return False
     try:
-        rec = json.loads((folder / RECORD).read_text())
-    except (OSError, ValueError):
+        run = read_run(folder)  # the one reader of a run folder: refuses anything but a complete simulate run
+    except EbussimError:
         return False
-    if not isinstance(rec, dict) or rec.get("command") != "simulate":
-        return False
+    rec = run.record
     want = _json(job.config.to_dict())
     if job.config.chargers is not None:
         want["chargers"] = CHARGERS_COPY
-    got_chargers = (rec.get("chargers") or {}).get("content") if rec.get("chargers") else None
+    got_chargers = run.chargers_content
     source = (rec.get("scenario") or {}).get("source")
     return (rec.get("config") == want and got_chargers == _chargers_content(job.config.chargers)
             and source is not None and _scenario_folder(source) == _scenario_folder(job.scenario))
@@ -424,8 +419,8 @@ def batch_table(jobs, out_root, reused=(), outcomes=None) -> pd.DataFrame:
         summary = {}
         if row["status"] == "complete":
             try:
-                summary = json.loads((folder / "summary.json").read_text())
-            except (OSError, ValueError):
+                summary = read_run(folder).summary
+            except EbussimError:
                 row["status"] = "incomplete"
         for k in HEADLINE:
             v = summary.get(k, math.nan)
