@@ -52,6 +52,7 @@ SUMO_USES = {
     "test_scenario_folder.py": {"built_007", "test_a_trip_id_007_survives_a_day"},
     "test_session.py": {"test_a_session_answers_with_a_typed_result_and_stops_at_its_end_time",
                         "test_a_failing_tool_names_itself_its_exit_code_and_its_stderr"},
+    "test_simulate_options.py": {"runs", "test_rerun_uses_the_copied_vehicle_file"},
     "test_sumo_crosscheck.py": {"*"},
     "test_traffic.py": {"grid"},
 }
@@ -71,6 +72,8 @@ SLOW = {
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
+    "test_simulate_options.py": {"runs",  # three Israel days, 9-14 s
+                                 "test_rerun_uses_the_copied_vehicle_file"},  # one Israel day, ~3 s
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.

@@ -154,6 +154,15 @@ CASES = [
     _c("simulate", "out of range", _SCEN, "--out", "{tmp}/day", "--seed", "-1"),
     _c("simulate", "malformed value", _SCEN, "--out", "{tmp}/day", "--end-s", "soon"),
     _c("simulate", "unknown id", _SCEN, "--out", "{tmp}/day", "--vehicle", "nobus"),
+    _c("simulate", "out of range", _SCEN, "--out", "{tmp}/day", "--battery-kwh", "0"),
+    _c("simulate", "out of range", _SCEN, "--out", "{tmp}/day", "--battery-kwh", "5000"),
+    _c("simulate", "out of range", _SCEN, "--out", "{tmp}/day", "--passengers", "-1"),
+    _c("simulate", "out of range", _SCEN, "--out", "{tmp}/day", "--passengers", "300"),  # above the bus's capacity
+    _c("simulate", "malformed value", _SCEN, "--out", "{tmp}/day", "--battery-kwh", "big"),
+    _c("simulate", "missing file", _SCEN, "--out", "{tmp}/day", "--vehicle-file", "{tmp}/nope.csv"),
+    _c("simulate", "empty file", _SCEN, "--out", "{tmp}/day", "--vehicle-file", "{tmp}/empty.csv"),
+    _c("simulate", "binary file", _SCEN, "--out", "{tmp}/day", "--vehicle-file", "{tmp}/binary.csv"),
+    _c("simulate", "malformed value", _SCEN, "--out", "{tmp}/day", "--vehicle-file", "{tmp}/mass_text.csv"),
     # demo (reads nothing but its own files)
     _c("demo", "unwritable --out", "--out", "{tmp}/afile/day"),
     _c("demo", "unwritable --out", "--out", "/proc/day"),

@@ -395,6 +395,10 @@ def cmd_profile(args) -> int:
         _check_out_file("--plot", args.plot, suffixes=(), what="figure")
     _check_outputs_spare_inputs(args, [args.feed, *(args.vehicle_file or ())])
     _check_vehicle(args.vehicle, args.vehicle_file)
+    if args.vehicle_file and not args.vehicle:
+        from ebussim.vehicle import load_catalogue
+
+        load_catalogue(args.vehicle_file)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         feed = read_feed(args.feed)
@@ -614,14 +618,20 @@ def _day_config(args):
 
     return DayConfig(chargers=args.chargers, traffic=args.traffic, traffic_seed=args.traffic_seed,
                      vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
-                     ambient_c=args.ambient_c, end_s=args.end_s)
+                     ambient_c=args.ambient_c, end_s=args.end_s, battery_kwh=args.battery_kwh,
+                     vehicle_files=tuple(args.vehicle_file or ()), passengers=args.passengers)
 
 
 def cmd_simulate(args) -> int:
     """A whole day in traffic with the energy plugin, charging, tables and the SOC figures."""
     from ebussim.day import simulate_day
 
-    _check_vehicle(args.vehicle)  # an unknown --vehicle is named as such, not as the scenario's vType
+    # an unknown --vehicle is named as such, not as the scenario's vType; a bad vehicle file before any work
+    _check_vehicle(args.vehicle, args.vehicle_file)
+    if args.vehicle_file and not args.vehicle:
+        from ebussim.vehicle import load_catalogue
+
+        load_catalogue(args.vehicle_file)
     if args.reserve_soc >= args.soc_start:
         raise ParameterError(f"--reserve-soc {args.reserve_soc:g} is not below --soc-start {args.soc_start:g}: "
                              "every bus would start stranded; give a reserve below the SOC at pull-out")
@@ -886,6 +896,14 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("--chargers", metavar="JSON", help="chargers at stops and the depot (default: none at stops; "
                     "a 50 kW depot point per bus)")
     sm.add_argument("--vehicle", help="catalogue bus for every bus (default: the scenario's vType)")
+    sm.add_argument("--vehicle-file", action="append", metavar="CSV",
+                    help="add vehicles from a CSV (vehicle,parameter,value,unit,source) for --vehicle and the scenario's vTypes; "
+                    "repeatable; copied into the run's inputs/")
+    sm.add_argument("--battery-kwh", type=_number(0, 2000, lo_open=True, unit=" kWh"), default=None,
+                    help="every bus's battery capacity [kWh]: the catalogue pack with more or fewer parallel strings at the "
+                    "same voltage, 7 kg/kWh of pack mass (default: the catalogue's)")
+    sm.add_argument("--passengers", type=_number(0, 400), default=None,
+                    help="every bus's load in passengers, at most its capacity (default: fully loaded)")
     sm.add_argument("--soc-start", type=_checked(_soc_start), default=1.0, help="SOC at pull-out (default 1.0)")
     sm.add_argument("--reserve-soc", type=_number(0, 1, hi_open=True), default=0.2, help="a bus below this SOC is reported stranded (default 0.2)")
     sm.add_argument("--ambient-c", type=_checked(_ambient_c), default=20.0, help="ambient temperature for HVAC [degC] (default 20)")

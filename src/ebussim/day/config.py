@@ -62,6 +62,11 @@ class DayConfig:
     closure : also compute the energy closure (reads the whole series back).
     end_s : stop the simulation at this time (None: the scenario's end).
     jam_watch : see :func:`~ebussim.simulation.coupled.run_coupled`.
+    battery_kwh : every bus's battery capacity [kWh], in (0, 2000]: the catalogue pack resized by
+        parallel strings (:func:`ebussim.day.fleet.resized_vehicle`); None: the catalogue's.
+    vehicle_files : vehicle CSV files (paths) whose vehicles join the catalogue for ``vehicle_id``
+        and the scenario's vTypes; copied into the run's ``inputs/`` and hashed.
+    passengers : every bus's load [passengers], >= 0 and at most its capacity; None: fully loaded.
     """
 
     chargers: str | tuple | None = None
@@ -80,6 +85,9 @@ class DayConfig:
     chunk_steps: int = 3600
     timeout_s: float = 7200.0
     jam_watch: bool | dict = True
+    battery_kwh: float | None = None
+    vehicle_files: tuple = ()
+    passengers: float | None = None
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen: normalise once here)
@@ -110,6 +118,29 @@ class DayConfig:
             raise ParameterError(f"timeout_s = {self.timeout_s!r}: give a time > 0 s")
         if self.end_s is not None and not (isinstance(self.end_s, (int, float)) and math.isfinite(self.end_s)):
             raise ParameterError(f"end_s = {self.end_s!r}: give a simulation time in s, or None for the scenario's end")
+        if self.battery_kwh is not None:
+            v = self.battery_kwh
+            if not (isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+                    and math.isfinite(v) and 0 < v <= 2000):
+                raise ParameterError(f"battery_kwh = {v!r}: give every bus's battery capacity in (0, 2000] kWh, "
+                                     "or None for the catalogue's")
+            set_("battery_kwh", float(v))
+        if self.passengers is not None:
+            v = self.passengers
+            if not (isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+                    and math.isfinite(v) and 0 <= v <= 400):
+                raise ParameterError(f"passengers = {v!r}: give every bus's load as a number of passengers in "
+                                     "[0, 400] (at most the bus's capacity), or None for fully loaded")
+            set_("passengers", float(v))
+        files = (self.vehicle_files,) if isinstance(self.vehicle_files, (str, Path)) else self.vehicle_files
+        try:
+            files = tuple(str(f) for f in (files or ()) if isinstance(f, (str, Path)) or _bad_file(f))
+        except TypeError:
+            raise ParameterError(f"vehicle_files = {self.vehicle_files!r}: give a list of vehicle CSV paths") from None
+        set_("vehicle_files", files)
+        if self.params is not None and (self.battery_kwh is not None or self.passengers is not None or files):
+            raise ParameterError("params: BusParameters given together with battery_kwh, vehicle_files or passengers; "
+                                 "give either params or the catalogue options, not both")
         if not isinstance(self.jam_watch, (bool, dict)):
             raise ParameterError(f"jam_watch = {self.jam_watch!r}: give True, False or a dict of its bounds")
 
@@ -129,6 +160,7 @@ class DayConfig:
                             else {"unrecordable": repr(self.options)})
         if isinstance(self.jam_watch, dict):
             d["jam_watch"] = dict(self.jam_watch)
+        d["vehicle_files"] = list(self.vehicle_files)
         return d
 
     @classmethod
@@ -149,7 +181,13 @@ class DayConfig:
                 raise ParameterError(f"day config: options {d['options']['unrecordable']} were not recorded as data; "
                                      "this run cannot be re-run from its record")
             d["options"] = KernelOptions(**d["options"])
+        if isinstance(d.get("vehicle_files"), list):
+            d["vehicle_files"] = tuple(d["vehicle_files"])
         return cls(**d)
+
+
+def _bad_file(f):
+    raise TypeError(f)
 
 
 __all__ = ["DayConfig", "charger_record"]

@@ -87,24 +87,58 @@ def copy_inputs(scen, out: Path, chargers) -> tuple:
     return local, target, content
 
 
+VEHICLES_COPY = f"{INPUTS}/vehicles"
+
+
+def copy_vehicle_files(out: Path, config):
+    """Copy ``config.vehicle_files`` into ``out/inputs/vehicles/`` (``N_name.csv``, in order) and
+    return (the config naming the copies, so the run and its record read them; the paths as given).
+    A missing file is a VehicleError naming it."""
+    from ebussim.errors import VehicleError
+
+    if not config.vehicle_files:
+        return config, ()
+    dest = out / VEHICLES_COPY
+    dest.mkdir(parents=True, exist_ok=True)
+    copies = []
+    for i, f in enumerate(config.vehicle_files):
+        src = Path(f)
+        if not src.is_file():
+            raise VehicleError(f"vehicle file {src}: not found; give the path of a CSV with columns "
+                               "vehicle,parameter,value,unit,source")
+        target = dest / f"{i}_{src.name}"
+        shutil.copyfile(src, target)
+        copies.append(str(target))
+    return config.replace(vehicle_files=tuple(copies)), tuple(config.vehicle_files)
+
+
 def vehicles_used(scen, config) -> dict:
     """The catalogue buses the run takes (``vehicle_id``, else each bus's vType) with their values;
     ``{"params": "given"}`` when the config gives BusParameters (they are in the config itself).
     A vType the catalogue lacks is left to the run to refuse (with its own message)."""
+    from ebussim.day.fleet import resized_vehicle
     from ebussim.errors import VehicleError
-    from ebussim.vehicle import get_vehicle
+    from ebussim.vehicle import load_catalogue
 
     if config.params is not None:
         return {"given": "params (see config.params, one value per bus)"}
     first = scen.buses.drop_duplicates("bus")
     keys = [config.vehicle_id or vt for vt in first["vtype"]]
+    try:
+        catalogue = load_catalogue(config.vehicle_files)
+    except VehicleError:
+        return {}  # the run refuses the vehicle file with its own message
     out = {}
     for key in dict.fromkeys(keys):
         try:
-            v = get_vehicle(key)
+            v = catalogue.get(key)
+            if config.battery_kwh is not None:
+                v = resized_vehicle(v, config.battery_kwh)
         except VehicleError:
             continue
         out[key] = {"buses": keys.count(key), "parameters": plain(dict(v.values))}
+        if config.passengers is not None:
+            out[key]["passengers"] = config.passengers
     return out
 
 
@@ -118,12 +152,15 @@ def _vehicle_files() -> dict:
     return out
 
 
-def write_record(rf, source, local, config, chargers_source, chargers_content) -> dict:
-    """``run.json`` of a day's run folder ``rf`` (:class:`~ebussim.runfolder.RunFolder`; see the module docs)."""
+def write_record(rf, source, local, config, chargers_source, chargers_content, vehicle_sources=()) -> dict:
+    """``run.json`` of a day's run folder ``rf`` (:class:`~ebussim.runfolder.RunFolder`; see the module docs).
+    ``config.vehicle_files`` name the copies in ``inputs/vehicles/`` (:func:`copy_vehicle_files`),
+    ``vehicle_sources`` the files as the user gave them."""
     out = rf.path
     cfg = config.to_dict()
     if config.chargers is not None:
         cfg["chargers"] = CHARGERS_COPY
+    cfg["vehicle_files"] = [Path(f).resolve().relative_to(out.resolve()).as_posix() for f in config.vehicle_files]
     inputs = {p.relative_to(out).as_posix(): file_sha256(p) for p in sorted((out / INPUTS).rglob("*")) if p.is_file()}
     return rf.write_record({
         "scenario": {"source": str(Path(source).resolve()), "copy": SCENARIO_COPY, "sumocfg": f"{SCENARIO_COPY}/{local.sumocfg.name}"},
@@ -135,6 +172,7 @@ def write_record(rf, source, local, config, chargers_source, chargers_content) -
         "vehicles": vehicles_used(local, config),
         "inputs": inputs,
         "vehicle_files": _vehicle_files(),
+        "user_vehicle_files": [{"file": rel, "source": str(src)} for rel, src in zip(cfg["vehicle_files"], vehicle_sources)],
     })
 
 
@@ -186,9 +224,11 @@ def rerun(run_dir, out_dir=None, *, overwrite: bool = False, progress: bool = Fa
     cfg = dict(rec["config"])
     if cfg.get("chargers") is not None:
         cfg["chargers"] = str(run / cfg["chargers"])
+    if cfg.get("vehicle_files"):
+        cfg["vehicle_files"] = [str(run / f) for f in cfg["vehicle_files"]]
     config = DayConfig.from_dict(cfg)
     out = default_rerun_folder(run) if out_dir is None else Path(out_dir)
     return simulate_day(run / rec["scenario"]["copy"], out, config, overwrite=overwrite, progress=progress)
 
 
-__all__ = ["copy_inputs", "write_record", "read_record", "check_inputs", "rerun", "default_rerun_folder"]
+__all__ = ["copy_inputs", "copy_vehicle_files", "write_record", "read_record", "check_inputs", "rerun", "default_rerun_folder"]

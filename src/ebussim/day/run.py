@@ -155,20 +155,25 @@ def simulate_day(scenario, out_dir, config: DayConfig | None = None, *, overwrit
 
 
 def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
-    from ebussim.day.record import copy_inputs, write_record
+    from ebussim.day.fleet import fleet_params
+    from ebussim.day.record import copy_inputs, copy_vehicle_files, write_record
 
     out = rf.path
     folder = scen.folder
     trips, blocks, stops = scen.trips, scen.blocks, scen.stops
+    # battery_kwh, vehicle_files, passengers: the buses are made here (a load above a bus's capacity is
+    # refused before any copying); else the simulation looks them up
+    params = c.params if c.params is not None else fleet_params(scen, c)
     local, _, chargers_content = copy_inputs(scen, out, c.chargers)
-    write_record(rf, folder, local, c, c.chargers, chargers_content)
+    c, vehicle_sources = copy_vehicle_files(out, c)
+    write_record(rf, folder, local, c, c.chargers, chargers_content, vehicle_sources)
     run_cfg, traffic_info = write_run_config(local, out, traffic=c.traffic,
                                              traffic_seed=c.seed if c.traffic_seed is None else c.traffic_seed)
     # The chargers as given: a list as it is, a file from where the user has it (its errors name
     # that file; inputs/chargers.json holds the same bytes).
     charger_list = _chargers(c.chargers, stops)
     options = c.options
-    run = run_coupled(run_cfg, out, vehicle_id=c.vehicle_id, params=c.params, options=options,
+    run = run_coupled(run_cfg, out, vehicle_id=c.vehicle_id, params=params, options=options,
                       chargers=[x for x in charger_list if not x.depot], soc_start=c.soc_start,
                       reserve_soc=c.reserve_soc, seed=c.seed, ambient_c=c.ambient_c, sumo_energy=c.sumo_energy,
                       chunk_steps=c.chunk_steps, end_s=c.end_s, progress=progress, timeout_s=c.timeout_s,
