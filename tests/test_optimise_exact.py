@@ -171,3 +171,69 @@ def test_brute_force_refuses_large_networks():
     m = build_model(virtual_network(0), SMALL_SPACE)
     with pytest.raises(ParameterError, match="max_stations"):
         brute_force_optimum(m)
+
+
+def _fixed_station_extremes(m, built, d, t):
+    """The program's least and largest objective with its stations fixed to ``built``."""
+    from scipy.optimize import Bounds, milp
+
+    prog = exact_module._program(m, d, t)
+    lo, hi = np.zeros(prog.c.size), exact_module._station_upper_bounds(m, t, prog)
+    xs = slice(prog.n_y, prog.n_y + prog.n_stations)
+    lo[xs] = built
+    hi[xs] = built
+    out = []
+    for sign in (1.0, -1.0):
+        r = milp(sign * prog.c, integrality=np.ones(prog.c.size), bounds=Bounds(lo, hi), constraints=prog.constraints)
+        assert r.x is not None, r.message
+        out.append(float(prog.c @ np.round(r.x)) + prog.offset_eur_per_year)
+    return out
+
+
+@pytest.mark.parametrize("seed", [3, 6])
+def test_every_feasible_point_of_the_program_costs_what_its_stations_cost(seed):
+    # Not only the optimum: an incumbent a time limit leaves is any feasible point, and its
+    # objective must be Model.evaluate's cost of its stations (Terre Haute --exact --vary once
+    # stopped at a point 0.04 % above it: a station's power level was only bounded from below).
+    m = small_model(seed)
+    rng = np.random.default_rng(seed)
+    checked = 0
+    for _ in range(40):
+        built = rng.random(m.n_stations) < 0.5
+        d, t = int(rng.integers(SMALL_SPACE.n_dod)), int(rng.integers(SMALL_SPACE.n_time))
+        cost = m.evaluate(built[None, :], [d], [t])[0][0]
+        if not np.isfinite(cost) or exact_module._program(m, d, t).infeasible:
+            continue
+        least, largest = _fixed_station_extremes(m, built, d, t)
+        assert least == pytest.approx(cost, rel=1e-9) and largest == pytest.approx(cost, rel=1e-9)
+        checked += 1
+    assert checked >= 5
+
+
+def test_a_disagreement_is_a_warning_that_keeps_the_stations_cost(monkeypatch):
+    m = small_model(0)
+    real = type(m).evaluate
+    monkeypatch.setattr(type(m), "evaluate", lambda self, *a, **k: (lambda c, r: (c * 1.0004, r))(*real(self, *a, **k)))
+    with pytest.warns(RuntimeWarning, match="disagrees with the cost model"):
+        r = exact_optimum(m)
+    assert r.disagreements and "4.00e-04" in r.disagreements[0].replace("-4.00e-04", "4.00e-04")
+    assert not r.optimal and r.feasible
+    monkeypatch.undo()
+    b = brute_force_optimum(m)
+    assert r.cost_eur_per_year == pytest.approx(b.cost_eur_per_year * 1.0004, rel=1e-6)
+
+
+def test_combinations_bounded_by_the_incumbent_are_skipped_and_the_optimum_stays():
+    # a full-depth battery wears out so fast that its lines alone cost more than the optimum
+    m = small_model(3, SearchSpace(dod_options=(0.3, 1.0), charge_time_s_options=(180.0, 300.0)))
+    b = brute_force_optimum(m)
+    r = exact_optimum(m, incumbent_eur_per_year=b.cost_eur_per_year * (1 + 1e-9))
+    bounded = r.status == "bounded"
+    assert bounded.any() and r.optimal
+    # a bounded combination has nothing cheaper than the optimum, by brute force
+    assert np.all(b.cost_by_combination_eur_per_year[bounded] >= r.bound_by_combination_eur_per_year[bounded] - 1e-6)
+    assert np.all(r.bound_by_combination_eur_per_year[bounded] >= b.cost_eur_per_year * (1 + 1e-9) - 1e-6)
+    assert r.cost_eur_per_year == pytest.approx(b.cost_eur_per_year, rel=1e-9)
+    # an incumbent no combination can beat: nothing is solved, and that is not 'infeasible'
+    r0 = exact_optimum(m, incumbent_eur_per_year=0.0)
+    assert np.all(r0.status == "bounded") and not r0.feasible and r0.optimal

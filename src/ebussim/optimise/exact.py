@@ -16,13 +16,19 @@ the few distinct power levels a station can see. Variables (all binary):
 * ``z[s, k]``: station ``s`` is built for its ``k``-th power level ``L_s[k]`` (the sorted
   distinct powers of the patterns through it), ``sum_k z[s, k] = x[s]``. A line whose pattern
   draws more than ``L_s[k]`` needs a higher level (``sum_{c: P_c > L_s[k]} y[l, c] <=
-  sum_{k' > k} z[s, k']``). As the infrastructure cost rises with power, the optimum takes the
-  lowest level allowed, the maximum. Where a station's cost would fall with power (unusual
-  cost assumptions), a level must also be drawn by some line (``z[s, k] <= sum_{l, c:
-  P_c = L_s[k]} y[l, c]``), which pins it to the maximum whatever the shape of the cost.
+  sum_{k' > k} z[s, k']``), and a level must be drawn by some line (``z[s, k] <= sum_{l, c:
+  P_c = L_s[k]} y[l, c]``): together they pin it to the maximum, whatever the shape of the cost.
 
 The objective is the lines' costs plus ``z`` times each level's infrastructure and queueing
-cost, exactly the sum :meth:`Model.evaluate` computes; every solution is re-evaluated with it.
+cost, exactly the sum :meth:`Model.evaluate` computes, at *every* feasible point (not only at
+the optimum), so an incumbent a time limit leaves is priced right too; every solution is
+re-evaluated with it, and a difference above 1e-7 is reported as a disagreement (a warning and
+:attr:`ExactResult.disagreements`), never raised.
+
+The combinations are solved in the order of their lower bound (the lines' cheapest patterns,
+a constant of each program, plus any negative cost); one whose bound is not below the best cost found so far (or the
+``incumbent_eur_per_year`` given, e.g. the Monte-Carlo best) cannot hold the optimum and is
+not solved (status ``"bounded"``). Each program gets an equal share of the time left.
 :func:`brute_force_optimum` enumerates all ``2^S`` station sets of a small network to check
 the program.
 """
@@ -44,7 +50,10 @@ from ebussim.optimise import cost as C
 from ebussim.optimise.model import REASONS, Model
 
 #: Status of one (DoD, charging time) combination in :attr:`ExactResult.status`.
-STATUSES = ("optimal", "infeasible", "time limit", "not solved", "failed")
+STATUSES = ("optimal", "infeasible", "bounded", "time limit", "not solved", "failed")
+
+#: Relative tolerance of the re-evaluated cost against the program's objective.
+AGREEMENT_REL_TOL = 1e-7
 
 
 @dataclass(frozen=True)
@@ -67,7 +76,7 @@ class ExactResult:
         Ids of the built stations.
     cost_by_combination_eur_per_year : ndarray, (n_dod, n_time)
         Best cost per (DoD, charging time): ``inf`` where it has no feasible variant, ``nan``
-        where no solution was found in time.
+        where none was found (a time limit, or ``"bounded"``: its lower bound is not below the best).
     bound_by_combination_eur_per_year : ndarray, (n_dod, n_time)
         Proven lower bound per combination (equal to its cost when optimal; ``-inf`` when
         nothing is known).
@@ -86,6 +95,9 @@ class ExactResult:
         Time taken [s], building the programs included.
     solver : str
         ``"HiGHS (scipy.optimize.milp)"`` or ``"brute force"``.
+    disagreements : tuple of str
+        Combinations whose re-evaluated cost differed from the program's objective by more than
+        :data:`AGREEMENT_REL_TOL` (empty when they agree); the cost kept is the re-evaluated one.
     """
 
     cost_eur_per_year: float
@@ -104,6 +116,7 @@ class ExactResult:
     optimal: bool
     wall_time_s: float
     solver: str
+    disagreements: tuple = ()
 
     @property
     def feasible(self) -> bool:
@@ -126,6 +139,11 @@ class _Program:
     n_stations: int = 0
     offset_eur_per_year: float = 0.0  # sum of each line's cheapest pattern, taken out of c
     infeasible: str = ""
+
+    @property
+    def lower_bound_eur_per_year(self) -> float:
+        """No variant of the program costs less: the offset plus every negative cost taken."""
+        return self.offset_eur_per_year + float(np.minimum(self.c, 0.0).sum())
 
 
 class _Rows:
@@ -230,10 +248,13 @@ def _program(model: Model, d: int, t: int) -> _Program:
                 if above.size == 0:
                     break  # levels ascend: no pattern of this line is above the higher ones either
                 rows.add(np.append(above, zc[k + 1:]), np.append(np.ones(above.size), -np.ones(levels.size - 1 - k)), -np.inf, 0.0)
-        # A level must also be drawn by some line, else a cheaper higher level would undercut
-        # the maximum; with the usual cost rising in power the optimum never does that, and
-        # these rows (a third of the presolve time) are left out.
-        if levels.size > 1 and np.any(np.diff(z_cost[s]) < 0):
+        # A level must also be drawn by some line. Without these rows the level is only bounded
+        # from below: the *optimum* takes the maximum when the cost rises with power, but any
+        # other feasible point may sit on a higher level and cost more than its station set does
+        # (Model.evaluate). HiGHS returns such points as incumbents when a time limit stops it
+        # (Terre Haute --exact --vary: 0.04 % above evaluate). With them every feasible point's
+        # objective is the cost of its stations, whatever the shape of the cost.
+        if levels.size > 1:
             all_cols = np.concatenate(through)
             p = power[all_cols]
             for k in range(levels.size):
@@ -255,7 +276,8 @@ def _station_upper_bounds(model: Model, t: int, prog: _Program) -> np.ndarray:
 # --------------------------------------------------------------------------------------------
 
 
-def exact_optimum(model: Model, *, time_limit_s: float = 60.0, mip_rel_gap: float = 1e-9) -> ExactResult:
+def exact_optimum(model: Model, *, time_limit_s: float = 60.0, mip_rel_gap: float = 1e-9,
+                  incumbent_eur_per_year: float = math.inf) -> ExactResult:
     """The cheapest variant of ``model``, proven by solving one MILP per (DoD, charging time).
 
     Parameters
@@ -269,6 +291,9 @@ def exact_optimum(model: Model, *, time_limit_s: float = 60.0, mip_rel_gap: floa
         HiGHS's relative optimality tolerance, in [0, 1), on the part of the cost the choice
         changes (the lines' cheapest patterns are a constant taken out first). HiGHS's default
         (1e-4) would accept solutions up to 0.01 % above the optimum.
+    incumbent_eur_per_year : float
+        The cost of a known feasible variant (e.g. the Monte-Carlo best; default none): a
+        combination whose lower bound is not below it is not solved (status ``"bounded"``).
 
     Returns
     -------
@@ -280,7 +305,8 @@ def exact_optimum(model: Model, *, time_limit_s: float = 60.0, mip_rel_gap: floa
     -----
     RuntimeWarning
         When the time limit stopped a program: the result is the best found, with
-        ``optimal`` False and its ``mip_gap``.
+        ``optimal`` False and its ``mip_gap``; and when a re-evaluated cost disagrees with the
+        program's objective (see ``disagreements``).
 
     Raises
     ------
@@ -291,6 +317,9 @@ def exact_optimum(model: Model, *, time_limit_s: float = 60.0, mip_rel_gap: floa
         raise ParameterError(f"exact_optimum: time_limit_s = {time_limit_s!r}: give a wall-time budget > 0 s")
     if not (_is_number(mip_rel_gap) and 0 <= mip_rel_gap < 1):
         raise ParameterError(f"exact_optimum: mip_rel_gap = {mip_rel_gap!r}: give a relative tolerance in [0, 1), e.g. 1e-9")
+    if not (isinstance(incumbent_eur_per_year, numbers.Real) and not math.isnan(incumbent_eur_per_year)):
+        raise ParameterError(f"exact_optimum: incumbent_eur_per_year = {incumbent_eur_per_year!r}: give a cost in EUR/year, "
+                             "or inf for none")
     start = time.perf_counter()
     space = model.space
     shape = (space.n_dod, space.n_time)
@@ -299,53 +328,78 @@ def exact_optimum(model: Model, *, time_limit_s: float = 60.0, mip_rel_gap: floa
     status = np.full(shape, "not solved", dtype=object)
     solutions = {}
     messages = []
+    disagreements = []
+    programs = {}
     for d in range(space.n_dod):
         for t in range(space.n_time):
-            where = f"DoD {space.dod_options[d]:g}, charging time {space.charge_time_s_options[t]:g} s"
-            prog = _program(model, d, t)
+            prog = programs[d, t] = _program(model, d, t)
             if prog.infeasible:
                 costs[d, t], bounds[d, t], status[d, t] = np.inf, np.inf, "infeasible"
-                messages.append(f"{where}: infeasible: {prog.infeasible}")
-                continue
-            left_s = time_limit_s - (time.perf_counter() - start)
-            if left_s <= 0:
-                messages.append(f"{where}: not solved, the time limit of {time_limit_s:g} s was used up")
-                continue
-            res = milp(
-                prog.c, integrality=np.ones(prog.c.size), bounds=Bounds(0.0, _station_upper_bounds(model, t, prog)),
-                constraints=prog.constraints, options={"time_limit": left_s, "mip_rel_gap": mip_rel_gap},
-            )
-            messages.append(f"{where}: {res.message}")
-            if res.x is not None:
-                built = res.x[prog.n_y:prog.n_y + prog.n_stations] > 0.5
-                solutions[d, t] = built
-                costs[d, t] = model.evaluate(built[None, :], [d], [t])[0][0]
-                objective = float(res.fun) + prog.offset_eur_per_year
-                # The re-evaluated cost must be the program's objective: a mismatch is a bug in
-                # the formulation, not bad input, and must not pass silently.
-                if not math.isclose(costs[d, t], objective, rel_tol=1e-7, abs_tol=1e-6):
-                    raise RuntimeError(
-                        f"exact_optimum ({where}): the MILP's objective {objective!r} EUR/year differs from "
-                        f"Model.evaluate's {costs[d, t]!r} for its solution"
-                    )
-            bound = getattr(res, "mip_dual_bound", None)
-            if res.status == 0:
-                status[d, t] = "optimal"
-                bounds[d, t] = costs[d, t] if bound is None or not np.isfinite(bound) else min(costs[d, t], float(bound) + prog.offset_eur_per_year)
-            elif res.status == 1:
-                status[d, t] = "time limit"
-                if bound is not None and np.isfinite(bound):
-                    bounds[d, t] = float(bound) + prog.offset_eur_per_year
-            elif res.status == 2:
-                status[d, t], costs[d, t], bounds[d, t] = "infeasible", np.inf, np.inf
             else:
-                status[d, t] = "failed"
+                bounds[d, t] = prog.lower_bound_eur_per_year  # before any station: the lines' cheapest patterns
+    best = float(incumbent_eur_per_year)
+    order = sorted((k for k, p in programs.items() if not p.infeasible), key=lambda k: programs[k].lower_bound_eur_per_year)
+    for i, (d, t) in enumerate(order):
+        prog = programs[d, t]
+        where = f"DoD {space.dod_options[d]:g}, charging time {space.charge_time_s_options[t]:g} s"
+        if prog.lower_bound_eur_per_year >= best:
+            status[d, t] = "bounded"
+            messages.append(f"{where}: not solved, its lower bound {prog.lower_bound_eur_per_year:,.2f} EUR/year is not below "
+                            f"the best found, {best:,.2f}")
+            continue
+        left_s = time_limit_s - (time.perf_counter() - start)
+        if left_s <= 0:
+            messages.append(f"{where}: not solved, the time limit of {time_limit_s:g} s was used up")
+            continue
+        share_s = left_s / sum(1 for k in order[i:] if programs[k].lower_bound_eur_per_year < best)
+        res = milp(
+            prog.c, integrality=np.ones(prog.c.size), bounds=Bounds(0.0, _station_upper_bounds(model, t, prog)),
+            constraints=prog.constraints, options={"time_limit": share_s, "mip_rel_gap": mip_rel_gap},
+        )
+        messages.append(f"{where}: {res.message}")
+        if res.x is not None:
+            built = res.x[prog.n_y:prog.n_y + prog.n_stations] > 0.5
+            solutions[d, t] = built
+            costs[d, t] = model.evaluate(built[None, :], [d], [t])[0][0]
+            objective = float(res.fun) + prog.offset_eur_per_year
+            # The re-evaluated cost must be the program's objective at any feasible point; a
+            # difference is a solver disagreement (tolerances, a bug), reported with the cost of
+            # the stations found, not raised: the run keeps what it found.
+            if not math.isclose(costs[d, t], objective, rel_tol=AGREEMENT_REL_TOL, abs_tol=1e-6):
+                disagreements.append(
+                    f"{where}: the MILP's objective {objective:,.4f} EUR/year differs from the cost of its stations, "
+                    f"{costs[d, t]:,.4f} (Model.evaluate), by {(objective - costs[d, t]) / costs[d, t]:.2e} relative; "
+                    "the cost of the stations is kept")
+            if np.isfinite(costs[d, t]):
+                best = min(best, float(costs[d, t]))
+        bound = getattr(res, "mip_dual_bound", None)
+        if res.status == 0:
+            status[d, t] = "optimal"
+            bounds[d, t] = costs[d, t] if bound is None or not np.isfinite(bound) else min(costs[d, t], float(bound) + prog.offset_eur_per_year)
+        elif res.status == 1:
+            status[d, t] = "time limit"
+            if bound is not None and np.isfinite(bound):
+                bounds[d, t] = max(bounds[d, t], float(bound) + prog.offset_eur_per_year)
+        elif res.status == 2:
+            status[d, t], costs[d, t], bounds[d, t] = "infeasible", np.inf, np.inf
+        else:
+            status[d, t] = "failed"
+    for (d, t), prog in programs.items():
+        if prog.infeasible:
+            where = f"DoD {space.dod_options[d]:g}, charging time {space.charge_time_s_options[t]:g} s"
+            messages.append(f"{where}: infeasible: {prog.infeasible}")
+    # A bounded combination's bound is its lower bound, at least the best found: the overall
+    # lower bound is the least bound of the combinations that could still hold a cheaper variant.
     wall_s = time.perf_counter() - start
-    optimal = bool(np.all((status == "optimal") | (status == "infeasible")))
-    result = _result(model, costs, bounds, status, solutions, tuple(messages), optimal, wall_s, "HiGHS (scipy.optimize.milp)")
-    if not optimal:
-        unsolved = [f"({space.dod_options[d]:g}, {space.charge_time_s_options[t]:g} s): {status[d, t]}"
-                    for d, t in zip(*np.nonzero((status != "optimal") & (status != "infeasible")))]
+    optimal = bool(np.all((status == "optimal") | (status == "infeasible") | (status == "bounded"))) and not disagreements
+    result = _result(model, costs, bounds, status, solutions, tuple(messages), optimal, wall_s, "HiGHS (scipy.optimize.milp)",
+                     tuple(disagreements))
+    if disagreements:
+        warnings.warn(f"exact_optimum: the solver disagrees with the cost model: {'; '.join(disagreements)}",
+                      RuntimeWarning, stacklevel=2)
+    unsolved = [f"({space.dod_options[d]:g}, {space.charge_time_s_options[t]:g} s): {status[d, t]}"
+                for d, t in zip(*np.nonzero(~np.isin(status.astype(str), ("optimal", "infeasible", "bounded"))))]
+    if unsolved:
         warnings.warn(
             f"exact_optimum: not proven optimal within {time_limit_s:g} s ({', '.join(unsolved)}); best found "
             f"{result.cost_eur_per_year:.2f} EUR/year, lower bound {result.lower_bound_eur_per_year:.2f}, "
@@ -417,10 +471,11 @@ def _is_number(value) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool) and not math.isnan(value)
 
 
-def _result(model, costs, bounds, status, solutions, messages, optimal, wall_s, solver) -> ExactResult:
+def _result(model, costs, bounds, status, solutions, messages, optimal, wall_s, solver, disagreements=()) -> ExactResult:
     space = model.space
     found = np.where(np.isnan(costs), np.inf, costs)
-    lower = float(np.min(bounds))
+    # a combination whose program had no solution yet (nan) is known only by its bound
+    lower = float(np.min(np.where(np.isnan(bounds), -np.inf, bounds)))
     if np.isfinite(found).any():
         d, t = (int(i) for i in np.unravel_index(np.argmin(found), found.shape))
         best = float(found[d, t])
@@ -437,5 +492,5 @@ def _result(model, costs, bounds, status, solutions, messages, optimal, wall_s, 
         station_ids=tuple(model.stations[s] for s in np.flatnonzero(built)),
         cost_by_combination_eur_per_year=costs, bound_by_combination_eur_per_year=bounds, status=status,
         messages=tuple(messages), lower_bound_eur_per_year=lower, mip_gap=float(gap), optimal=optimal,
-        wall_time_s=wall_s, solver=solver,
+        wall_time_s=wall_s, solver=solver, disagreements=tuple(disagreements),
     )
