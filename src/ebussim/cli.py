@@ -484,8 +484,14 @@ def _print_optimise_stage(stage: str, r) -> None:
                   f"{r.summary['mc_best_stations']}, DoD {r.best_dod:.0%}, {r.best_charge_time_s:.0f} s charging")
     elif stage == "exact":
         s = r.summary
+        if s.get("exact_eur_per_year") is None:
+            print(f"exact optimum (MILP, HiGHS): {s['exact_status']}: {s['exact_message']}")
+            return
+        proof = ("" if s["exact_proven_optimal"] else
+                 f"; {s['exact_status']}: lower bound {s['exact_lower_bound_eur_per_year']:,.0f} EUR/year, "
+                 f"gap {100 * s['exact_mip_gap']:.2f} %")
         print(f"exact optimum (MILP, HiGHS): {s['exact_eur_per_year']:,.0f} EUR/year, stations {s['exact_stations']}, "
-              f"DoD {s['exact_dod']:.0%}, {s['exact_charge_time_s']:.0f} s ({s['exact_wall_s']:.1f} s); "
+              f"DoD {s['exact_dod']:.0%}, {s['exact_charge_time_s']:.0f} s ({s['exact_wall_s']:.1f} s){proof}; "
               f"Monte-Carlo best is {100 * s['mc_gap_to_exact']:.2f} % above it")
 
 

@@ -143,7 +143,10 @@ class OptimiseResult:
 
     @property
     def exact_eur_per_year(self) -> float | None:
-        return None if self.exact is None else self.exact.cost_eur_per_year
+        """The exact solve's answer (the MILP's, or the Monte-Carlo best it proved or could not beat)."""
+        if self.exact is None or not self.summary:
+            return None
+        return self.summary.get("exact_eur_per_year")
 
 
 def _stations(model: Model, built) -> list:
@@ -220,25 +223,73 @@ def optimise_network(network_spec: str, settings: OptimiseSettings, out, *,
         "mc_best_dod": r.best_dod, "mc_best_charge_time_s": r.best_charge_time_s,
         "mc_wall_s": mc.wall_s, "mc_s_per_1e5_variants": r.s_per_1e5_variants,
     }
-    stage("montecarlo", r)
-    if settings.exact:
-        ex = r.exact = _exact.exact_optimum(model, time_limit_s=settings.exact_time_limit_s)
-        exact_cost = ex.cost_eur_per_year
-        gap = (mc.best_cost_eur_per_year - exact_cost) / exact_cost if exact_cost and np.isfinite(exact_cost) else float("nan")
-        summary.update({
-            "exact_eur_per_year": exact_cost, "exact_stations": _stations(model, ex.built),
-            "exact_dod": space.dod_options[ex.dod_index], "exact_charge_time_s": space.charge_time_s_options[ex.time_index],
-            "exact_wall_s": ex.wall_time_s, "mc_gap_to_exact": gap,
-        })
-        stage("exact", r)
+    # The Monte-Carlo results are written before the exact solve, whatever it then does.
     r.lines, r.stations = model.breakdown(r.best_built, int(mc.dod_index[0]), int(mc.time_index[0]))
     r.lines.to_csv(folder / "best_lines.csv", index=False)
     r.stations.to_csv(folder / "best_stations.csv", index=False)
     r.top = top_variants(model, space, mc)
     r.top.to_parquet(folder / "best_variants.parquet", index=False)
     r.dod_curves = dod_curves(net, r.lines, r.best_charge_time_s)
-    (folder / "summary.json").write_text(json.dumps(summary, indent=1, default=float))
+    _write_summary(folder, summary)
+    stage("montecarlo", r)
+    if settings.exact:
+        summary.update(_exact_summary(r, settings))
+        _write_summary(folder, summary)
+        stage("exact", r)
     return r
+
+
+def _write_summary(folder: Path, summary: dict) -> None:
+    (folder / "summary.json").write_text(json.dumps(summary, indent=1, default=float))
+
+
+def _exact_summary(r: OptimiseResult, settings: OptimiseSettings) -> dict:
+    """Solve the exact optimum with the Monte-Carlo best as incumbent; the ``exact_*`` fields of
+    ``summary.json``. A time limit, a solver disagreement or a failing solver is reported here
+    (``exact_status``, ``exact_message``, a warning) with what was found, never raised: the
+    Monte-Carlo results are already written."""
+    import warnings
+
+    from ebussim.errors import RunStopped
+
+    model, space, mc = r.model, r.space, r.mc
+    mc_best = float(mc.best_cost_eur_per_year)
+    out = {"exact_time_limit_s": settings.exact_time_limit_s}
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            ex = r.exact = _exact.exact_optimum(model, time_limit_s=settings.exact_time_limit_s,
+                                                incumbent_eur_per_year=mc_best)
+    except (RunStopped, KeyboardInterrupt, MemoryError):
+        raise
+    except Exception as e:  # noqa: BLE001 (the solver's own failure must not lose the run)
+        message = f"the exact solve failed ({type(e).__name__}: {e}); the Monte-Carlo results stand"
+        warnings.warn(f"optimise --exact: {message}", RuntimeWarning, stacklevel=2)
+        return {**out, "exact_status": "failed", "exact_message": message, "exact_eur_per_year": None,
+                "exact_proven_optimal": False}
+    for w in caught:  # shown to the user as they came, and kept in the summary
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    if ex.feasible and ex.cost_eur_per_year < mc_best:
+        cost, built, d, t, found_by = ex.cost_eur_per_year, ex.built, ex.dod_index, ex.time_index, "MILP"
+    else:
+        # The MILP found nothing cheaper than the Monte-Carlo best it was given as incumbent
+        # (every combination solved above it or bounded by it): that variant is the answer.
+        cost, built, d, t = mc_best, r.best_built, int(mc.dod_index[0]), int(mc.time_index[0])
+        found_by = "Monte-Carlo (the MILP found nothing cheaper)"
+    lower = min(float(ex.lower_bound_eur_per_year), cost)
+    gap = max(0.0, (cost - lower) / cost) if cost > 0 else 0.0
+    by_status = {str(k): int(n) for k, n in zip(*np.unique(ex.status.astype(str), return_counts=True))}
+    status = ("disagreement" if ex.disagreements else "optimal" if ex.optimal else "not proven (time limit)")
+    out.update({
+        "exact_eur_per_year": cost, "exact_stations": _stations(model, built),
+        "exact_dod": space.dod_options[d], "exact_charge_time_s": space.charge_time_s_options[t],
+        "exact_wall_s": ex.wall_time_s, "mc_gap_to_exact": (mc_best - cost) / cost if cost else float("nan"),
+        "exact_status": status, "exact_proven_optimal": bool(ex.optimal), "exact_found_by": found_by,
+        "exact_lower_bound_eur_per_year": lower, "exact_mip_gap": gap, "exact_combinations": by_status,
+        "exact_disagreements": list(ex.disagreements),
+        "exact_warnings": [str(w.message) for w in caught],
+    })
+    return out
 
 
 __all__ = ["OptimiseResult", "OptimiseSettings", "RESULT_FILES", "dod_curves", "optimise_network", "top_variants"]
