@@ -237,3 +237,58 @@ def test_combinations_bounded_by_the_incumbent_are_skipped_and_the_optimum_stays
     # an incumbent no combination can beat: nothing is solved, and that is not 'infeasible'
     r0 = exact_optimum(m, incumbent_eur_per_year=0.0)
     assert np.all(r0.status == "bounded") and not r0.feasible and r0.optimal
+
+
+def _study(tmp_path, **kw):
+    import json
+
+    from ebussim.optimise.study import OptimiseSettings, optimise_network
+
+    settings = OptimiseSettings(variants=5_000, seed=0, chunk=5_000, workers=1, exact=True, progress=False, **kw)
+    r = optimise_network("virtual:2", settings, tmp_path)
+    return r, json.loads((tmp_path / "summary.json").read_text())
+
+
+def test_a_failing_exact_solve_keeps_the_monte_carlo_results(tmp_path, monkeypatch):
+    def broken(*a, **k):
+        raise RuntimeError("HiGHS fell over")
+
+    monkeypatch.setattr(exact_module, "exact_optimum", broken)
+    with pytest.warns(RuntimeWarning, match="HiGHS fell over"):
+        r, s = _study(tmp_path)
+    assert s["exact_status"] == "failed" and "HiGHS fell over" in s["exact_message"] and s["exact_eur_per_year"] is None
+    assert s["mc_best_eur_per_year"] == r.mc.best_cost_eur_per_year
+    for f in ("best_lines.csv", "best_stations.csv", "best_variants.parquet"):
+        assert (tmp_path / f).is_file()
+
+
+def test_a_timed_out_exact_solve_reports_its_best_bound_and_gap(tmp_path, monkeypatch):
+    real = exact_module.milp
+    calls = []
+
+    def stopped(c, **kw):  # HiGHS says its time limit stopped the first program
+        calls.append(1)
+        res = real(c, **kw)
+        if len(calls) == 1:
+            res.status, res.success = 1, False
+        return res
+
+    monkeypatch.setattr(exact_module, "milp", stopped)
+    with pytest.warns(RuntimeWarning, match="not proven optimal"):
+        r, s = _study(tmp_path)
+    assert s["exact_status"] == "not proven (time limit)" and not s["exact_proven_optimal"]
+    assert s["exact_lower_bound_eur_per_year"] <= s["exact_eur_per_year"] <= s["mc_best_eur_per_year"]
+    assert s["exact_mip_gap"] == pytest.approx(
+        (s["exact_eur_per_year"] - s["exact_lower_bound_eur_per_year"]) / s["exact_eur_per_year"])
+    assert s["exact_combinations"].get("time limit") == 1 and any("not proven" in w for w in s["exact_warnings"])
+    assert not s["exact_disagreements"]
+
+
+def test_a_proven_exact_solve_in_the_summary(tmp_path):
+    r, s = _study(tmp_path)
+    assert s["exact_status"] == "optimal" and s["exact_proven_optimal"] and s["exact_mip_gap"] <= 1e-6
+    assert s["exact_eur_per_year"] <= s["mc_best_eur_per_year"] and s["mc_gap_to_exact"] >= 0
+    cost = r.model.evaluate(np.isin(r.model.stations, s["exact_stations"])[None, :],
+                            [r.space.dod_options.index(s["exact_dod"])],
+                            [r.space.charge_time_s_options.index(s["exact_charge_time_s"])])[0][0]
+    assert cost == pytest.approx(s["exact_eur_per_year"], rel=1e-9)
