@@ -215,7 +215,7 @@ def _program(model: Model, d: int, t: int) -> _Program:
 
     z_cost = []
     n_z = 0
-    level_rows = []  # (station, first z column, levels, pattern columns per line) for the linking rows
+    level_rows = []  # (station, first w column, levels, pattern columns per line) for the linking rows
     for s in range(n_st):
         # Columns (and powers) of the patterns through s, per line.
         through = []
@@ -234,32 +234,43 @@ def _program(model: Model, d: int, t: int) -> _Program:
                 levels, np.full(levels.size, model.use_hours[t, s]), np.full(levels.size, bool(model.terminal[s])),
                 model.assumptions, validate=False,
             ).total_eur_per_year
-        z_cost.append(np.asarray(infra, float) + model.wait_eur_per_year[t, s])
+        level_cost = np.asarray(infra, float) + model.wait_eur_per_year[t, s]
+        # w[s, k] = "built for level k or higher": the cost of level K is the sum of the steps up to it
+        z_cost.append(np.diff(level_cost, prepend=0.0))
         n_z += levels.size
-    z0 = x0 + n_st
-    n_vars = z0 + n_z
+    w0 = x0 + n_st
+    n_vars = w0 + n_z
     for s, start, levels, through in level_rows:
-        zc = z0 + start + np.arange(levels.size)
-        rows.add(np.append(zc, x0 + s), np.append(np.ones(levels.size), -1.0), 0.0, 0.0)
+        if levels.size == 0:
+            continue
+        wc = w0 + start + np.arange(levels.size)
+        rows.add([wc[0], x0 + s], [1.0, -1.0], 0.0, 0.0)  # some level iff built
+        for k in range(levels.size - 1):  # levels are cumulative: w[k + 1] <= w[k]
+            rows.add([wc[k + 1], wc[k]], [1.0, -1.0], -np.inf, 0.0)
+        # A line's pattern at level k needs the station built for level k or higher (one row per
+        # line and level: a line takes one pattern, so the sum is at most one).
+        all_cols = np.concatenate(through)
         for cols in through:
-            p = power[cols]
-            for k in range(levels.size - 1):
-                above = cols[p > levels[k]]
-                if above.size == 0:
-                    break  # levels ascend: no pattern of this line is above the higher ones either
-                rows.add(np.append(above, zc[k + 1:]), np.append(np.ones(above.size), -np.ones(levels.size - 1 - k)), -np.inf, 0.0)
-        # A level must also be drawn by some line. Without these rows the level is only bounded
-        # from below: the *optimum* takes the maximum when the cost rises with power, but any
-        # other feasible point may sit on a higher level and cost more than its station set does
-        # (Model.evaluate). HiGHS returns such points as incumbents when a time limit stops it
-        # (Terre Haute --exact --vary: 0.04 % above evaluate). With them every feasible point's
+            k_of = np.searchsorted(levels, power[cols])
+            order = np.argsort(k_of, kind="stable")
+            ks, first = np.unique(k_of[order], return_index=True)
+            for k, group in zip(ks, np.split(cols[order], first[1:])):
+                if k > 0:
+                    rows.add(np.append(group, wc[k]), np.append(np.ones(group.size), -1.0), -np.inf, 0.0)
+        # The station's level must also be drawn by some line (w[k] - w[k + 1] <= the patterns
+        # at level k). Without these rows the level is only bounded from below: the *optimum*
+        # takes the maximum when the cost rises with power, but another feasible point may sit
+        # on a higher level and cost more than its station set does (Model.evaluate). HiGHS
+        # returns such points as incumbents when a time limit stops it (Terre Haute --exact
+        # --vary: 0.04 % above evaluate, which raised). With them every feasible point's
         # objective is the cost of its stations, whatever the shape of the cost.
         if levels.size > 1:
-            all_cols = np.concatenate(through)
-            p = power[all_cols]
-            for k in range(levels.size):
-                at = all_cols[p == levels[k]]
-                rows.add(np.append(zc[k], at), np.append(1.0, -np.ones(at.size)), -np.inf, 0.0)
+            k_all = np.searchsorted(levels, power[all_cols])
+            order = np.argsort(k_all, kind="stable")
+            ks, first = np.unique(k_all[order], return_index=True)
+            for k, at in zip(ks, np.split(all_cols[order], first[1:])):
+                head = [wc[k], wc[k + 1]] if k + 1 < levels.size else [wc[k]]
+                rows.add(np.append(head, at), np.concatenate([[1.0, -1.0][:len(head)], -np.ones(at.size)]), -np.inf, 0.0)
 
     c = np.concatenate([cost, np.zeros(n_st), *z_cost])
     return _Program(c, rows.constraint(n_vars), n_y, n_st, offset)
