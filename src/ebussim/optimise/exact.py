@@ -13,22 +13,27 @@ the few distinct power levels a station can see. Variables (all binary):
 * ``x[s]``: station ``s`` is built; a line charges at a station iff it is built
   (``sum_{c with bit j} y[l, c] = x[s]`` for ``s = candidates[j]``), and an overloaded pole
   forces ``x[s] = 0``;
-* ``z[s, k]``: station ``s`` is built for its ``k``-th power level ``L_s[k]`` (the sorted
-  distinct powers of the patterns through it), ``sum_k z[s, k] = x[s]``. A line whose pattern
-  draws more than ``L_s[k]`` needs a higher level (``sum_{c: P_c > L_s[k]} y[l, c] <=
-  sum_{k' > k} z[s, k']``), and a level must be drawn by some line (``z[s, k] <= sum_{l, c:
-  P_c = L_s[k]} y[l, c]``): together they pin it to the maximum, whatever the shape of the cost.
+* ``w[s, k]``: station ``s`` is built for its ``k``-th power level ``L_s[k]`` *or higher*
+  (the sorted distinct powers of the patterns through it): ``w[s, 0] = x[s]``,
+  ``w[s, k + 1] <= w[s, k]``. A line whose pattern draws ``L_s[k]`` needs that level
+  (``sum_{c: P_c = L_s[k]} y[l, c] <= w[s, k]``, one row per line and level), and the level
+  reached must be drawn by some line (``w[s, k] - w[s, k + 1] <= sum_{l, c: P_c = L_s[k]}
+  y[l, c]``): together they pin it to the maximum, whatever the shape of the cost. The level's
+  cost is the sum of its steps, ``sum_k w[s, k] (cost(L_s[k]) - cost(L_s[k - 1]))``. (The
+  first formulation had a row per line and threshold over every pattern above it, 1.8 M
+  nonzeros for one Terre Haute program against 143 k now, and no "drawn" rows for a cost
+  rising with power.)
 
-The objective is the lines' costs plus ``z`` times each level's infrastructure and queueing
-cost, exactly the sum :meth:`Model.evaluate` computes, at *every* feasible point (not only at
-the optimum), so an incumbent a time limit leaves is priced right too; every solution is
+The objective is the lines' costs plus each built level's infrastructure and queueing cost,
+exactly the sum :meth:`Model.evaluate` computes, at *every* feasible point (not only at the
+optimum), so an incumbent a time limit leaves is priced right too; every solution is
 re-evaluated with it, and a difference above 1e-7 is reported as a disagreement (a warning and
 :attr:`ExactResult.disagreements`), never raised.
 
 The combinations are solved in the order of their lower bound (the lines' cheapest patterns,
-a constant of each program, plus any negative cost); one whose bound is not below the best cost found so far (or the
-``incumbent_eur_per_year`` given, e.g. the Monte-Carlo best) cannot hold the optimum and is
-not solved (status ``"bounded"``). Each program gets an equal share of the time left.
+a constant of each program, plus any negative cost); one whose bound is not below the best
+cost found so far (or the ``incumbent_eur_per_year`` given, e.g. the Monte-Carlo best) cannot
+hold the optimum and is not solved (status ``"bounded"``). Each program gets an equal share of the time left.
 :func:`brute_force_optimum` enumerates all ``2^S`` station sets of a small network to check
 the program.
 """
