@@ -4,11 +4,12 @@
 
 * ``inputs/scenario/``: a copy of the scenario's files (its sumocfg and every file it names,
   and the tables ``trips.csv``, ``blocks.csv``, ``stops.csv``, ``fleet.csv``), and
-  ``inputs/chargers.json``: the chargers as given. ``run.sumocfg`` names them by paths relative
-  to the run folder, so a folder moved to another machine runs the same files;
+  ``inputs/chargers.json``: the chargers as given, and ``inputs/vehicles/N_NAME.csv``: the
+  user's vehicle files (``DayConfig.vehicle_files``). ``run.sumocfg`` names them by paths
+  relative to the run folder, so a folder moved to another machine runs the same files;
 * ``run.json``: the resolved config (:class:`~ebussim.day.config.DayConfig`, chargers as
-  ``inputs/chargers.json``), the chargers file's content, the vehicles and their catalogue
-  values as used, the software versions, and the SHA-256 of every file under ``inputs/``.
+  ``inputs/chargers.json``, vehicle files as their copies), the chargers file's content, the
+  vehicles and their values as used (resized by ``battery_kwh``, with ``passengers``), the software versions, and the SHA-256 of every file under ``inputs/``.
   The run's status lives in one place, ``run_status.json`` (:mod:`ebussim.runfolder`), which
   ``run.json`` names (``status_file``).
 
