@@ -120,7 +120,10 @@ def _plane_z(lat):
 
 
 @pytest.mark.parametrize("kind", ["points", "geotiff"])
-def test_elevation_reaches_the_osm_nodes(feed, tmp_path, kind, capsys):
+def test_elevation_reaches_the_osm_nodes(feed, tmp_path, kind, capsys, monkeypatch):
+    # What Dask's LocalCluster leaves in os.environ (and netconvert's GeoTIFF reader crashed on,
+    # after tests/test_batch.py in the same session): the tools must not see it.
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")
     trips = list(feed.trips.loc[feed.trips["route_id"] == "1958", "trip_id"])
     if kind == "points":  # applied to netconvert's plain output, then a second run
         LA, LO = np.meshgrid(np.linspace(39.30, 39.60, 7), np.linspace(-87.50, -87.30, 7))

@@ -70,10 +70,17 @@ def sumo_binary(name: str) -> Path:
     return path
 
 
+#: Variables that must not reach SUMO's tools. Dask's LocalCluster sets MALLOC_TRIM_THRESHOLD_=65536
+#: in its parent's own os.environ (glibc malloc tuning for its workers), and netconvert 1.28 reading
+#: a GeoTIFF (--heightmap.geotiff) then dies with SIGSEGV (measured: every run with it, none without).
+TOOL_ENV_DROP = ("MALLOC_TRIM_THRESHOLD_",)
+
+
 def tool_env() -> dict:
-    """Environment for SUMO tools: ``SUMO_HOME`` and ``PROJ_LIB`` pointing into the installation."""
+    """Environment for SUMO tools: ``SUMO_HOME`` and ``PROJ_LIB`` pointing into the installation,
+    without :data:`TOOL_ENV_DROP`."""
     home = sumo_home()
-    env = dict(os.environ)
+    env = {k: v for k, v in os.environ.items() if k not in TOOL_ENV_DROP}
     env["SUMO_HOME"] = str(home)
     proj = home / "data" / "proj"
     if proj.is_dir():
