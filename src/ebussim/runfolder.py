@@ -308,5 +308,22 @@ def die_with_parent(sig: int = signal.SIGTERM) -> None:
         pass
 
 
-__all__ = ["MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
+def stop_pool(pool, *, join_s: float) -> None:
+    """Stop a ``concurrent.futures.ProcessPoolExecutor`` at once (an interrupt, an error): cancel what
+    is queued, SIGTERM the workers, give each ``join_s`` to end (a stopping day flushes its series),
+    kill what is left, then join the pool's manager thread, so the interpreter's exit hook has nothing
+    left to race (it once printed 'Bad file descriptor' from the closed pipes)."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())  # no public handle on the workers
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        p.terminate()
+    for p in procs:
+        p.join(timeout=join_s)
+        if p.is_alive():
+            p.kill()
+            p.join(timeout=5)
+    pool.shutdown(wait=True)
+
+
+__all__ = ["stop_pool", "MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
            "signals_blocked", "child_signals", "die_with_parent"]

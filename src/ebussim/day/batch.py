@@ -287,7 +287,7 @@ def _pool(jobs, out_root: Path, workers: int):
     import concurrent.futures as cf
     import multiprocessing as mp
 
-    from ebussim.runfolder import signals_blocked
+    from ebussim.runfolder import signals_blocked, stop_pool
 
     pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_start)
     try:
@@ -296,16 +296,7 @@ def _pool(jobs, out_root: Path, workers: int):
         for f in cf.as_completed(futs):
             yield _outcome(f, futs[f])
     except BaseException:
-        procs = list((getattr(pool, "_processes", None) or {}).values())  # no public handle on the workers
-        pool.shutdown(wait=False, cancel_futures=True)
-        for p in procs:
-            p.terminate()
-        for p in procs:
-            p.join(timeout=30)  # a stopping day gets the session's grace (20 s) to flush
-            if p.is_alive():
-                p.kill()
-                p.join(timeout=5)
-        pool.shutdown(wait=True)
+        stop_pool(pool, join_s=30.0)  # a stopping day gets the session's grace (20 s) to flush
         raise
     else:
         pool.shutdown(wait=True)

@@ -191,7 +191,7 @@ def _pool_chunks(model, seeds, sizes, keep, max_density, workers):
     import concurrent.futures as cf
     import multiprocessing as mp
 
-    from ebussim.runfolder import signals_blocked
+    from ebussim.runfolder import signals_blocked, stop_pool
 
     ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
     pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_start)
@@ -201,17 +201,7 @@ def _pool_chunks(model, seeds, sizes, keep, max_density, workers):
         for f in cf.as_completed(futs):
             yield futs[f], f.result()
     except BaseException:
-        procs = list((getattr(pool, "_processes", None) or {}).values())  # no public handle on the workers
-        pool.shutdown(wait=False, cancel_futures=True)
-        for p in procs:
-            p.terminate()
-        for p in procs:
-            p.join(timeout=5)
-            if p.is_alive():
-                p.kill()
-        # With its workers gone the pool's manager thread ends at once; joining it here leaves nothing
-        # for the interpreter's exit hook, which otherwise races the closed pipes ("Bad file descriptor").
-        pool.shutdown(wait=True)
+        stop_pool(pool, join_s=5.0)
         raise
     else:
         pool.shutdown(wait=True)
