@@ -103,10 +103,12 @@ class DayConfig:
             from ebussim.schedule.traffic import traffic_level
 
             set_("traffic", traffic_level(self.traffic))
-        for name in ("soc_start", "reserve_soc"):
+        # The same ranges as run_coupled's (a reserve of 1 would strand every bus at once), said here first.
+        for name, hi_open in (("soc_start", False), ("reserve_soc", True)):
             v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and not isinstance(v, bool) and 0.0 <= v <= 1.0):
-                raise ParameterError(f"{name} = {v!r}: give a state of charge in [0, 1]")
+            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and 0.0 <= v and (v < 1.0 if hi_open else v <= 1.0)
+            if not ok:
+                raise ParameterError(f"{name} = {v!r}: give a state of charge in [0, {'1)' if hi_open else '1]'}")
             set_(name, float(v))
         for name in ("seed", "traffic_seed"):
             v = getattr(self, name)
