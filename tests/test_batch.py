@@ -214,8 +214,11 @@ def test_a_stopped_batch_keeps_its_finished_runs_and_resumes(tmp_path):
         return out
 
     deadline = time.monotonic() + 120
-    while "complete" not in statuses().values() and proc.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.1)
+    # Signal once a run is complete and another is running: between two jobs (both workers just done)
+    # no run would be there to be stopped, and the test once failed on that race, not on the batch.
+    while (not {"complete", "running"} <= set(statuses().values()) and proc.poll() is None
+           and time.monotonic() < deadline):
+        time.sleep(0.05)
     complete_before = list(statuses().values()).count("complete")
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=90)
