@@ -34,6 +34,14 @@ RUN_TABLES = {
     "stop_events": "stop_events.csv",
     "charger_sessions": "charger_sessions.csv",
 }
+#: Tables read when present (empty otherwise, e.g. in a run of an earlier release): the charger table,
+#: where buses reached the reserve, the depot night and its SOC samples (the report draws them).
+OPTIONAL_TABLES = {
+    "chargers": "chargers.csv",
+    "stranded": "stranded.csv",
+    "overnight": "overnight.csv",
+    "overnight_soc": "overnight_soc.csv",
+}
 _ID_COLUMNS = ("trip_id", "bus", "block", "route_id", "vehicle", "bus_stop", "charger", "stranded_trip")
 SUMMARY = "summary.json"
 
@@ -50,6 +58,10 @@ class RunRecord:
     blocks: pd.DataFrame
     stop_events: pd.DataFrame
     charger_sessions: pd.DataFrame
+    chargers: pd.DataFrame = field(default_factory=pd.DataFrame)
+    stranded: pd.DataFrame = field(default_factory=pd.DataFrame)
+    overnight: pd.DataFrame = field(default_factory=pd.DataFrame)
+    overnight_soc: pd.DataFrame = field(default_factory=pd.DataFrame)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     @property
@@ -128,8 +140,10 @@ def read_run(folder) -> RunRecord:
     except (OSError, ValueError) as e:
         raise ParameterError(f"{run}: {RECORD} or {SUMMARY} is unreadable ({e}); run `ebussim simulate` again") from None
     tables = {}
-    for name, file in RUN_TABLES.items():
+    for name, file in {**RUN_TABLES, **OPTIONAL_TABLES}.items():
         p = run / file
+        if not p.is_file() and name in OPTIONAL_TABLES:
+            continue
         if not p.is_file():
             raise ParameterError(f"{run}: the run has no {file}, so it is incomplete or of an earlier release; "
                                  "run `ebussim simulate` again with this release")

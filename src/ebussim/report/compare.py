@@ -1,0 +1,264 @@
+"""Runs side by side: what differs in their inputs and what they gave (``ebussim compare``).
+
+:func:`compare_runs` reads complete run folders (:func:`ebussim.day.folder.read_run`; a folder that
+holds one simulate run folder, e.g. of ``ebussim run``, is read through it) into a :class:`Comparison`:
+
+``inputs``
+    One row per input key path (``config.ambient_c``, ``vehicles.byd_k9.parameters.battery_capacity_kwh``,
+    ...) whose value differs between the runs, one column per run. The inputs are the run's resolved
+    scenario file (``run.toml``) when it has one, else its ``run.json``: the DayConfig, the vehicles
+    with their parameter values, the scenario's source and the SHA-256 of its copied files, and the
+    chargers file's content (its SHA-256 of the canonical JSON, and each charger's fields). A key a run
+    lacks shows as empty. ``all_inputs`` holds every key.
+``results``
+    One row per result (units in the names), one column per run: kWh/km needed and its split into
+    traction, auxiliaries and regeneration (complete revenue trips, at the battery terminals: needed =
+    traction + auxiliaries - regeneration), min SOC, stranded buses, unmet energy, charger sessions and
+    waiting, energy from the grid and peak grid kW per charging site (the depot included:
+    :mod:`ebussim.report.charging_sites`), mean delay, and the optimiser's costs when the run folder
+    holds an ``optimise`` result (its ``summary.json``; ``cost.*`` rows, absent otherwise).
+
+With ``out``, :func:`compare_runs` writes ``comparison.csv`` (results), ``inputs.csv`` (the differing
+inputs), ``figures/compare_*.png`` and ``comparison.html`` (:func:`ebussim.report.html.write_comparison_report`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ebussim.day.folder import RunRecord, read_run
+from ebussim.errors import ParameterError
+from ebussim.runfolder import read_status
+
+RUN_TOML = "run.toml"
+OPTIMISE_SUMMARY = "summary.json"
+#: run.json keys that are not inputs of the day (when it ran, the file's own layout and paths).
+_NOT_INPUTS = {"format", "created_utc", "status_file", "command", "inputs", "vehicle_files"}
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """Runs side by side (see the module docs); ``names`` label the columns, ``folders`` the run folders read."""
+
+    names: tuple
+    folders: tuple
+    inputs: pd.DataFrame
+    results: pd.DataFrame
+    all_inputs: pd.DataFrame
+    fleet_soc: pd.DataFrame = field(default_factory=pd.DataFrame)  # run, time_s, soc_min (fleet's lowest per 5 min)
+    sites: dict = field(default_factory=dict)  # run name -> ChargingSites
+    out: Path | None = None
+
+
+def day_folder(path) -> Path:
+    """The simulate run folder ``path`` is, or the one simulate run folder directly inside it."""
+    p = Path(path)
+    status = read_status(p) if p.is_dir() else None
+    if status is not None and status.get("command") in (None, "simulate"):
+        return p
+    if p.is_dir():
+        inner = [d for d in sorted(p.iterdir()) if d.is_dir() and (s := read_status(d)) is not None
+                 and s.get("command") in (None, "simulate")]
+        if len(inner) == 1:
+            return inner[0]
+    return p  # read_run says what is wrong with it
+
+
+def flatten(value, prefix: str = "") -> dict:
+    """Nested dicts as ``{"a.b.c": leaf}``; lists of plain values as one JSON text, lists of dicts by index.
+
+    >>> flatten({"a": {"b": 1, "c": [1, 2]}, "d": [{"e": None}]})
+    {'a.b': 1, 'a.c': '[1, 2]', 'd.0.e': None}
+    """
+    if isinstance(value, dict):
+        out = {}
+        for k, v in value.items():
+            out.update(flatten(v, f"{prefix}.{k}" if prefix else str(k)))
+        return out
+    if isinstance(value, (list, tuple)) and any(isinstance(v, dict) for v in value):
+        out = {}
+        for i, v in enumerate(value):
+            out.update(flatten(v, f"{prefix}.{i}"))
+        return out
+    if isinstance(value, (list, tuple)):
+        return {prefix: json.dumps(list(value))}
+    return {prefix: value}
+
+
+def _sha256_json(obj) -> str:
+    return hashlib.sha256(json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def run_inputs(run: RunRecord, toml_path: Path | None = None) -> dict:
+    """A run's inputs as flat key paths (see the module docs): ``run.toml`` if given, else ``run.json``."""
+    if toml_path is not None and toml_path.is_file():
+        try:
+            import tomllib
+        except ModuleNotFoundError:  # Python 3.10
+            import tomli as tomllib
+        try:
+            return flatten(tomllib.loads(toml_path.read_text(encoding="utf-8")))
+        except (OSError, ValueError) as e:
+            raise ParameterError(f"{toml_path}: not a readable scenario file ({e}); run it again") from None
+    rec = run.record
+    out = {}
+    scen = rec.get("scenario") or {}
+    out["scenario.source"] = scen.get("source")
+    hashes = {k: v for k, v in (rec.get("inputs") or {}).items() if k.startswith(str(scen.get("copy", "inputs/scenario")))}
+    out["scenario.sha256"] = _sha256_json(hashes) if hashes else None
+    out.update(flatten(run.config, "config"))
+    ch = rec.get("chargers") or {}
+    content = ch.get("content") if ch else None
+    out["chargers.sha256"] = _sha256_json(content) if content else None
+    if content:
+        out.update(flatten(content.get("chargers", content) if isinstance(content, dict) else content, "chargers"))
+    out.update(flatten(run.vehicles, "vehicles"))
+    out.update(flatten({k: v for k, v in rec.items()
+                        if k not in _NOT_INPUTS | {"scenario", "config", "chargers", "vehicles"}}))
+    return out
+
+
+def _optimise_summary(folder: Path) -> dict | None:
+    """The optimiser's summary.json inside a run folder (``optimise/`` or any subfolder of an optimise run)."""
+    candidates = [folder / "optimise"] + [d for d in sorted(folder.iterdir()) if d.is_dir()]
+    for d in candidates:
+        st = read_status(d) if d.is_dir() else None
+        f = d / OPTIMISE_SUMMARY
+        if f.is_file() and (d.name == "optimise" or (st is not None and st.get("command") == "optimise")):
+            try:
+                return json.loads(f.read_text(encoding="utf-8"))
+            except (OSError, ValueError):
+                return None
+    return None
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+
+
+def run_results(run: RunRecord, sites) -> dict:
+    """One run's results as {name: value} (see the module docs); ``sites`` its ChargingSites."""
+    s = run.summary
+    t = run.trips
+    done = t[t["complete"].astype(bool)] if "complete" in t else t
+    km = float(done["distance_km"].sum()) if len(done) else 0.0
+
+    def per_km(col):
+        return float(done[col].sum()) / km if km > 0 and col in done else math.nan
+
+    st = sites.table
+    stop = st[st["kind"] == "stop"]
+    out = {
+        "revenue_kwh_per_km": s.get("revenue_kwh_per_km", per_km("needed_kwh")),
+        "traction_kwh_per_km": per_km("traction_kwh"),
+        "auxiliary_kwh_per_km": per_km("auxiliary_kwh"),
+        "regen_kwh_per_km": per_km("regen_kwh"),
+        "delivered_kwh_per_km": s.get("revenue_delivered_kwh_per_km", per_km("delivered_kwh")),
+        "revenue_km": km,
+        "trips_complete": int(len(done)), "trips": int(len(t)),
+        "soc_min": s.get("soc_min", math.nan),
+        "stranded_buses": s.get("stranded", math.nan),
+        "unmet_kwh": s.get("day_unmet_kwh", math.nan),
+        "buses_with_unmet": s.get("buses_with_unmet", math.nan),
+        "stop_charger_sessions": int(stop["sessions"].sum()),
+        "stop_charger_waits": int(stop["buses_waited"].sum()),
+        "stop_charger_wait_h": float(stop["wait_h"].sum()),
+        "opportunity_kwh": s.get("opportunity_kwh", math.nan),
+        "overnight_kwh": s.get("overnight_kwh", math.nan),
+        "mean_delay_s": s.get("mean_delay_s", math.nan),
+    }
+    for r in st.itertuples(index=False):
+        for k in ("sessions", "buses_waited", "wait_h", "energy_grid_kwh", "peak_grid_kw"):
+            out[f"site.{r.site}.{k}"] = getattr(r, k)
+    cost = _optimise_summary(run.folder)
+    if cost:
+        for k, v in cost.items():
+            if _is_number(v) and ("eur" in k or k in ("feasible", "variants")):
+                out[f"cost.{k}"] = v
+    return out
+
+
+def run_names(folders) -> list[str]:
+    """Column names: each folder's name, its parents' names added until they are unique."""
+    paths = [Path(f).resolve() for f in folders]
+    depth = 1
+    while True:
+        names = ["/".join(p.parts[-depth:]) for p in paths]
+        if len(set(names)) == len(names) or depth > max(len(p.parts) for p in paths):
+            break
+        depth += 1
+    seen = {}
+    out = []
+    for n in names:  # the same folder given twice
+        seen[n] = seen.get(n, 0) + 1
+        out.append(n if seen[n] == 1 else f"{n} ({seen[n]})")
+    return out
+
+
+def _differing(table: pd.DataFrame) -> pd.DataFrame:
+    def same(row):
+        vals = [json.dumps(v, sort_keys=True, default=str) if not (isinstance(v, float) and math.isnan(v)) else "null"
+                for v in row]
+        return len(set(vals)) == 1
+
+    keep = [not same(row) for row in table.itertuples(index=False)]
+    return table[keep]
+
+
+def compare_runs(folders, out=None) -> Comparison:
+    """Read the run folders and put them side by side (see the module docs); with ``out`` write the
+    CSV tables, figures and ``comparison.html`` there."""
+    from ebussim.report.charging_sites import charging_sites
+    from ebussim.report.run_figures import soc_grid
+    from ebussim.simulation.series import series_chunks
+
+    folders = [Path(f) for f in folders]
+    if len(folders) < 2:
+        raise ParameterError(f"compare: give at least two run folders to compare (got {len(folders)})")
+    if out is not None:
+        out = Path(out)
+        if out.exists() and not out.is_dir():
+            raise ParameterError(f"{out}: is a file; give a folder for the comparison (--out DIR)")
+    names = run_names(folders)
+    inputs, results, env, sites = {}, {}, [], {}
+    for name, given in zip(names, folders):
+        day = day_folder(given)
+        run = read_run(day)
+        toml = next((p for p in (given / RUN_TOML, day / RUN_TOML) if p.is_file()), None)
+        inputs[name] = run_inputs(run, toml)
+        cs = charging_sites(run)
+        sites[name] = cs
+        results[name] = run_results(run, cs)
+        series = pd.concat([pd.read_parquet(f, columns=["time_s", "bus", "soc"]) for f in series_chunks(day)],
+                           ignore_index=True)
+        _, t0, grid = soc_grid(series)
+        env.append(pd.DataFrame({"run": name, "time_s": t0, "soc_min": np.nanmin(grid, axis=0)}))
+    keys = list(dict.fromkeys(k for d in inputs.values() for k in d))
+    all_inputs = pd.DataFrame({n: [inputs[n].get(k) for k in keys] for n in names}, index=pd.Index(keys, name="input"),
+                              dtype=object)
+    rkeys = list(dict.fromkeys(k for d in results.values() for k in d))
+    res = pd.DataFrame({n: [results[n].get(k, np.nan) for k in rkeys] for n in names}, index=pd.Index(rkeys, name="result"))
+    cmp = Comparison(tuple(names), tuple(folders), _differing(all_inputs), res, all_inputs,
+                     pd.concat(env, ignore_index=True), sites, out)
+    if out is not None:
+        write_comparison(cmp, out)
+    return cmp
+
+
+def write_comparison(cmp: Comparison, out) -> list[Path]:
+    """``comparison.csv``, ``inputs.csv``, the figures and ``comparison.html`` into ``out``."""
+    from ebussim.report.html import write_comparison_report
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cmp.results.to_csv(out / "comparison.csv")
+    cmp.inputs.to_csv(out / "inputs.csv")
+    html = write_comparison_report(cmp, out, figures_dir=out / "figures")
+    return [out / "comparison.csv", out / "inputs.csv", html]
