@@ -655,8 +655,8 @@ def cmd_rerun(args) -> int:
 
 
 def _run_day(run, no_figures: bool) -> int:
-    """Run a day (``run()`` returns its DayResult), write its SOC figures and print what it gave."""
-    from ebussim.report.day_figure import write_day_figures
+    """Run a day (``run()`` returns its DayResult), write its SOC figures and report, print what it gave."""
+    from ebussim.report.html import write_day_report
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -666,16 +666,16 @@ def _run_day(run, no_figures: bool) -> int:
             for w in caught:
                 print(f"warning: {w.message}", file=sys.stderr)
     s = r.summary
-    figs = []
+    figs, report = [], None
     if not no_figures:
         from ebussim.runfolder import stop_signals
 
         try:
             with stop_signals():  # the run is complete; a signal now only leaves figures/ unfinished
-                figs = write_day_figures(r, reserve_soc=s["reserve_soc"])
+                figs, report = write_day_report(r, reserve_soc=s["reserve_soc"])
         except KeyboardInterrupt:
-            raise RunStopped(f"stopped while writing the SOC figures: the run in {r.folder} is complete, its figures/ "
-                             "is not") from None
+            raise RunStopped(f"stopped while writing the SOC figures and the report: the run in {r.folder} is complete, "
+                             "its figures/ and report.html are not") from None
     print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
     print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_needed_kwh']:.1f} kWh needed, "
@@ -695,6 +695,8 @@ def _run_day(run, no_figures: bool) -> int:
                       "left_uncharged"]].to_string(index=False, float_format=lambda x: f"{x:.2f}"))
     print(f"\ntables, series, summary.json and the run's record (run.json, inputs/) -> {r.folder}/"
           + (f"; {len(figs)} SOC figures in figures/" if figs else ""))
+    if report is not None:
+        print(f"report: {report}")
     return 0
 
 
@@ -770,6 +772,42 @@ def cmd_examples(args) -> int:
         print(f"{f}/")
     print(f"{len(folders)} example scenario(s) copied from {examples_root()} to {args.out}/")
     return 0
+
+
+def cmd_compare(args) -> int:
+    """Run folders side by side: the inputs that differ, the results; CSV, figures and comparison.html."""
+    from ebussim.report.compare import compare_runs
+
+    if args.out:
+        _check_out_folder("--out", args.out)
+    cmp = compare_runs(args.runs, args.out)
+    with _wide_tables():
+        print("inputs that differ:" if len(cmp.inputs) else "inputs that differ: none (the runs had the same inputs)")
+        if len(cmp.inputs):
+            print(cmp.inputs.to_string())
+        print("\nresults:")
+        print(cmp.results.to_string(float_format=lambda x: f"{x:.3f}"))
+    if args.out:
+        print(f"\ncomparison.csv, inputs.csv, figures/ and comparison.html -> {args.out}/")
+    return 0
+
+
+def cmd_report(args) -> int:
+    """The HTML report of a run folder of `simulate` (report.html in it, or --out FILE)."""
+    from ebussim.report.html import write_run_report
+
+    if args.out:
+        _check_out_file("--out", args.out, suffixes=(".html", ".htm"), what="report")
+    print(f"report: {write_run_report(args.run, args.out)}")
+    return 0
+
+
+def _wide_tables():
+    """Wide tables print whole (pandas' options for the block)."""
+    import pandas as pd
+
+    return pd.option_context("display.width", 200, "display.max_columns", None, "display.max_rows", None,
+                             "display.max_colwidth", 60)
 
 
 def _add_run_options(p) -> None:
@@ -915,7 +953,7 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("--ambient-c", type=_checked(_ambient_c), default=20.0, help="ambient temperature for HVAC [degC] (default 20)")
     sm.add_argument("--seed", type=_SEED, default=42, help="SUMO's random seed (default 42); same seed, same result")
     sm.add_argument("--end-s", type=_number(0, 7 * 86400, lo_open=True, unit=" s"), default=None, help="stop at this simulation time [s] (default: all buses home)")
-    sm.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
+    sm.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs and report.html")
     sm.add_argument("--quiet", action="store_true", help="no progress bar")
     sm.set_defaults(func=cmd_simulate)
 
@@ -923,9 +961,20 @@ def build_parser() -> argparse.ArgumentParser:
     rr.add_argument("run", help="run folder of `ebussim simulate` (it holds run.json and inputs/)")
     rr.add_argument("--out", help="folder for the new run (default: RUN-rerun beside RUN; new or empty)")
     rr.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
-    rr.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
+    rr.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs and report.html")
     rr.add_argument("--quiet", action="store_true", help="no progress bar")
     rr.set_defaults(func=cmd_rerun)
+
+    cp = sub.add_parser("compare", help="run folders side by side: the inputs that differ, the results (kWh/km, SOC, "
+                        "stranded, charging per site, delay, cost); CSV, figures and an HTML page")
+    cp.add_argument("runs", nargs="+", metavar="RUN", help="run folders of `ebussim simulate` (two or more)")
+    cp.add_argument("--out", metavar="DIR", help="write comparison.csv, inputs.csv, figures/ and comparison.html here")
+    cp.set_defaults(func=cmd_compare)
+
+    rp = sub.add_parser("report", help="the HTML report of a run folder of `simulate` (one self-contained page)")
+    rp.add_argument("run", help="run folder of `ebussim simulate`")
+    rp.add_argument("--out", metavar="FILE", help="where to write it (default: RUN/report.html)")
+    rp.set_defaults(func=cmd_report)
     return p
 
 

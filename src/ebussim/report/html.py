@@ -46,8 +46,11 @@ def html_table(df: pd.DataFrame, *, digits: int = 3, index: bool = False, classe
     from markupsafe import Markup
 
     def fmt(x):
-        if isinstance(x, float):
-            return "" if math.isnan(x) else f"{x:,.{digits}f}"
+        if isinstance(x, (float, np.floating)):
+            if math.isnan(x):
+                return ""
+            # a count in a float column (a mixed results table) without decimals
+            return f"{x:,.0f}" if x == int(x) and abs(x) < 1e12 and x != 0 else f"{x:,.{digits}f}"
         return x
 
     shown = df.copy()
@@ -236,9 +239,10 @@ def comparison_figures(cmp) -> list[tuple[str, object]]:
         return r.loc[k, names].to_numpy(float) if k in r.index else np.full(len(names), np.nan)
 
     tr, aux, reg = row("traction_kwh_per_km"), row("auxiliary_kwh_per_km"), row("regen_kwh_per_km")
-    ax.bar(x, tr, color="tab:blue", label="traction")
-    ax.bar(x, aux, bottom=tr, color="tab:orange", label="auxiliaries")
-    ax.bar(x, -reg, color="tab:green", label="regeneration (returned)")
+    w = 0.6 if len(names) > 3 else 0.35
+    ax.bar(x, tr, w, color="tab:blue", label="traction")
+    ax.bar(x, aux, w, bottom=tr, color="tab:orange", label="auxiliaries")
+    ax.bar(x, -reg, w, color="tab:green", label="regeneration (returned)")
     ax.plot(x, row("revenue_kwh_per_km"), "k_", ms=18, mew=2.5, label="net: needed")
     ax.axhline(0, color="black", lw=0.8)
     ax.set_xticks(x)

@@ -135,9 +135,10 @@ def plot_energy_routes(table: pd.DataFrame):
     fig = figure((11, 4.2 if n <= 12 else 5.2))
     ax = fig.add_subplot()
     x = np.arange(n)
-    ax.bar(x, table["traction_kwh_per_km"], color="tab:blue", label="traction")
-    ax.bar(x, table["auxiliary_kwh_per_km"], bottom=table["traction_kwh_per_km"], color="tab:orange", label="auxiliaries")
-    ax.bar(x, table["regen_kwh_per_km"], color="tab:green", label="regeneration (returned)")
+    w = 0.8 if n > 3 else 0.35
+    ax.bar(x, table["traction_kwh_per_km"], w, color="tab:blue", label="traction")
+    ax.bar(x, table["auxiliary_kwh_per_km"], w, bottom=table["traction_kwh_per_km"], color="tab:orange", label="auxiliaries")
+    ax.bar(x, table["regen_kwh_per_km"], w, color="tab:green", label="regeneration (returned)")
     ax.plot(x, table["needed_kwh_per_km"], "k_", ms=14, mew=2.5, label="net: needed at the battery")
     ax.axhline(0, color="black", lw=0.8)
     ax.set_xticks(x)
