@@ -35,6 +35,7 @@ SUMO_USES = {
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
+    "test_compare.py": {"pair"},
     "test_coupled.py": {"test_coupled_run_on_the_israel_example"},
     "test_day.py": {"th_morning", "th_traffic", "test_reserve_reached_is_reported_and_the_run_goes_on",
                     "test_per_trip_energy_matches_sumos_battery_device",
@@ -69,6 +70,7 @@ SLOW = {
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
     "test_cli.py": {"test_demo_runs"},  # 5.7 s
+    "test_compare.py": {"pair"},  # 6.2 s (two mornings of the case study)
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s

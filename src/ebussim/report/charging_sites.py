@@ -132,9 +132,13 @@ def wait_intervals(stop_events: pd.DataFrame, sessions: pd.DataFrame, chargers: 
         starts.setdefault((str(s.bus), s.charger), []).append(float(s.start_s))
     for k in starts:
         starts[k] = np.sort(starts[k])
+    # a bus still at the stop when the run ended has no departure: it stood there until the end
+    ends = pd.to_numeric(pd.concat([sessions["end_s"], ev["arrive_s"]]), errors="coerce")
+    run_end_s = float(ends.max()) if ends.notna().any() else math.inf
     rows = []
     for e in ev.itertuples(index=False):
         a, d = float(e.arrive_s), float(e.depart_s)
+        d = d if math.isfinite(d) else max(run_end_s, a)
         st = starts.get((e.bus, e.charger), np.empty(0))
         i = np.searchsorted(st, a)  # the first session that started at or after the arrival
         first = st[i] if i < len(st) and st[i] <= d else math.inf

@@ -4,12 +4,17 @@
 holds one simulate run folder, e.g. of ``ebussim run``, is read through it) into a :class:`Comparison`:
 
 ``inputs``
-    One row per input key path (``config.ambient_c``, ``vehicles.byd_k9.parameters.battery_capacity_kwh``,
-    ...) whose value differs between the runs, one column per run. The inputs are the run's resolved
-    scenario file (``run.toml``) when it has one, else its ``run.json``: the DayConfig, the vehicles
-    with their parameter values, the scenario's source and the SHA-256 of its copied files, and the
-    chargers file's content (its SHA-256 of the canonical JSON, and each charger's fields). A key a run
-    lacks shows as empty. ``all_inputs`` holds every key.
+    One row per input key path (``config.ambient_c``, ``chargers.0.power_kw``, ...) whose value differs
+    between the runs, one column per run. The inputs are the run's resolved scenario file
+    (``run.toml``) when it has one, else what its ``run.json`` says it was given: the DayConfig, the
+    scenario's source and the SHA-256 of its copied files, the chargers file's content (the SHA-256 of
+    its canonical JSON, and each charger's fields), the vehicles and their bus counts, the vehicle
+    files' hashes and the software versions. A key a run lacks shows as empty. ``all_inputs`` holds
+    every key.
+``resolved``
+    The values those inputs resolved to where they differ: each vehicle's parameters as used (after
+    ``battery_kwh``) and its load; one input can move several of them (a battery size moves the
+    capacity and the mass), so they are kept apart from ``inputs``.
 ``results``
     One row per result (units in the names), one column per run: kWh/km needed and its split into
     traction, auxiliaries and regeneration (complete revenue trips, at the battery terminals: needed =
@@ -19,7 +24,7 @@ holds one simulate run folder, e.g. of ``ebussim run``, is read through it) into
     holds an ``optimise`` result (its ``summary.json``; ``cost.*`` rows, absent otherwise).
 
 With ``out``, :func:`compare_runs` writes ``comparison.csv`` (results), ``inputs.csv`` (the differing
-inputs), ``figures/compare_*.png`` and ``comparison.html`` (:func:`ebussim.report.html.write_comparison_report`).
+inputs), ``resolved.csv`` (the differing resolved values), ``figures/compare_*.png`` and ``comparison.html`` (:func:`ebussim.report.html.write_comparison_report`).
 """
 
 from __future__ import annotations
@@ -40,7 +45,7 @@ from ebussim.runfolder import read_status
 RUN_TOML = "run.toml"
 OPTIMISE_SUMMARY = "summary.json"
 #: run.json keys that are not inputs of the day (when it ran, the file's own layout and paths).
-_NOT_INPUTS = {"format", "created_utc", "status_file", "command", "inputs", "vehicle_files"}
+_NOT_INPUTS = {"format", "created_utc", "status_file", "command", "inputs"}
 
 
 @dataclass(frozen=True)
@@ -52,6 +57,7 @@ class Comparison:
     inputs: pd.DataFrame
     results: pd.DataFrame
     all_inputs: pd.DataFrame
+    resolved: pd.DataFrame = field(default_factory=pd.DataFrame)
     fleet_soc: pd.DataFrame = field(default_factory=pd.DataFrame)  # run, time_s, soc_min (fleet's lowest per 5 min)
     sites: dict = field(default_factory=dict)  # run name -> ChargingSites
     out: Path | None = None
@@ -119,10 +125,18 @@ def run_inputs(run: RunRecord, toml_path: Path | None = None) -> dict:
     out["chargers.sha256"] = _sha256_json(content) if content else None
     if content:
         out.update(flatten(content.get("chargers", content) if isinstance(content, dict) else content, "chargers"))
-    out.update(flatten(run.vehicles, "vehicles"))
+    # the vehicles as the scenario's vTypes or --vehicle chose them (their values as used: run_resolved)
+    out.update({f"vehicles.{vid}.buses": v.get("buses") for vid, v in run.vehicles.items()})
     out.update(flatten({k: v for k, v in rec.items()
                         if k not in _NOT_INPUTS | {"scenario", "config", "chargers", "vehicles"}}))
     return out
+
+
+def run_resolved(run: RunRecord) -> dict:
+    """The values a run's inputs resolved to (``run.json``'s vehicles as used: parameters after
+    ``battery_kwh``, the load), as flat key paths: they follow from the inputs, so a change of one input
+    can move several of them."""
+    return flatten({vid: {k: v for k, v in d.items() if k != "buses"} for vid, d in run.vehicles.items()}, "vehicles")
 
 
 def _optimise_summary(folder: Path) -> dict | None:
@@ -188,12 +202,11 @@ def run_results(run: RunRecord, sites) -> dict:
 def run_names(folders) -> list[str]:
     """Column names: each folder's name, its parents' names added until they are unique."""
     paths = [Path(f).resolve() for f in folders]
+    distinct = list(dict.fromkeys(paths))
     depth = 1
-    while True:
-        names = ["/".join(p.parts[-depth:]) for p in paths]
-        if len(set(names)) == len(names) or depth > max(len(p.parts) for p in paths):
-            break
+    while len({"/".join(p.parts[-depth:]) for p in distinct}) < len(distinct) and depth < max(len(p.parts) for p in paths):
         depth += 1
+    names = ["/".join(p.parts[-depth:]) for p in paths]
     seen = {}
     out = []
     for n in names:  # the same folder given twice
@@ -212,6 +225,12 @@ def _differing(table: pd.DataFrame) -> pd.DataFrame:
     return table[keep]
 
 
+def _table(per_run: dict, names, index_name: str) -> pd.DataFrame:
+    keys = list(dict.fromkeys(k for d in per_run.values() for k in d))
+    return pd.DataFrame({n: [per_run[n].get(k) for k in keys] for n in names}, index=pd.Index(keys, name=index_name),
+                        dtype=object)
+
+
 def compare_runs(folders, out=None) -> Comparison:
     """Read the run folders and put them side by side (see the module docs); with ``out`` write the
     CSV tables, figures and ``comparison.html`` there."""
@@ -227,12 +246,13 @@ def compare_runs(folders, out=None) -> Comparison:
         if out.exists() and not out.is_dir():
             raise ParameterError(f"{out}: is a file; give a folder for the comparison (--out DIR)")
     names = run_names(folders)
-    inputs, results, env, sites = {}, {}, [], {}
+    inputs, resolved, results, env, sites = {}, {}, {}, [], {}
     for name, given in zip(names, folders):
         day = day_folder(given)
         run = read_run(day)
         toml = next((p for p in (given / RUN_TOML, day / RUN_TOML) if p.is_file()), None)
         inputs[name] = run_inputs(run, toml)
+        resolved[name] = run_resolved(run)
         cs = charging_sites(run)
         sites[name] = cs
         results[name] = run_results(run, cs)
@@ -240,13 +260,11 @@ def compare_runs(folders, out=None) -> Comparison:
                            ignore_index=True)
         _, t0, grid = soc_grid(series)
         env.append(pd.DataFrame({"run": name, "time_s": t0, "soc_min": np.nanmin(grid, axis=0)}))
-    keys = list(dict.fromkeys(k for d in inputs.values() for k in d))
-    all_inputs = pd.DataFrame({n: [inputs[n].get(k) for k in keys] for n in names}, index=pd.Index(keys, name="input"),
-                              dtype=object)
+    all_inputs = _table(inputs, names, "input")
     rkeys = list(dict.fromkeys(k for d in results.values() for k in d))
     res = pd.DataFrame({n: [results[n].get(k, np.nan) for k in rkeys] for n in names}, index=pd.Index(rkeys, name="result"))
     cmp = Comparison(tuple(names), tuple(folders), _differing(all_inputs), res, all_inputs,
-                     pd.concat(env, ignore_index=True), sites, out)
+                     _differing(_table(resolved, names, "resolved")), pd.concat(env, ignore_index=True), sites, out)
     if out is not None:
         write_comparison(cmp, out)
     return cmp
@@ -260,5 +278,6 @@ def write_comparison(cmp: Comparison, out) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     cmp.results.to_csv(out / "comparison.csv")
     cmp.inputs.to_csv(out / "inputs.csv")
+    cmp.resolved.to_csv(out / "resolved.csv")
     html = write_comparison_report(cmp, out, figures_dir=out / "figures")
-    return [out / "comparison.csv", out / "inputs.csv", html]
+    return [out / "comparison.csv", out / "inputs.csv", out / "resolved.csv", html]

@@ -49,6 +49,8 @@ def html_table(df: pd.DataFrame, *, digits: int = 3, index: bool = False, classe
         if isinstance(x, (float, np.floating)):
             if math.isnan(x):
                 return ""
+            if not math.isfinite(x):
+                return str(x)
             # a count in a float column (a mixed results table) without decimals
             return f"{x:,.0f}" if x == int(x) and abs(x) < 1e12 and x != 0 else f"{x:,.{digits}f}"
         return x
@@ -314,6 +316,7 @@ def write_comparison_report(comparison, out, *, figures_dir=None) -> Path:
         title=f"ebussim comparison: {' vs '.join(comparison.names)}", version=ebussim.__version__,
         written_utc=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), sections=list(COMPARISON_SECTIONS.items()),
         runs=runs, inputs=html_table(inputs, digits=4, classes="inputs") if len(inputs) else "",
+        resolved=html_table(comparison.resolved.reset_index(), digits=4, classes="inputs") if len(comparison.resolved) else "",
         n_inputs=len(comparison.all_inputs), source="run.toml, the resolved scenario files" if from_toml else "run.json",
         results=html_table(results), figures=figs)
     path.write_text(html, encoding="utf-8")
