@@ -51,6 +51,8 @@ SUMO_USES = {
     "test_network_osm.py": {"build_and_progress", "test_elevation_reaches_the_osm_nodes"},
     "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
     "test_optimise_day_input.py": {"case_run", "th_run", "crate_run"},
+    "test_report_browser.py": {"report"},
+    "test_report_html.py": {"day"},
     "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
@@ -84,6 +86,10 @@ SLOW = {
                                    "th_run",  # 11.7 s
                                    "crate_run"},  # 9 s
     "test_optimise_exact.py": {"default_case"},  # 3.5 s
+    "test_report_browser.py": {"*"},  # the case study's day (6-11 s) and headless Chromium (1-2 s a page)
+    "test_report_html.py": {"day",  # 11 s (the case study's day through `ebussim simulate`, with its report)
+                            "test_cli_report",  # 4.0 s (the report again, twice)
+                            "test_the_cost_section_says_none_or_shows_the_optimiser_result"},  # 3.0 s
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
