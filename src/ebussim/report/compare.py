@@ -32,6 +32,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -40,6 +41,7 @@ import pandas as pd
 
 from ebussim.day.folder import RunRecord, read_run
 from ebussim.errors import ParameterError
+from ebussim.progress import Progress
 from ebussim.runfolder import read_status
 
 RUN_TOML = "run.toml"
@@ -139,21 +141,33 @@ def run_resolved(run: RunRecord) -> dict:
     return flatten({vid: {k: v for k, v in d.items() if k != "buses"} for vid, d in run.vehicles.items()}, "vehicles")
 
 
-def _optimise_summary(folder: Path) -> dict | None:
-    """The optimiser's summary.json inside a run folder (``optimise/`` or any subfolder of an optimise run)."""
-    candidates = [folder / "optimise"] + [d for d in sorted(folder.iterdir()) if d.is_dir()]
-    for d in candidates:
-        st = read_status(d) if d.is_dir() else None
-        f = d / OPTIMISE_SUMMARY
-        if f.is_file() and (d.name == "optimise" or (st is not None and st.get("command") == "optimise")):
-            try:
-                return json.loads(f.read_text(encoding="utf-8"))
-            except (OSError, ValueError):
-                return None
+def optimise_folder(folder) -> Path | None:
+    """The optimiser result a run folder holds: its ``optimise/`` subfolder, or a subfolder that is a run
+    of ``ebussim optimise``, with a ``summary.json``; None when it holds none."""
+    folder = Path(folder)
+    for d in [folder / "optimise"] + [d for d in sorted(folder.iterdir()) if d.is_dir() and d.name != "optimise"]:
+        if not (d / OPTIMISE_SUMMARY).is_file():
+            continue
+        st = read_status(d)
+        if d.name == "optimise" or (st is not None and st.get("command") == "optimise"):
+            return d
     return None
 
 
-def _is_number(v) -> bool:
+def optimise_summary(folder) -> dict | None:
+    """The ``summary.json`` of :func:`optimise_folder` (None: no result, or an unreadable one, with a warning)."""
+    d = optimise_folder(folder)
+    if d is None:
+        return None
+    try:
+        return json.loads((d / OPTIMISE_SUMMARY).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:
+        warnings.warn(f"{d / OPTIMISE_SUMMARY}: unreadable ({e}); the run's cost is left out")
+        return None
+
+
+def is_number(v) -> bool:
+    """A plain number (not a bool): what a results table can hold."""
     return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
 
 
@@ -191,10 +205,10 @@ def run_results(run: RunRecord, sites) -> dict:
     for r in st.itertuples(index=False):
         for k in ("sessions", "buses_waited", "wait_h", "energy_grid_kwh", "peak_grid_kw"):
             out[f"site.{r.site}.{k}"] = getattr(r, k)
-    cost = _optimise_summary(run.folder)
+    cost = optimise_summary(run.folder)
     if cost:
         for k, v in cost.items():
-            if _is_number(v) and ("eur" in k or k in ("feasible", "variants")):
+            if is_number(v) and ("eur" in k or k in ("feasible", "variants")):
                 out[f"cost.{k}"] = v
     return out
 
@@ -231,13 +245,28 @@ def _table(per_run: dict, names, index_name: str) -> pd.DataFrame:
                         dtype=object)
 
 
-def compare_runs(folders, out=None) -> Comparison:
-    """Read the run folders and put them side by side (see the module docs); with ``out`` write the
-    CSV tables, figures and ``comparison.html`` there."""
+def _read_one(name, given: Path, inputs, resolved, results, env, sites) -> None:
+    """One run's inputs, resolved values, charging sites, results and fleet SOC envelope, into the dicts."""
     from ebussim.report.charging_sites import charging_sites
     from ebussim.report.run_figures import soc_grid
     from ebussim.simulation.series import series_chunks
 
+    day = day_folder(given)
+    run = read_run(day)
+    toml = next((p for p in (given / RUN_TOML, day / RUN_TOML) if p.is_file()), None)
+    inputs[name] = run_inputs(run, toml)
+    resolved[name] = run_resolved(run)
+    cs = sites[name] = charging_sites(run)
+    results[name] = run_results(run, cs)
+    series = pd.concat([pd.read_parquet(f, columns=["time_s", "bus", "soc"]) for f in series_chunks(day)],
+                       ignore_index=True)
+    _, t0, grid = soc_grid(series)
+    env.append(pd.DataFrame({"run": name, "time_s": t0, "soc_min": np.nanmin(grid, axis=0)}))
+
+
+def compare_runs(folders, out=None) -> Comparison:
+    """Read the run folders and put them side by side (see the module docs); with ``out`` write the
+    CSV tables, figures and ``comparison.html`` there."""
     folders = [Path(f) for f in folders]
     if len(folders) < 2:
         raise ParameterError(f"compare: give at least two run folders to compare (got {len(folders)})")
@@ -247,19 +276,11 @@ def compare_runs(folders, out=None) -> Comparison:
             raise ParameterError(f"{out}: is a file; give a folder for the comparison (--out DIR)")
     names = run_names(folders)
     inputs, resolved, results, env, sites = {}, {}, {}, [], {}
-    for name, given in zip(names, folders):
-        day = day_folder(given)
-        run = read_run(day)
-        toml = next((p for p in (given / RUN_TOML, day / RUN_TOML) if p.is_file()), None)
-        inputs[name] = run_inputs(run, toml)
-        resolved[name] = run_resolved(run)
-        cs = charging_sites(run)
-        sites[name] = cs
-        results[name] = run_results(run, cs)
-        series = pd.concat([pd.read_parquet(f, columns=["time_s", "bus", "soc"]) for f in series_chunks(day)],
-                           ignore_index=True)
-        _, t0, grid = soc_grid(series)
-        env.append(pd.DataFrame({"run": name, "time_s": t0, "soc_min": np.nanmin(grid, axis=0)}))
+    with Progress("comparing", total=len(folders), unit="runs") as bar:
+        for k, (name, given) in enumerate(zip(names, folders)):
+            bar.update(k, note=name)
+            _read_one(name, given, inputs, resolved, results, env, sites)
+        bar.update(len(folders))
     all_inputs = _table(inputs, names, "input")
     rkeys = list(dict.fromkeys(k for d in results.values() for k in d))
     res = pd.DataFrame({n: [results[n].get(k, np.nan) for k in rkeys] for n in names}, index=pd.Index(rkeys, name="result"))

@@ -66,36 +66,46 @@ def _clock(s) -> str:
     return hhmm(float(s) / 3600.0) if s is not None and np.isfinite(float(s)) else ""
 
 
+def _vehicle_text(vid: str, v: dict) -> str:
+    p = v.get("parameters") or {}
+    name = " ".join(str(x) for x in (p.get("make"), p.get("model")) if x)
+    return f"{vid} ({v.get('buses', '?')} buses{': ' + name if name else ''})"
+
+
+def _battery_text(run: RunRecord) -> str:
+    if run.config.get("battery_kwh") is not None:
+        return f"{run.config['battery_kwh']:g} kWh (every bus, battery_kwh)"
+    out = []
+    for vid, v in run.vehicles.items():
+        kwh = (v.get("parameters") or {}).get("battery_capacity_kwh")
+        out.append(f"{vid}: {kwh:g} kWh" if isinstance(kwh, (int, float)) else f"{vid}: not recorded")
+    return "; ".join(out) or "the catalogue's"
+
+
 def _facts(run: RunRecord) -> list[tuple[str, str]]:
-    rec, c, s = run.record, run.config, run.summary
-    vehicles = run.vehicles
-    veh = "; ".join(f"{vid} ({v.get('buses', '?')} buses: {(v.get('parameters') or {}).get('make', '')} "
-                    f"{(v.get('parameters') or {}).get('model', '')})".replace(":  ", ": ").replace(" )", ")")
-                    for vid, v in vehicles.items()) or "as the scenario's vTypes"
-    battery = "; ".join(f"{vid}: {(v.get('parameters') or {}).get('battery_capacity_kwh', '?'):g} kWh"
-                        if isinstance((v.get("parameters") or {}).get("battery_capacity_kwh"), (int, float))
-                        else f"{vid}: ?" for vid, v in vehicles.items())
-    if c.get("battery_kwh") is not None:
-        battery = f"{c['battery_kwh']:g} kWh (every bus, --battery-kwh)"
-    chargers = (rec.get("chargers") or {})
-    traffic = s.get("traffic", c.get("traffic") or "as built")
+    """What ran, as (label, text) rows of the header (from run.json, run_status.json and summary.json)."""
+    rec, c, s, status = run.record, run.config, run.summary, run.status
+    chargers = rec.get("chargers") or {}
+    traffic = str(s.get("traffic", c.get("traffic") or "as built"))
     if s.get("traffic_seed") is not None:
-        traffic = f"{traffic} (seed {s['traffic_seed']})"
-    soft = rec.get("software") or {}
-    status = run.status
+        traffic += f" (seed {s['traffic_seed']})"
+    seeds = f"SUMO {c.get('seed', s.get('sumo_seed'))}"
+    if c.get("traffic_seed") is not None:
+        seeds += f", traffic {c['traffic_seed']}"
     return [
         ("scenario", str((rec.get("scenario") or {}).get("source", s.get("scenario", "?")))),
         ("run folder", str(run.folder)),
         ("ran", f"{status.get('start_utc', '?')} to {status.get('end_utc', '?')} (UTC), status {status.get('status')}"),
-        ("vehicle", veh),
-        ("battery", battery or "the catalogue's"),
+        ("vehicle", "; ".join(_vehicle_text(vid, v) for vid, v in run.vehicles.items()) or "the scenario's vTypes"),
+        ("battery", _battery_text(run)),
         ("passengers", "fully loaded" if c.get("passengers") is None else f"{c['passengers']:g} per bus"),
         ("ambient", f"{c.get('ambient_c', 20.0):g} degC"),
-        ("traffic", str(traffic)),
-        ("seeds", f"SUMO {c.get('seed', s.get('sumo_seed'))}" + (f", traffic {c['traffic_seed']}" if c.get("traffic_seed") is not None else "")),
+        ("traffic", traffic),
+        ("seeds", seeds),
         ("SOC", f"{100 * c.get('soc_start', 1.0):g} % at pull-out, reserve {100 * c.get('reserve_soc', 0.2):g} %"),
-        ("chargers", str(chargers.get("source") or chargers.get("file")) if chargers else "none at stops; a default depot (50 kW, a point per bus)"),
-        ("software", ", ".join(f"{k} {v}" for k, v in soft.items()) or "?"),
+        ("chargers", str(chargers.get("source") or chargers.get("file")) if chargers
+         else "none at stops; a default depot (50 kW, a point per bus)"),
+        ("software", ", ".join(f"{k} {v}" for k, v in (rec.get("software") or {}).items()) or "not recorded"),
     ]
 
 
@@ -114,30 +124,17 @@ def _headline(s: dict) -> pd.DataFrame:
 
 
 def _optimise_result(folder: Path):
-    """The optimiser result a run folder holds (folder, summary rows, its tables), or None."""
-    from ebussim.report.compare import OPTIMISE_SUMMARY, _is_number
+    """The optimiser result a run folder holds (its folder, summary rows and tables as HTML), or None."""
+    from ebussim.report.compare import OPTIMISE_SUMMARY, is_number, optimise_folder, optimise_summary
 
-    import json
-
-    from ebussim.runfolder import read_status
-
-    for d in [folder / "optimise"] + [x for x in sorted(folder.iterdir()) if x.is_dir()]:
-        st = read_status(d) if d.is_dir() else None
-        f = d / OPTIMISE_SUMMARY
-        if not (f.is_file() and (d.name == "optimise" or (st is not None and st.get("command") == "optimise"))):
-            continue
-        try:
-            summary = json.loads(f.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return None
-        rows = pd.DataFrame([(k, v if _is_number(v) else str(v)) for k, v in summary.items()
-                             if _is_number(v) or isinstance(v, (str, list))], columns=["", "value"]).astype({"value": object})
-        tables = []
-        for name in ("best_stations.csv", "best_lines.csv"):
-            if (d / name).is_file():
-                tables.append((name, html_table(pd.read_csv(d / name))))
-        return {"folder": str(d), "summary": html_table(rows), "tables": tables}
-    return None
+    d = optimise_folder(folder)
+    summary = optimise_summary(folder) if d is not None else None
+    if summary is None:
+        return None
+    rows = pd.DataFrame([(k, v if is_number(v) else str(v)) for k, v in summary.items()
+                         if is_number(v) or isinstance(v, (str, list))], columns=["", "value"]).astype({"value": object})
+    tables = [(f.name, html_table(pd.read_csv(f))) for f in sorted(d.glob("*.csv"))]
+    return {"folder": str(d / OPTIMISE_SUMMARY), "summary": html_table(rows), "tables": tables}
 
 
 def _read_columns(run: RunRecord, columns) -> pd.DataFrame:
