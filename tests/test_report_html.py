@@ -140,3 +140,33 @@ def test_cli_report(day, tmp_path, capsys):
     assert "--out" in capsys.readouterr().err
     assert main(["report", str(CASE)]) == 2  # a scenario folder is no run
     assert "not a run folder of `ebussim simulate`" in capsys.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def queue_run(tmp_path_factory):
+    """The case study with one slow terminal point that holds each bus until full (up to 20 min) and two
+    depot points for five buses: buses queue at both."""
+    d = tmp_path_factory.mktemp("queue")
+    chargers = d / "chargers.json"
+    chargers.write_text(json.dumps({"chargers": [
+        {"id": "terminal_1", "stop_ids": ["T1"], "power_kw": 60, "points": 1, "target_soc": 1.0, "max_extension_s": 1200},
+        {"id": "depot", "depot": True, "power_kw": 30, "points": 2}]}))
+    from ebussim.day import DayConfig, simulate_day
+
+    simulate_day(CASE, d / "run", DayConfig(chargers=str(chargers)))
+    return d / "run"
+
+
+def test_waiting_from_the_stop_events_and_sessions_is_the_charger_banks_own(queue_run):
+    """The waits the report draws (a bus at the charger's stop before its session, or all its stay without
+    one; at the depot from pull-in to its charge) count the same buses and hours as the simulation's charger
+    bank (chargers.csv), which queues them itself."""
+    cs = charging_sites(read_run(queue_run))
+    ch = pd.read_csv(queue_run / "chargers.csv").set_index("charger")
+    t = cs.table.set_index("site")
+    assert ch.loc["terminal_1", "buses_waited"] > 10 and ch.loc["depot", "buses_waited"] > 0  # the case is real
+    np.testing.assert_array_equal(t["buses_waited"], ch.loc[t.index, "buses_waited"])
+    np.testing.assert_allclose(t["wait_h"], ch.loc[t.index, "wait_h"], rtol=1e-9)
+    occ = cs.occupancy.set_index("charger")
+    assert occ.loc["terminal_1", "waiting"].max() >= 1 and occ.loc["terminal_1", "plugged"].max() == 1
+    assert occ.loc["depot", "plugged"].max() == 2
