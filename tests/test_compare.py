@@ -125,6 +125,9 @@ def test_bad_input_is_a_clear_error(pair, tmp_path):
         compare_runs([pair[0], CASE])
     with pytest.raises(ParameterError, match="no such run folder"):
         compare_runs([pair[0], tmp_path / "missing"])
+    with pytest.raises(ParameterError, match="is one of the run folders compared"):
+        compare_runs(pair, pair[1])
+    assert not (pair[1] / "comparison.csv").exists()
 
 
 def test_cli_compare(pair, tmp_path, capsys):

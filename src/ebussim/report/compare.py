@@ -274,6 +274,9 @@ def compare_runs(folders, out=None) -> Comparison:
         out = Path(out)
         if out.exists() and not out.is_dir():
             raise ParameterError(f"{out}: is a file; give a folder for the comparison (--out DIR)")
+        if any(out.resolve() == f.resolve() for f in folders):
+            raise ParameterError(f"{out}: is one of the run folders compared; give another folder for the comparison "
+                                 "(--out DIR), so that the run folder keeps only its run")
     names = run_names(folders)
     inputs, resolved, results, env, sites = {}, {}, {}, [], {}
     with Progress("comparing", total=len(folders), unit="runs") as bar:

@@ -167,7 +167,9 @@ def plot_occupancy(occupancy: pd.DataFrame, sites: pd.DataFrame):
     for ax, row in zip(axes, sites.itertuples(index=False)):
         o = occupancy[occupancy["charger"] == row.site]
         if len(o):
-            _steps(ax, o["time_s"], o["plugged"].to_numpy(), color="tab:blue", lw=1.0, label="plugged in")
+            t_h = o["time_s"].to_numpy(float) / 3600.0
+            ax.fill_between(t_h, o["plugged"].to_numpy(), step="post", color="tab:blue", alpha=0.45, lw=0,
+                            label="plugged in")
             _steps(ax, o["time_s"], o["waiting"].to_numpy(), color="tab:red", lw=1.0, label="waiting for a point")
         ax.axhline(row.points, color="grey", ls="--", lw=0.8, label=f"points ({row.points})")
         ax.set_ylabel("buses")
