@@ -148,7 +148,7 @@ def run_report_context(run: RunRecord) -> dict:
     """Everything the run template shows (figures as base64 PNG, tables as HTML)."""
     from ebussim.report.charging_sites import charging_sites, run_chargers
     from ebussim.report.day_figure import plot_soc_fleet
-    from ebussim.report.run_figures import (bus_stop_xy, plot_energy_routes, plot_network_map, plot_occupancy,
+    from ebussim.report.run_figures import (bus_stop_xy, depot_xy, plot_energy_routes, plot_network_map, plot_occupancy,
                                             plot_site_power, plot_soc_blocks, png_base64, road_lines, route_energy)
 
     s = run.summary
@@ -177,7 +177,8 @@ def run_report_context(run: RunRecord) -> dict:
     stops_xy = bus_stop_xy(net, scen.bus_stops)
     charger_stops = {c.id: set(c.bus_stops) for c in run_chargers(run) if not c.depot}
     stranded = run.stranded if len(run.stranded) else None
-    fig_map = png_base64(plot_network_map(road_lines(net), stops_xy, charger_stops, stranded, reserve_soc=reserve))
+    fig_map = png_base64(plot_network_map(road_lines(net), stops_xy, charger_stops, stranded, reserve_soc=reserve,
+                                          depot=depot_xy(net, scen.routes)))
     st_tab = None
     if stranded is not None:
         cols = [c for c in ("bus", "time_s", "soc", "trip_id", "last_stop", "edge", "lon", "lat") if c in stranded]

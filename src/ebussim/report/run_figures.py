@@ -230,10 +230,23 @@ def bus_stop_xy(net, bus_stops: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["bus_stop", "x_m", "y_m"])
 
 
+def depot_xy(net, routes) -> tuple[float, float] | None:
+    """Where the buses set off: the start of the commonest first edge of their routes (vehicle -> edges)."""
+    firsts = pd.Series([r[0] for r in routes.values() if r])
+    if firsts.empty:
+        return None
+    try:
+        x, y = net.getEdge(firsts.mode().iloc[0]).getShape()[0][:2]
+    except KeyError:
+        return None
+    return float(x), float(y)
+
+
 def plot_network_map(roads, stops_xy: pd.DataFrame, charger_stops: dict, stranded: pd.DataFrame | None = None, *,
-                     reserve_soc: float | None = None):
-    """The network's roads (grey), its busStops (dots), the stop chargers (squares, named) and where
-    buses reached the reserve (red crosses, ``stranded``: x_m, y_m), in net coordinates [km]."""
+                     reserve_soc: float | None = None, depot=None):
+    """The network's roads (grey), its busStops (dots), the stop chargers (squares, named), the depot
+    (``depot``: x, y [m], a triangle) and where buses reached the reserve (red crosses, ``stranded``:
+    x_m, y_m), in net coordinates [km]."""
     from matplotlib.collections import LineCollection
 
     fig = figure((9, 7))
@@ -252,10 +265,14 @@ def plot_network_map(roads, stops_xy: pd.DataFrame, charger_stops: dict, strande
         ax.annotate(cid, (c["x_m"].mean() / 1000.0, c["y_m"].mean() / 1000.0), xytext=(6, 6), textcoords="offset points",
                     fontsize=8, color="darkgreen")
         first = False
+    if depot is not None:
+        ax.plot(depot[0] / 1000.0, depot[1] / 1000.0, "^", color="black", ms=10, label="depot (where buses set off)")
     if stranded is not None and len(stranded) and {"x_m", "y_m"} <= set(stranded.columns):
         s = stranded.dropna(subset=["x_m", "y_m"])
         what = f"reserve ({100 * reserve_soc:.0f} %) reached" if reserve_soc is not None else "reserve reached"
         ax.plot(s["x_m"] / 1000.0, s["y_m"] / 1000.0, "x", color="tab:red", ms=8, mew=2, label=f"{what}: {len(s)} buses")
+    else:
+        ax.plot([], [], "x", color="tab:red", ms=8, mew=2, label="no bus reached the reserve")
     ax.autoscale()
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [km] (network coordinates)")
