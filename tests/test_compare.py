@@ -98,9 +98,9 @@ def test_a_run_compared_with_itself_differs_in_nothing(pair):
 def test_the_resolved_scenario_file_is_read_when_a_run_has_one(pair, tmp_path):
     """A run of `ebussim run` keeps run.toml (the resolved scenario) beside run.json: its keys are compared."""
     a, b = tmp_path / "a", tmp_path / "b"
-    for d, kwh in ((a, 240), (b, 320)):
+    for d, kwh, load in ((a, 240, "10"), (b, 320, "10.0")):  # 10 and 10.0 are the same value
         shutil.copytree(pair[0], d)
-        (d / "run.toml").write_text(f'[network]\nscenario = "x"\n\n[fleet]\nbattery_kwh = {kwh}\npassengers = 10\n')
+        (d / "run.toml").write_text(f'[network]\nscenario = "x"\n\n[fleet]\nbattery_kwh = {kwh}\npassengers = {load}\n')
     c = compare_runs([a, b])
     assert list(c.inputs.index) == ["fleet.battery_kwh"]
     assert list(c.inputs.loc["fleet.battery_kwh"]) == [240, 320]

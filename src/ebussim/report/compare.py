@@ -229,13 +229,18 @@ def run_names(folders) -> list[str]:
     return out
 
 
-def _differing(table: pd.DataFrame) -> pd.DataFrame:
-    def same(row):
-        vals = [json.dumps(v, sort_keys=True, default=str) if not (isinstance(v, float) and math.isnan(v)) else "null"
-                for v in row]
-        return len(set(vals)) == 1
+def _value_key(v) -> str:
+    """A value as text to compare: numbers by value (20 == 20.0), missing (None, NaN) alike."""
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "null"
+    if is_number(v):
+        return repr(float(v))
+    return json.dumps(v, sort_keys=True, default=str)
 
-    keep = [not same(row) for row in table.itertuples(index=False)]
+
+def _differing(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows whose values are not all the same."""
+    keep = [len({_value_key(v) for v in row}) > 1 for row in table.itertuples(index=False)]
     return table[keep]
 
 
