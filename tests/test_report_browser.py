@@ -31,6 +31,7 @@ window.addEventListener("load", function () {
   out.textContent = JSON.stringify({
     ids: Array.from(document.querySelectorAll("[id]")).map(function (e) { return e.id; }),
     images: Array.from(document.images).map(function (i) { return [i.complete, i.naturalWidth]; }),
+    sitePower: (document.getElementById("site-power") || {innerText: ""}).innerText,
     scrollWidth: document.documentElement.scrollWidth,
     innerWidth: window.innerWidth
   });
@@ -72,6 +73,7 @@ def test_the_report_in_a_browser(report, tmp_path):
     missing = {"soc-blocks", "soc-fleet", "energy-routes", "charger-occupancy", "site-power", "reserve-map", "cost",
                *RUN_SECTIONS} - set(seen["ids"])
     assert not missing, f"sections not found: {sorted(missing)}"
+    assert "depot" in seen["sitePower"] and "terminal_1" in seen["sitePower"]  # every site, the depot included
     assert len(seen["images"]) >= 6
     bad = [i for i, (complete, width) in enumerate(seen["images"]) if not (complete and width > 0)]
     assert not bad, f"images that did not load: {bad}"
