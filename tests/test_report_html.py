@@ -170,3 +170,20 @@ def test_waiting_from_the_stop_events_and_sessions_is_the_charger_banks_own(queu
     occ = cs.occupancy.set_index("charger")
     assert occ.loc["terminal_1", "waiting"].max() >= 1 and occ.loc["terminal_1", "plugged"].max() == 1
     assert occ.loc["depot", "plugged"].max() == 2
+
+
+def test_the_block_heat_map_holds_each_bins_lowest_soc_and_gaps_where_a_bus_was_not_simulated():
+    from ebussim.report.run_figures import soc_grid
+
+    t = np.arange(0.0, 600.0)
+    series = pd.DataFrame({"time_s": np.concatenate([t, t + 300.0]), "bus": ["a"] * 600 + ["b"] * 600,
+                           "soc": np.concatenate([1.0 - t / 6000.0, 0.8 - t / 6000.0])})
+    night = pd.DataFrame({"bus": ["a", "a"], "time_s": [900.0, 1500.0], "soc": [0.5, 1.0]})  # held until the next sample
+    buses, t0, grid = soc_grid(series, night, bin_s=300.0)
+    assert buses == ["a", "b"]
+    np.testing.assert_array_equal(t0, [0.0, 300.0, 600.0, 900.0, 1200.0, 1500.0])
+    np.testing.assert_allclose(grid[0, :2], [1.0 - 299 / 6000.0, 1.0 - 599 / 6000.0])
+    assert np.isnan(grid[0, 2])  # between its day and its night
+    np.testing.assert_allclose(grid[0, 3:], [0.5, 0.5, 1.0])
+    np.testing.assert_allclose(grid[1, 1:3], [0.8 - 299 / 6000.0, 0.8 - 599 / 6000.0])
+    assert np.isnan(grid[1, 0]) and np.isnan(grid[1, 3:]).all()

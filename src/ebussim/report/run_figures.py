@@ -94,12 +94,14 @@ def plot_soc_blocks(series, overnight_soc=None, *, reserve_soc: float | None = N
     cmap = mpl.colormaps["RdYlGn"]
     im = ax.imshow(grid * 100, aspect="auto", interpolation="nearest", cmap=cmap, norm=BoundaryNorm(levels, cmap.N),
                    extent=(t0[0] / 3600.0, (t0[-1] + bin_s) / 3600.0, n - 0.5, -0.5))
-    ax.set_yticks(np.arange(n))
-    ax.set_yticklabels(buses, fontsize=max(4.5, min(8.0, 400.0 / max(n, 1))))
+    every = max(1, int(np.ceil(n / 90)))  # at most ~90 labels: a city's fleet stays legible
+    rows = np.arange(0, n, every)
+    ax.set_yticks(rows)
+    ax.set_yticklabels([buses[i] for i in rows], fontsize=max(4.5, min(8.0, 400.0 / max(len(rows), 1))))
     if reserve_soc is not None:
         low = np.nanmin(grid, axis=1) < reserve_soc
-        for lab, bad in zip(ax.get_yticklabels(), low):
-            if bad:
+        for lab, i in zip(ax.get_yticklabels(), rows):
+            if low[i]:
                 lab.set_color("tab:red")
     time_axis(ax, t0[0], t0[-1] + bin_s)
     ax.set_ylabel("block (bus)")
