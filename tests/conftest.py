@@ -52,7 +52,7 @@ SUMO_USES = {
     "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
     "test_optimise_day_input.py": {"case_run", "th_run", "crate_run"},
     "test_report_browser.py": {"report"},
-    "test_report_html.py": {"day", "queue_run"},
+    "test_report_html.py": {"day", "queue_run", "test_a_run_stopped_before_any_trip_set_off_still_reports"},
     "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
@@ -89,6 +89,7 @@ SLOW = {
     "test_report_browser.py": {"*"},  # the case study's day (6-11 s) and headless Chromium (1-2 s a page)
     "test_report_html.py": {"day",  # 11 s (the case study's day through `ebussim simulate`, with its report)
                             "queue_run",  # 6 s (the case study's day with queues at its chargers)
+                            "test_a_run_stopped_before_any_trip_set_off_still_reports",  # 4-8 s (a SUMO start, a report)
                             "test_cli_report",  # 4.0 s (the report again, twice)
                             "test_the_cost_section_says_none_or_shows_the_optimiser_result"},  # 3.0 s
     "test_scenario_build.py": {"terre_haute",  # 14.6 s

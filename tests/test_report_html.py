@@ -187,3 +187,13 @@ def test_the_block_heat_map_holds_each_bins_lowest_soc_and_gaps_where_a_bus_was_
     np.testing.assert_allclose(grid[0, 3:], [0.5, 0.5, 1.0])
     np.testing.assert_allclose(grid[1, 1:3], [0.8 - 299 / 6000.0, 0.8 - 599 / 6000.0])
     assert np.isnan(grid[1, 0]) and np.isnan(grid[1, 3:]).all()
+
+
+def test_a_run_stopped_before_any_trip_set_off_still_reports(tmp_path):
+    """--end-s before the first departure: no trip has times or energy, no bus charged; every section is there."""
+    from ebussim.day import DayConfig, simulate_day
+
+    simulate_day(CASE, tmp_path / "run", DayConfig(end_s=19300.0))
+    out = write_run_report(tmp_path / "run")
+    ids = set(lhtml.fromstring(out.read_bytes()).xpath("//@id"))
+    assert set(RUN_SECTIONS) <= ids

@@ -219,8 +219,9 @@ def write_day_report(result, *, figures: bool = True, reserve_soc=None) -> tuple
     ``figures`` is False) and ``report.html`` in its run folder. Returns (figure paths, report path)."""
     from ebussim.report.day_figure import write_day_figures
 
+    report = write_run_report(result.folder)  # first: the page a user opens, whatever the PNGs do
     figs = write_day_figures(result, reserve_soc=reserve_soc) if figures else []
-    return figs, write_run_report(result.folder)
+    return figs, report
 
 
 def comparison_figures(cmp) -> list[tuple[str, object]]:

@@ -117,9 +117,12 @@ def plot_soc_blocks(series, overnight_soc=None, *, reserve_soc: float | None = N
 def route_energy(trips: pd.DataFrame) -> pd.DataFrame:
     """Per route, the complete revenue trips' km and kWh/km split: traction, auxiliaries, regeneration
     (what the battery took back, counted negative) and their sum, the needed kWh/km (at the terminals)."""
+    cols = ["distance_km", "traction_kwh", "auxiliary_kwh", "regen_kwh", "needed_kwh", "unmet_kwh"]
     t = trips[trips["complete"].astype(bool)] if "complete" in trips else trips
+    if not set(cols) <= set(t.columns):  # no trip got under way (a run stopped early): no energy columns
+        t = pd.DataFrame({"route_id": pd.Series(dtype=str), **{c: pd.Series(dtype=float) for c in cols}})
     g = t.groupby(t["route_id"].astype(str))
-    out = g[["distance_km", "traction_kwh", "auxiliary_kwh", "regen_kwh", "needed_kwh", "unmet_kwh"]].sum()
+    out = g[cols].sum()
     km = out["distance_km"].where(out["distance_km"] > 0)
     table = pd.DataFrame({
         "trips": g.size(), "distance_km": out["distance_km"],
