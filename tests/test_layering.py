@@ -1,6 +1,6 @@
 """The package's import structure, read from the source with ``ast`` (nothing is imported to check it).
 
-Data flows gtfs -> network -> schedule -> simulation -> day -> optimise -> report -> cli: a module may
+Data flows gtfs -> network -> schedule -> simulation -> day -> optimise -> report -> spec -> cli: a module may
 import its own layer, the layers before it and the core modules, never a layer after it. The core
 (the energy kernel, the catalogue, traces and their runners, errors, progress, ...) sits under every
 layer and imports only the core. ``validation/`` holds the test oracles: it may import any layer, and
@@ -20,7 +20,7 @@ import ebussim
 PACKAGE = Path(ebussim.__file__).resolve().parent
 
 #: The layers in data-flow order (a top-level module or subpackage of ebussim each).
-LAYERS = ("gtfs", "network", "schedule", "simulation", "day", "optimise", "report", "cli")
+LAYERS = ("gtfs", "network", "schedule", "simulation", "day", "optimise", "report", "spec", "cli")
 #: Modules any layer may import; they import only each other. (userfile and runfolder are leaf modules
 #: of the branches being merged with this one: listed so that the merge needs no change here.)
 CORE = frozenset({"constants", "errors", "progress", "geodesy", "sumo", "vehicle", "energy", "trace", "cycle",

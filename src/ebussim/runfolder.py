@@ -288,6 +288,38 @@ def signals_blocked():
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
+@contextlib.contextmanager
+def main_not_rerun():
+    """Start spawned child processes without re-running the caller's script in them.
+
+    A ``spawn`` child imports the parent's ``__main__`` again (as ``__mp_main__``) before it runs
+    its target, found through ``__main__.__spec__`` or ``__file__``. For a script without an
+    ``if __name__ == "__main__":`` guard that re-runs the whole script in the child, which there
+    tries to start a process itself and dies at once ("An attempt has been made to start a new
+    process before the current process has finished its bootstrapping phase"): the issue's
+    "simulation process ended (exit code 1)". ebussim's children run ebussim functions with
+    ebussim objects only and need nothing of ``__main__``, so while they start, ``__main__``
+    shows neither: the child then leaves it alone (multiprocessing's documented behaviour for an
+    interactive ``__main__``). Restored at once after the start.
+    """
+    import sys
+
+    main = sys.modules.get("__main__")
+    if main is None:
+        yield
+        return
+    saved = {k: main.__dict__[k] for k in ("__file__", "__spec__") if k in main.__dict__}
+    main.__dict__.pop("__file__", None)
+    main.__spec__ = None
+    try:
+        yield
+    finally:
+        main.__dict__.pop("__spec__", None)
+        main.__dict__.update(saved)
+        if "__spec__" not in saved:
+            main.__spec__ = None
+
+
 def child_signals(on_term=None) -> None:
     """First thing in a child process: SIGINT ignored (the terminal's Ctrl-C reaches the whole
     process group; the parent decides), SIGTERM calls ``on_term`` (or ends the process), then the
@@ -326,4 +358,4 @@ def stop_pool(pool, *, join_s: float) -> None:
 
 
 __all__ = ["stop_pool", "MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
-           "signals_blocked", "child_signals", "die_with_parent"]
+           "signals_blocked", "child_signals", "die_with_parent", "main_not_rerun"]

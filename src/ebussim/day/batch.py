@@ -287,11 +287,13 @@ def _pool(jobs, out_root: Path, workers: int):
     import concurrent.futures as cf
     import multiprocessing as mp
 
-    from ebussim.runfolder import signals_blocked, stop_pool
+    from ebussim.runfolder import main_not_rerun, signals_blocked, stop_pool
 
     pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_start)
     try:
-        with signals_blocked():  # workers start on the submits; they take over the signals themselves
+        # workers start on the submits; they take over the signals themselves, and do not re-run a
+        # caller's script that lacks the __main__ guard
+        with signals_blocked(), main_not_rerun():
             futs = {pool.submit(_pool_job, j, str(out_root / j.name)): j for j in jobs}
         for f in cf.as_completed(futs):
             yield _outcome(f, futs[f])

@@ -148,10 +148,10 @@ def raise_child_failure(info: dict, cfg, log_dir, what: str = "simulation"):
 def start_child(ctx, target, args):
     """Start a (daemonic) child process with SIGINT/SIGTERM held until it has installed its own
     handlers (:func:`child_start`), so a Ctrl-C cannot hit it half-way through its start."""
-    from ebussim.runfolder import signals_blocked
+    from ebussim.runfolder import main_not_rerun, signals_blocked
 
     proc = ctx.Process(target=target, args=args, daemon=True)
-    with signals_blocked():
+    with signals_blocked(), main_not_rerun():  # a caller's script without a __main__ guard is not re-run in it
         proc.start()
     return proc
 
