@@ -698,6 +698,48 @@ def _run_day(run, no_figures: bool) -> int:
     return 0
 
 
+def cmd_run(args) -> int:
+    """A scenario file end to end (ebussim.spec.run): build or reuse the network, simulate, tables,
+    figures, run.toml, report; a [sweep] runs every combination on a pool or Dask."""
+    from ebussim.progress import set_quiet
+    from ebussim.spec import RunSpec, run
+
+    if args.quiet:
+        set_quiet(True)  # the build's phases too, not only the simulation's
+    spec = RunSpec.from_toml(args.scenario)
+    _check_out_folder("--out", args.out)
+    if args.scheduler and not _SCHEDULER.match(args.scheduler):
+        raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address, e.g. tcp://host:8786")
+    r = run(spec, args.out, overwrite=args.overwrite, workers=args.workers, scheduler=args.scheduler,
+            progress=not args.quiet, notify=print)
+    _print_run(r)
+    return 0
+
+
+def _print_run(r) -> None:
+    """What `ebussim run` (and the demo) say about a RunResult."""
+    if r.sweep:
+        b = r.batch
+        t = r.summary
+        cols = [c for c in t.columns if c not in ("message", "start_utc", "end_utc", "wall_s", "trips", "trips_complete",
+                                                    "teleports", "buses_with_unmet", "overnight_kwh", "mean_delay_s")]
+        print(t[cols].to_string(index=False, float_format=lambda x: f"{x:.3f}"))
+        print(f"\n{len(t)} runs: {len(b.simulated)} simulated, {len(b.reused)} reused, {len(b.failed)} failed, in "
+              f"{b.wall_s:.1f} s; table -> {r.folder / 'runs.parquet'} (and runs.csv); each run's folder has its "
+              f"run.toml" + (f"; {len(r.figures)} figures (batch_*.png)" if r.figures else ""))
+        return
+    s = r.summary.iloc[0]
+    print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete; "
+          f"{s['revenue_kwh_per_km']:.3f} kWh/km needed on revenue trips; min SOC {100 * s['soc_min']:.1f} %; "
+          f"{s['stranded']} stranded below {100 * s['reserve_soc']:.0f} %; opportunity charging "
+          f"{s['opportunity_kwh']:.1f} kWh, overnight {s['overnight_kwh']:.1f} kWh")
+    for note in r.notes:
+        print(note)
+    print(f"run folder -> {r.folder}/ (run.toml: the resolved scenario; run.json, tables, series, figures/)")
+    if r.report is not None:
+        print(f"report -> {r.report}")
+
+
 def cmd_demo(args) -> int:
     """The Table 2 bus, fully loaded, on the standard bus cycles; then the case study's day in SUMO."""
     from ebussim.cycle import cycle_table
@@ -926,6 +968,18 @@ def build_parser() -> argparse.ArgumentParser:
     rr.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs")
     rr.add_argument("--quiet", action="store_true", help="no progress bar")
     rr.set_defaults(func=cmd_rerun)
+
+    ru = sub.add_parser("run", help="a scenario file (TOML) end to end: build (or reuse) the network, simulate, tables, "
+                                    "figures, report; a [sweep] runs every combination")
+    ru.add_argument("scenario", help="scenario file (.toml; see the README's Scenario files)")
+    ru.add_argument("--out", required=True, help="run folder (a sweep: the folder of its runs, runs.parquet and figures)")
+    ru.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it "
+                    "first (a sweep reuses its unchanged runs and runs the rest again without it)")
+    ru.add_argument("--workers", type=_number(1, 256, integer=True), default=None,
+                    help="a sweep's local worker processes (default: one per CPU)")
+    ru.add_argument("--scheduler", help="a sweep's runs on a Dask cluster: the scheduler's address (tcp://host:8786)")
+    ru.add_argument("--quiet", action="store_true", help="no progress bar")
+    ru.set_defaults(func=cmd_run)
     return p
 
 

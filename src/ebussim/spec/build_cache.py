@@ -101,8 +101,16 @@ def cached_build(feed, config, *, root=None) -> BuildInfo:
     try:
         base.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise ParameterError(f"build cache {base}: cannot create it ({e.strerror}); set EBUSSIM_BUILD_CACHE to a "
-                             "writable folder") from None
+        if root is not None or os.environ.get("EBUSSIM_BUILD_CACHE"):
+            raise ParameterError(f"build cache {base}: cannot create it ({e.strerror}); give a writable folder "
+                                 "(EBUSSIM_BUILD_CACHE)") from None
+        import tempfile
+        import warnings
+
+        fallback = Path(tempfile.gettempdir()) / "ebussim-builds"
+        warnings.warn(f"build cache {base}: cannot create it ({e.strerror}); building into {fallback} instead "
+                      "(set EBUSSIM_BUILD_CACHE to keep builds elsewhere)", stacklevel=2)
+        return cached_build(feed, config, root=fallback)
     tmp = base / f".building-{key[:16]}-{uuid.uuid4().hex[:8]}"
     t0 = time.perf_counter()
     try:

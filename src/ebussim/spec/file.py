@@ -310,7 +310,7 @@ def _label(v) -> str:
         v = Path(v).stem
     if isinstance(v, float) and v.is_integer():
         v = int(v)
-    text = re.sub(r"[^A-Za-z0-9._=+-]+", "-", str(v).replace(" ", "")).strip("-")
+    text = re.sub(r"[^A-Za-z0-9._=+-]+", "_", str(v).replace(" ", "")).strip("_")
     return text or "x"
 
 

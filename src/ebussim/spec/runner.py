@@ -53,6 +53,7 @@ class RunResult:
     notes: list = field(default_factory=list)
     batch: object = None  # the sweep's BatchResult
     optimised: object = None
+    day: object = None  # a single run's DayResult (ebussim.day.run)
 
     @property
     def sweep(self) -> bool:
@@ -74,7 +75,7 @@ def _spec(spec) -> RunSpec:
     raise ParameterError(f"spec: give a RunSpec or the path of a scenario file (.toml), not {type(spec).__name__}")
 
 
-def scenario_folder(spec: RunSpec, *, build_cache=None, builds: dict | None = None):
+def scenario_folder(spec: RunSpec, *, build_cache=None, builds: dict | None = None, notify=None):
     """The scenario folder a (single) run uses, and its BuildInfo (None for a given folder)."""
     from ebussim.spec.build_cache import build_key, cached_build
 
@@ -84,13 +85,15 @@ def scenario_folder(spec: RunSpec, *, build_cache=None, builds: dict | None = No
     if builds is not None and key in builds:
         return builds[key].folder, builds[key]
     info = cached_build(spec.network.feed, spec.network.build, root=build_cache)
+    if notify is not None:
+        notify(f"{spec.source or 'scenario'}: {info.describe()}")
     if builds is not None:
         builds[key] = info
     return info.folder, info
 
 
 def run(spec, out, *, overwrite: bool = False, workers: int | None = None, scheduler=None, progress: bool = True,
-        build_cache=None, figures: bool = True, report: bool = True) -> RunResult:
+        build_cache=None, figures: bool = True, report: bool = True, notify=None) -> RunResult:
     """Run a scenario file (a path or a :class:`RunSpec`) into ``out`` (see the module docs).
 
     overwrite : a single run's ``out`` may hold an earlier run (cleared first). A sweep's ``out``
@@ -98,22 +101,24 @@ def run(spec, out, *, overwrite: bool = False, workers: int | None = None, sched
     workers, scheduler : a sweep's process pool size, or a Dask scheduler address / Client
         (:func:`~ebussim.day.batch.run_many`).
     build_cache : where GTFS builds are kept (default :func:`~ebussim.spec.build_cache.cache_root`).
+    notify : called with a line of text for what the caller should hear at once (a build made or
+        reused, with its hash and build time); the command line prints it.
     """
     spec = _spec(spec)
     if spec.sweep:
         return _run_sweep(spec, Path(out), workers=workers, scheduler=scheduler, progress=progress,
-                          build_cache=build_cache, figures=figures)
+                          build_cache=build_cache, figures=figures, notify=notify)
     return _run_one(spec, Path(out), overwrite=overwrite, progress=progress, build_cache=build_cache,
-                    figures=figures, report=report)
+                    figures=figures, report=report, notify=notify)
 
 
-def _run_one(spec, out, *, overwrite, progress, build_cache, figures, report) -> RunResult:
+def _run_one(spec, out, *, overwrite, progress, build_cache, figures, report, notify) -> RunResult:
     from ebussim.day import simulate_day
     from ebussim.runfolder import RunFolder  # noqa: F401 (the folder's rules are simulate_day's)
     from ebussim.schedule.folder import read_scenario
 
     _check_out(out, overwrite)
-    folder, info = scenario_folder(spec, build_cache=build_cache)
+    folder, info = scenario_folder(spec, build_cache=build_cache, notify=notify)
     config = spec.day_config(stops=read_scenario(folder).stops if spec.chargers.charger else None)
     r = simulate_day(folder, out, config, overwrite=overwrite, progress=progress)
     write_run_toml(spec, out, info)
@@ -134,7 +139,7 @@ def _run_one(spec, out, *, overwrite, progress, build_cache, figures, report) ->
             notes.append(note)
     summary = pd.DataFrame([{"name": out.name, **{k: v for k, v in r.summary.items() if not isinstance(v, (dict, list))}}])
     return RunResult(out, spec, summary, r.trips, r.blocks, r.chargers, [info] if info else [], figs, page, notes,
-                     None, optimised)
+                     None, optimised, r)
 
 
 def _check_out(out: Path, overwrite: bool) -> None:
@@ -214,7 +219,7 @@ def _report(out: Path):
     return write_run_report(out), None
 
 
-def _run_sweep(spec, out, *, workers, scheduler, progress, build_cache, figures) -> RunResult:
+def _run_sweep(spec, out, *, workers, scheduler, progress, build_cache, figures, notify) -> RunResult:
     from ebussim.day.batch import Job, run_many
     from ebussim.schedule.folder import read_scenario
 
@@ -222,7 +227,7 @@ def _run_sweep(spec, out, *, workers, scheduler, progress, build_cache, figures)
     builds: dict = {}
     jobs, by_name = [], {}
     for name, one in runs:
-        folder, _ = scenario_folder(one, build_cache=build_cache, builds=builds)
+        folder, _ = scenario_folder(one, build_cache=build_cache, builds=builds, notify=notify)
         stops = read_scenario(folder).stops if one.chargers.charger else None
         jobs.append(Job(name, str(folder), one.day_config(stops=stops)))
         by_name[name] = one
