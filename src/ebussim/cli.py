@@ -768,30 +768,44 @@ def cmd_demo(args) -> int:
 
 
 def _demo_day(out) -> None:
-    """The reference case study's whole day in SUMO, next to the reference's results."""
-    import tempfile
-
-    from ebussim.day.reference import case_study_folder, run_case_study
+    """The reference case study's scenario file end to end (next to the reference's results), then
+    the same day with the charger at terminal 2 instead, compared; names the reports it wrote."""
+    from ebussim.day.reference import case_study_folder, compare
+    from ebussim.spec import run
+    from ebussim.spec.compare import comparison
 
     # The shipped copy, installed or in the checkout; a missing one is an install fault and fails the demo.
     shipped = case_study_folder()
-    print(f"\nThe reference case study's full day in SUMO ({shipped}: 5 buses, "
+    case, other = shipped / "case_study.toml", shipped / "layout_terminal_2.toml"
+    root = Path(out) if out else Path("ebussim-demo")
+    print(f"\nThe reference case study's full day in SUMO ({case}: 5 buses, "
           "18 round trips each, 120 kW at terminal 1, 30 kW overnight):")
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(out) if out else Path(tmp) / "case_study"
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            table, r = run_case_study(folder)
-        if out:
-            from ebussim.report.day_figure import write_day_figures
-
-            write_day_figures(r)
-    s = r.summary
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r = run(case, root / "case_study", overwrite=True, progress=False, notify=print)
+    s = r.summary.iloc[0]
     print(f"{s['trips_complete']} of {s['trips']} trips, {s['revenue_km']:.0f} km, {s['stranded']} stranded; "
           f"{s['steps']:,} SUMO steps with the energy core on every bus in {s['wall_s']:.1f} s")
-    print(table.to_string(float_format=lambda x: f"{x:.3f}"))
-    if out:
-        print(f"tables, series and SOC figures (the reference's Figure 6) -> {out}/")
+    print(compare(r.day).to_string(float_format=lambda x: f"{x:.3f}"))
+    print(f"\nTwo charger layouts: the same day with the 120 kW charger at terminal 2 (160 s layover) instead of "
+          f"terminal 1 (300 s) ({other.name}):")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        c = comparison([case, other], root, progress=False, notify=print)
+    rows = ["revenue_kwh_per_km", "soc_min", "stranded_buses", "opportunity_kwh", "stop_charger_sessions",
+            "overnight_kwh"]
+    print(c.results.loc[[k for k in rows if k in c.results.index]].to_string(float_format=lambda x: f"{x:.3f}"))
+    res = c.results
+    if {"soc_min", "opportunity_kwh"} <= set(res.index):
+        a, b = res.columns[:2]
+        fewer = "less" if res.at["opportunity_kwh", b] < res.at["opportunity_kwh", a] else "more"
+        print(f"At terminal 2 the buses charge {fewer} at the stop ({res.at['opportunity_kwh', b]:.0f} vs "
+              f"{res.at['opportunity_kwh', a]:.0f} kWh) and the day's lowest SOC is {100 * res.at['soc_min', b]:.1f} % "
+              f"instead of {100 * res.at['soc_min', a]:.1f} %; the energy per km hardly changes: where a charger "
+              "stands decides whether the batteries last, not what the buses use.")
+    print(f"\nreport of the case study (open this first): {r.report}")
+    print(f"comparison of the two layouts: {root / 'comparison' / 'comparison.html'}; run folders, tables, series "
+          f"and SOC figures (the reference's Figure 6) -> {root}/")
 
 
 def cmd_examples(args) -> int:
@@ -870,7 +884,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     d = sub.add_parser("demo", help="run the shipped examples: the reference bus on the standard cycles and "
                                     "the reference case study's full day in SUMO")
-    d.add_argument("--out", help="keep the case-study day's tables, series and SOC figures here")
+    d.add_argument("--out", help="folder for the case-study runs, their reports and the comparison "
+                   "(default: ebussim-demo/ in the current folder)")
     d.add_argument("--no-day", action="store_true", help="the cycles only, no SUMO run")
     d.set_defaults(func=cmd_demo)
 

@@ -10,18 +10,12 @@ inputs that differ (from each ``run.toml``) and the headline numbers of ``summar
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pandas as pd
 
 from ebussim.errors import ParameterError
 from ebussim.spec.file import RunSpec
-
-#: summary.json values shown side by side where the report layer's comparison is missing.
-HEADLINE = ("revenue_kwh_per_km", "revenue_traction_kwh", "revenue_auxiliary_kwh", "revenue_regen_kwh", "soc_min",
-            "stranded", "day_unmet_kwh", "opportunity_kwh", "overnight_kwh", "mean_delay_s")
-
 
 def _is_run(p: Path) -> bool:
     return p.is_dir() and (p / "run.json").is_file()
@@ -73,63 +67,26 @@ def resolve_runs(items, out, *, build_cache=None, progress: bool = True, notify=
     return folders
 
 
-def compare(items, out=None, *, build_cache=None, progress: bool = True, notify=None):
-    """Compare runs (run folders, scenario files or RunSpecs; see the module docs).
+def comparison(items, out=None, *, build_cache=None, progress: bool = True, notify=None):
+    """The report layer's :class:`~ebussim.report.compare.Comparison` of ``items`` (run folders,
+    scenario files or RunSpecs; scenario files are run first, see the module docs); ``out``:
+    its CSV, figures and ``comparison.html`` there, the scenario files' runs beside them."""
+    from ebussim.report.compare import compare_runs
 
-    Returns the report layer's comparison results (a DataFrame, one column per run) where this
-    version has :func:`ebussim.report.compare.compare_runs`, else the fallback table (the inputs
-    that differ, then the headline results), also written to ``out/comparison.csv``.
-    """
     folders = resolve_runs(items, out, build_cache=build_cache, progress=progress, notify=notify)
-    try:
-        from ebussim.report.compare import compare_runs
-    except ImportError:
-        compare_runs = None
-    if compare_runs is not None:
-        c = compare_runs(folders, out)
-        return c.results if hasattr(c, "results") else c
-    table = fallback_table(folders)
-    if out is not None:
-        Path(out).mkdir(parents=True, exist_ok=True)
-        table.to_csv(Path(out) / "comparison.csv")
-    return table
+    return compare_runs(folders, None if out is None else Path(out) / "comparison")
 
 
-def flat_inputs(folder) -> dict:
-    """A run's resolved inputs as ``key path -> value`` (from run.toml, else run.json's config)."""
-    from ebussim.spec.runner import read_run_toml
-
-    spec = read_run_toml(folder)
-    if spec is not None:
-        d = spec.to_dict(sweep=False)
-    else:
-        d = {"config": json.loads((Path(folder) / "run.json").read_text()).get("config", {})}
-    flat = {}
-
-    def walk(prefix, v):
-        if isinstance(v, dict):
-            for k, x in v.items():
-                walk(f"{prefix}.{k}" if prefix else str(k), x)
-        else:
-            flat[prefix] = json.dumps(v, sort_keys=True) if isinstance(v, (list, tuple)) else v
-    walk("", d)
-    return flat
+def compare(items, out=None, *, build_cache=None, progress: bool = True, notify=None) -> pd.DataFrame:
+    """Runs side by side as one DataFrame, one column per run: first the inputs that differ
+    (rows ``input: <key path>``, from each run's ``run.toml`` or ``run.json``), then the results
+    (kWh/km split, min SOC, stranded, unmet, charging per site, delay, cost when optimised).
+    ``items``: run folders, scenario files or RunSpecs (scenario files are run first into
+    ``out/<stem>/``; see the module docs); ``out/comparison/``: CSV, figures and comparison.html."""
+    c = comparison(items, out, build_cache=build_cache, progress=progress, notify=notify)
+    inputs = c.inputs.copy()
+    inputs.index = [f"input: {k}" for k in inputs.index]
+    return pd.concat([inputs.astype(object), c.results.astype(object)])
 
 
-def fallback_table(folders) -> pd.DataFrame:
-    """Inputs that differ (``input: <key path>`` rows), then the headline results, one column per run."""
-    names = [Path(f).name for f in folders]
-    inputs = [flat_inputs(f) for f in folders]
-    keys = list(dict.fromkeys(k for d in inputs for k in d))
-    rows = {}
-    for k in keys:
-        vals = [d.get(k) for d in inputs]
-        if len({json.dumps(v, sort_keys=True, default=str) for v in vals}) > 1:
-            rows[f"input: {k}"] = vals
-    for k in HEADLINE:
-        vals = [json.loads((Path(f) / "summary.json").read_text()).get(k) for f in folders]
-        rows[k] = vals
-    return pd.DataFrame.from_dict(rows, orient="index", columns=names)
-
-
-__all__ = ["compare", "resolve_runs", "flat_inputs", "fallback_table"]
+__all__ = ["compare", "comparison", "resolve_runs"]

@@ -212,10 +212,8 @@ def _optimise_settings(spec: RunSpec):
 
 
 def _report(out: Path):
-    try:
-        from ebussim.report.html import write_run_report
-    except ImportError:
-        return None, None
+    from ebussim.report.html import write_run_report
+
     return write_run_report(out), None
 
 
