@@ -278,12 +278,15 @@ class RunSpec:
         if not self.sweep:
             return [("run", single)]
         keys = [k for k, _ in self.sweep]
-        out = []
-        width = len(str(math.prod(len(vs) for _, vs in self.sweep)))
+        out, seen = [], set()
         for i, combo in enumerate(itertools.product(*(vs for _, vs in self.sweep)), 1):
-            parts = [f"{k.split('.', 1)[1]}={_label(v)}" for k, v in zip(keys, combo)]
-            name = f"{i:0{width}d}_" + "_".join(parts)
-            out.append((name[:120], single.with_values(dict(zip(keys, combo)))))
+            # named by its values only, so a run keeps its name (and its folder, and is reused) when the
+            # grid grows around it; an index only where two labels coincide
+            name = "_".join(f"{k.split('.', 1)[1]}={_label(v)}" for k, v in zip(keys, combo))[:120]
+            if name.lower() in seen:
+                name = f"{name[:112]}_{i}"
+            seen.add(name.lower())
+            out.append((name, single.with_values(dict(zip(keys, combo)))))
         return out
 
     def day_config(self, stops=None):
