@@ -58,6 +58,7 @@ SUMO_USES = {
                         "test_a_failing_tool_names_itself_its_exit_code_and_its_stderr"},
     "test_simulate_options.py": {"runs", "test_rerun_uses_the_copied_vehicle_file"},
     "test_sumo_crosscheck.py": {"*"},
+    "test_run_spec.py": {"*"},
     "test_traffic.py": {"grid"},
 }
 
@@ -68,7 +69,12 @@ SLOW = {
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
-    "test_cli.py": {"test_demo_runs"},  # 5.7 s
+    "test_cli.py": {"test_demo_runs"},  # 45 s (the cycles, the case study run, the second layout, the comparison)
+    "test_run_spec.py": {"test_the_case_study_file_runs_and_an_unchanged_build_is_reused",  # 12 s
+                         "test_two_files_that_differ_in_one_value_differ_in_exactly_that_input",  # 13 s
+                         "test_a_killed_sweep_rerun_simulates_exactly_the_remaining_runs",  # 16 s
+                         "test_a_sweep_of_eight_on_dask_gives_the_pool_s_table",  # 40-60 s
+                         "test_a_script_without_a_main_guard_runs"},
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s

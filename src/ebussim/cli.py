@@ -772,7 +772,7 @@ def _demo_day(out) -> None:
     the same day with the charger at terminal 2 instead, compared; names the reports it wrote."""
     from ebussim.day.reference import case_study_folder, compare
     from ebussim.spec import run
-    from ebussim.spec.compare import comparison
+    from ebussim.spec.comparison import comparison
 
     # The shipped copy, installed or in the checkout; a missing one is an install fault and fails the demo.
     shipped = case_study_folder()

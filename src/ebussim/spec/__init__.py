@@ -20,7 +20,7 @@ def __getattr__(name):
 
         return getattr(_run, name)
     if name == "compare":
-        from ebussim.spec.compare import compare
+        from ebussim.spec.comparison import compare
 
         return compare
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
