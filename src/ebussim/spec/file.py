@@ -55,15 +55,15 @@ KEYS = {
     "simulation": ("seed", "end_s"),
     "chargers": ("file", "charger"),
 }
-#: Keys of ``[optimise]`` when the day-based optimiser's settings class
-#: (``ebussim.optimise.block_plan.BlockPlanSettings``) is not installed; with it, its fields are
-#: the keys (and each value is checked by it). ``verify``, ``rounds`` and ``seeds`` are the
-#: verification in traffic's (simulate the K cheapest layouts, feedback rounds, traffic seeds).
-OPTIMISE_KEYS_FALLBACK = ("battery_kwh_options", "max_battery_kwh", "power_kw_options", "max_points", "candidates",
-                          "max_candidates", "reserve_soc", "soc_start", "quantile", "dod_options",
-                          "timetable_extension_s", "variants", "seed", "workers", "exact", "exact_time_limit_s",
-                          "prices", "keep")
-LOOP_KEYS = ("verify", "rounds", "seeds")
+#: Keys of ``[optimise]``: the fields of the day-based optimiser's settings,
+#: ``ebussim.optimise.closed_loop.ClosedLoopSettings`` (the closed loop of issue 13: plan on the
+#: simulated day, verify the K cheapest layouts in traffic, feed back, R rounds, N traffic seeds),
+#: which also checks each value; where this version has no such class, these names are accepted
+#: and kept in ``run.toml``, and the run says nothing was optimised.
+OPTIMISE_KEYS_FALLBACK = ("verify", "rounds", "seeds", "battery_kwh_options", "power_kw_options", "prices", "variants",
+                          "seed", "exact", "exact_time_limit_s", "quantile", "max_battery_kwh", "workers", "scheduler")
+#: Settings fields that are not the scenario's (how the command shows its progress).
+_NOT_OPTIMISE_KEYS = ("progress",)
 #: Keys whose values are paths (relative to the TOML file).
 PATH_KEYS = {("network", "scenario"), ("network", "feed"), ("network", "osm"), ("network", "dem"),
              ("fleet", "vehicle_files"), ("chargers", "file"), ("optimise", "prices")}
@@ -613,17 +613,19 @@ def _check_charger_records(items, where, problems, known, file) -> bool:
 
 def optimise_keys() -> tuple:
     """The keys ``[optimise]`` takes (see :data:`OPTIMISE_KEYS_FALLBACK`)."""
-    cls = _settings_class()
-    names = tuple(f.name for f in dataclasses.fields(cls)) if cls is not None else OPTIMISE_KEYS_FALLBACK
-    return names + LOOP_KEYS
+    cls = settings_class()
+    if cls is None:
+        return OPTIMISE_KEYS_FALLBACK
+    return tuple(f.name for f in dataclasses.fields(cls) if f.name not in _NOT_OPTIMISE_KEYS)
 
 
-def _settings_class():
+def settings_class():
+    """The day-based optimiser's settings class, or None where this version has none."""
     try:
-        from ebussim.optimise.block_plan import BlockPlanSettings
+        from ebussim.optimise.closed_loop import ClosedLoopSettings
     except ImportError:
         return None
-    return BlockPlanSettings
+    return ClosedLoopSettings
 
 
 def _optimise(s, base: Path, problems):
@@ -632,7 +634,7 @@ def _optimise(s, base: Path, problems):
         return None
     known = optimise_keys()
     out = {}
-    cls = _settings_class()
+    cls = settings_class()
     for k, v in s.items():
         if k not in known:
             _unknown("optimise", k, known, problems)
@@ -643,11 +645,7 @@ def _optimise(s, base: Path, problems):
             v = _path(v, base, "optimise.prices", problems, folder=False)
             if v is None:
                 continue
-        if k in LOOP_KEYS:
-            if not (isinstance(v, int) and not isinstance(v, bool) and v >= (0 if k == "rounds" else 1)):
-                problems.append((f"optimise.{k}", f"{v!r}: give a whole number >= {0 if k == 'rounds' else 1}"))
-                continue
-        elif cls is not None:
+        if cls is not None:
             try:
                 cls(**{k: tuple(v) if isinstance(v, list) else v})
             except EbussimError as e:

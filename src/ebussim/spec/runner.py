@@ -130,7 +130,7 @@ def _run_one(spec, out, *, overwrite, progress, build_cache, figures, report, no
         figs = write_day_figures(r, reserve_soc=r.summary["reserve_soc"])
     optimised = None
     if spec.optimise is not None:
-        optimised, note = _optimise(spec, out)
+        optimised, note = _optimise(spec, out, progress)
         notes.append(note)
     page = None
     if report:
@@ -175,40 +175,23 @@ def write_run_toml(spec: RunSpec, out: Path, info=None, *, name: str = RUN_TOML,
     return path
 
 
-def _optimise(spec: RunSpec, out: Path):
-    """The hook for ``[optimise]``: the day-based optimiser on the run, into ``out/optimise/``."""
-    try:
-        from ebussim.optimise.closed_loop import optimise_day  # issue 13's optimiser, where this version has it
-    except ImportError:
+def _optimise(spec: RunSpec, out: Path, progress: bool):
+    """``[optimise]``: the day-based optimiser's closed loop on this run, into ``out/optimise/``
+    (where the report finds it)."""
+    from ebussim.spec.file import settings_class
+
+    cls = settings_class()
+    if cls is None:
         note = ("[optimise]: the day-based optimiser (ebussim.optimise.closed_loop) is not in this version; the "
                 "settings are kept in run.toml and nothing was optimised")
         warnings.warn(note, stacklevel=3)
         return None, note
-    settings = _optimise_settings(spec)
+    from ebussim.optimise.closed_loop import optimise_day
+
+    settings = cls(**dict(spec.optimise), progress=progress)
     result = optimise_day([out], settings, out / "optimise")
-    return result, f"optimised into {out / 'optimise'}"
-
-
-def _optimise_settings(spec: RunSpec):
-    """[optimise] as the optimiser's settings object (its own settings class checks the values)."""
-    import dataclasses
-
-    d = dict(spec.optimise)
-    try:
-        from ebussim.optimise.closed_loop import LoopSettings  # noqa: F401
-    except ImportError:
-        LoopSettings = None
-    from ebussim.optimise.block_plan import BlockPlanSettings
-
-    loop = {k: d.pop(k) for k in ("verify", "rounds", "seeds") if k in d}
-    plan = BlockPlanSettings(**d)
-    if LoopSettings is None:
-        return plan
-    names = {f.name for f in dataclasses.fields(LoopSettings)}
-    extra = {k: v for k, v in loop.items() if k in names}
-    if "plan" in names:
-        return LoopSettings(plan=plan, **extra)
-    return LoopSettings(**{**{k: v for k, v in dataclasses.asdict(plan).items() if k in names}, **extra})
+    answer = result.summary.get("answer") if isinstance(result.summary, dict) else None
+    return result, f"optimised into {out / 'optimise'}/" + (f" (answer: {answer})" if answer else "")
 
 
 def _report(out: Path):
