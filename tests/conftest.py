@@ -35,6 +35,7 @@ SUMO_USES = {
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
+    "test_compare.py": {"pair"},
     "test_coupled.py": {"test_coupled_run_on_the_israel_example"},
     "test_day.py": {"th_morning", "th_traffic", "test_reserve_reached_is_reported_and_the_run_goes_on",
                     "test_per_trip_energy_matches_sumos_battery_device",
@@ -50,6 +51,8 @@ SUMO_USES = {
     "test_network_osm.py": {"build_and_progress", "test_elevation_reaches_the_osm_nodes"},
     "test_network_shapes.py": {"israel_build", "th_build", "cross", "test_flat_network_is_noted"},
     "test_optimise_day_input.py": {"case_run", "th_run", "crate_run"},
+    "test_report_browser.py": {"report"},
+    "test_report_html.py": {"day"},
     "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
@@ -75,6 +78,7 @@ SLOW = {
                          "test_a_killed_sweep_rerun_simulates_exactly_the_remaining_runs",  # 16 s
                          "test_a_sweep_of_eight_on_dask_gives_the_pool_s_table",  # 40-60 s
                          "test_a_script_without_a_main_guard_runs"},
+    "test_compare.py": {"pair"},  # 6.2 s (two mornings of the case study)
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s
@@ -88,6 +92,10 @@ SLOW = {
                                    "th_run",  # 11.7 s
                                    "crate_run"},  # 9 s
     "test_optimise_exact.py": {"default_case"},  # 3.5 s
+    "test_report_browser.py": {"*"},  # the case study's day (6-11 s) and headless Chromium (1-2 s a page)
+    "test_report_html.py": {"day",  # 11 s (the case study's day through `ebussim simulate`, with its report)
+                            "test_cli_report",  # 4.0 s (the report again, twice)
+                            "test_the_cost_section_says_none_or_shows_the_optimiser_result"},  # 3.0 s
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)

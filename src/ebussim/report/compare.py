@@ -4,12 +4,17 @@
 holds one simulate run folder, e.g. of ``ebussim run``, is read through it) into a :class:`Comparison`:
 
 ``inputs``
-    One row per input key path (``config.ambient_c``, ``vehicles.byd_k9.parameters.battery_capacity_kwh``,
-    ...) whose value differs between the runs, one column per run. The inputs are the run's resolved
-    scenario file (``run.toml``) when it has one, else its ``run.json``: the DayConfig, the vehicles
-    with their parameter values, the scenario's source and the SHA-256 of its copied files, and the
-    chargers file's content (its SHA-256 of the canonical JSON, and each charger's fields). A key a run
-    lacks shows as empty. ``all_inputs`` holds every key.
+    One row per input key path (``config.ambient_c``, ``chargers.0.power_kw``, ...) whose value differs
+    between the runs, one column per run. The inputs are the run's resolved scenario file
+    (``run.toml``) when it has one, else what its ``run.json`` says it was given: the DayConfig, the
+    scenario's source and the SHA-256 of its copied files, the chargers file's content (the SHA-256 of
+    its canonical JSON, and each charger's fields), the vehicles and their bus counts, the vehicle
+    files' hashes and the software versions. A key a run lacks shows as empty. ``all_inputs`` holds
+    every key.
+``resolved``
+    The values those inputs resolved to where they differ: each vehicle's parameters as used (after
+    ``battery_kwh``) and its load; one input can move several of them (a battery size moves the
+    capacity and the mass), so they are kept apart from ``inputs``.
 ``results``
     One row per result (units in the names), one column per run: kWh/km needed and its split into
     traction, auxiliaries and regeneration (complete revenue trips, at the battery terminals: needed =
@@ -19,7 +24,7 @@ holds one simulate run folder, e.g. of ``ebussim run``, is read through it) into
     holds an ``optimise`` result (its ``summary.json``; ``cost.*`` rows, absent otherwise).
 
 With ``out``, :func:`compare_runs` writes ``comparison.csv`` (results), ``inputs.csv`` (the differing
-inputs), ``figures/compare_*.png`` and ``comparison.html`` (:func:`ebussim.report.html.write_comparison_report`).
+inputs), ``resolved.csv`` (the differing resolved values), ``figures/compare_*.png`` and ``comparison.html`` (:func:`ebussim.report.html.write_comparison_report`).
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -35,12 +41,13 @@ import pandas as pd
 
 from ebussim.day.folder import RunRecord, read_run
 from ebussim.errors import ParameterError
+from ebussim.progress import Progress
 from ebussim.runfolder import read_status
 
 RUN_TOML = "run.toml"
 OPTIMISE_SUMMARY = "summary.json"
 #: run.json keys that are not inputs of the day (when it ran, the file's own layout and paths).
-_NOT_INPUTS = {"format", "created_utc", "status_file", "command", "inputs", "vehicle_files"}
+_NOT_INPUTS = {"format", "created_utc", "status_file", "command", "inputs"}
 
 
 @dataclass(frozen=True)
@@ -52,6 +59,7 @@ class Comparison:
     inputs: pd.DataFrame
     results: pd.DataFrame
     all_inputs: pd.DataFrame
+    resolved: pd.DataFrame = field(default_factory=pd.DataFrame)
     fleet_soc: pd.DataFrame = field(default_factory=pd.DataFrame)  # run, time_s, soc_min (fleet's lowest per 5 min)
     sites: dict = field(default_factory=dict)  # run name -> ChargingSites
     out: Path | None = None
@@ -119,27 +127,47 @@ def run_inputs(run: RunRecord, toml_path: Path | None = None) -> dict:
     out["chargers.sha256"] = _sha256_json(content) if content else None
     if content:
         out.update(flatten(content.get("chargers", content) if isinstance(content, dict) else content, "chargers"))
-    out.update(flatten(run.vehicles, "vehicles"))
+    # the vehicles as the scenario's vTypes or --vehicle chose them (their values as used: run_resolved)
+    out.update({f"vehicles.{vid}.buses": v.get("buses") for vid, v in run.vehicles.items()})
     out.update(flatten({k: v for k, v in rec.items()
                         if k not in _NOT_INPUTS | {"scenario", "config", "chargers", "vehicles"}}))
     return out
 
 
-def _optimise_summary(folder: Path) -> dict | None:
-    """The optimiser's summary.json inside a run folder (``optimise/`` or any subfolder of an optimise run)."""
-    candidates = [folder / "optimise"] + [d for d in sorted(folder.iterdir()) if d.is_dir()]
-    for d in candidates:
-        st = read_status(d) if d.is_dir() else None
-        f = d / OPTIMISE_SUMMARY
-        if f.is_file() and (d.name == "optimise" or (st is not None and st.get("command") == "optimise")):
-            try:
-                return json.loads(f.read_text(encoding="utf-8"))
-            except (OSError, ValueError):
-                return None
+def run_resolved(run: RunRecord) -> dict:
+    """The values a run's inputs resolved to (``run.json``'s vehicles as used: parameters after
+    ``battery_kwh``, the load), as flat key paths: they follow from the inputs, so a change of one input
+    can move several of them."""
+    return flatten({vid: {k: v for k, v in d.items() if k != "buses"} for vid, d in run.vehicles.items()}, "vehicles")
+
+
+def optimise_folder(folder) -> Path | None:
+    """The optimiser result a run folder holds: its ``optimise/`` subfolder, or a subfolder that is a run
+    of ``ebussim optimise``, with a ``summary.json``; None when it holds none."""
+    folder = Path(folder)
+    for d in [folder / "optimise"] + [d for d in sorted(folder.iterdir()) if d.is_dir() and d.name != "optimise"]:
+        if not (d / OPTIMISE_SUMMARY).is_file():
+            continue
+        st = read_status(d)
+        if d.name == "optimise" or (st is not None and st.get("command") == "optimise"):
+            return d
     return None
 
 
-def _is_number(v) -> bool:
+def optimise_summary(folder) -> dict | None:
+    """The ``summary.json`` of :func:`optimise_folder` (None: no result, or an unreadable one, with a warning)."""
+    d = optimise_folder(folder)
+    if d is None:
+        return None
+    try:
+        return json.loads((d / OPTIMISE_SUMMARY).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:
+        warnings.warn(f"{d / OPTIMISE_SUMMARY}: unreadable ({e}); the run's cost is left out")
+        return None
+
+
+def is_number(v) -> bool:
+    """A plain number (not a bool): what a results table can hold."""
     return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
 
 
@@ -177,10 +205,10 @@ def run_results(run: RunRecord, sites) -> dict:
     for r in st.itertuples(index=False):
         for k in ("sessions", "buses_waited", "wait_h", "energy_grid_kwh", "peak_grid_kw"):
             out[f"site.{r.site}.{k}"] = getattr(r, k)
-    cost = _optimise_summary(run.folder)
+    cost = optimise_summary(run.folder)
     if cost:
         for k, v in cost.items():
-            if _is_number(v) and ("eur" in k or k in ("feasible", "variants")):
+            if is_number(v) and ("eur" in k or k in ("feasible", "variants")):
                 out[f"cost.{k}"] = v
     return out
 
@@ -188,12 +216,11 @@ def run_results(run: RunRecord, sites) -> dict:
 def run_names(folders) -> list[str]:
     """Column names: each folder's name, its parents' names added until they are unique."""
     paths = [Path(f).resolve() for f in folders]
+    distinct = list(dict.fromkeys(paths))
     depth = 1
-    while True:
-        names = ["/".join(p.parts[-depth:]) for p in paths]
-        if len(set(names)) == len(names) or depth > max(len(p.parts) for p in paths):
-            break
+    while len({"/".join(p.parts[-depth:]) for p in distinct}) < len(distinct) and depth < max(len(p.parts) for p in paths):
         depth += 1
+    names = ["/".join(p.parts[-depth:]) for p in paths]
     seen = {}
     out = []
     for n in names:  # the same folder given twice
@@ -212,13 +239,34 @@ def _differing(table: pd.DataFrame) -> pd.DataFrame:
     return table[keep]
 
 
-def compare_runs(folders, out=None) -> Comparison:
-    """Read the run folders and put them side by side (see the module docs); with ``out`` write the
-    CSV tables, figures and ``comparison.html`` there."""
+def _table(per_run: dict, names, index_name: str) -> pd.DataFrame:
+    keys = list(dict.fromkeys(k for d in per_run.values() for k in d))
+    return pd.DataFrame({n: [per_run[n].get(k) for k in keys] for n in names}, index=pd.Index(keys, name=index_name),
+                        dtype=object)
+
+
+def _read_one(name, given: Path, inputs, resolved, results, env, sites) -> None:
+    """One run's inputs, resolved values, charging sites, results and fleet SOC envelope, into the dicts."""
     from ebussim.report.charging_sites import charging_sites
     from ebussim.report.run_figures import soc_grid
     from ebussim.simulation.series import series_chunks
 
+    day = day_folder(given)
+    run = read_run(day)
+    toml = next((p for p in (given / RUN_TOML, day / RUN_TOML) if p.is_file()), None)
+    inputs[name] = run_inputs(run, toml)
+    resolved[name] = run_resolved(run)
+    cs = sites[name] = charging_sites(run)
+    results[name] = run_results(run, cs)
+    series = pd.concat([pd.read_parquet(f, columns=["time_s", "bus", "soc"]) for f in series_chunks(day)],
+                       ignore_index=True)
+    _, t0, grid = soc_grid(series)
+    env.append(pd.DataFrame({"run": name, "time_s": t0, "soc_min": np.nanmin(grid, axis=0)}))
+
+
+def compare_runs(folders, out=None) -> Comparison:
+    """Read the run folders and put them side by side (see the module docs); with ``out`` write the
+    CSV tables, figures and ``comparison.html`` there."""
     folders = [Path(f) for f in folders]
     if len(folders) < 2:
         raise ParameterError(f"compare: give at least two run folders to compare (got {len(folders)})")
@@ -227,26 +275,17 @@ def compare_runs(folders, out=None) -> Comparison:
         if out.exists() and not out.is_dir():
             raise ParameterError(f"{out}: is a file; give a folder for the comparison (--out DIR)")
     names = run_names(folders)
-    inputs, results, env, sites = {}, {}, [], {}
-    for name, given in zip(names, folders):
-        day = day_folder(given)
-        run = read_run(day)
-        toml = next((p for p in (given / RUN_TOML, day / RUN_TOML) if p.is_file()), None)
-        inputs[name] = run_inputs(run, toml)
-        cs = charging_sites(run)
-        sites[name] = cs
-        results[name] = run_results(run, cs)
-        series = pd.concat([pd.read_parquet(f, columns=["time_s", "bus", "soc"]) for f in series_chunks(day)],
-                           ignore_index=True)
-        _, t0, grid = soc_grid(series)
-        env.append(pd.DataFrame({"run": name, "time_s": t0, "soc_min": np.nanmin(grid, axis=0)}))
-    keys = list(dict.fromkeys(k for d in inputs.values() for k in d))
-    all_inputs = pd.DataFrame({n: [inputs[n].get(k) for k in keys] for n in names}, index=pd.Index(keys, name="input"),
-                              dtype=object)
+    inputs, resolved, results, env, sites = {}, {}, {}, [], {}
+    with Progress("comparing", total=len(folders), unit="runs") as bar:
+        for k, (name, given) in enumerate(zip(names, folders)):
+            bar.update(k, note=name)
+            _read_one(name, given, inputs, resolved, results, env, sites)
+        bar.update(len(folders))
+    all_inputs = _table(inputs, names, "input")
     rkeys = list(dict.fromkeys(k for d in results.values() for k in d))
     res = pd.DataFrame({n: [results[n].get(k, np.nan) for k in rkeys] for n in names}, index=pd.Index(rkeys, name="result"))
     cmp = Comparison(tuple(names), tuple(folders), _differing(all_inputs), res, all_inputs,
-                     pd.concat(env, ignore_index=True), sites, out)
+                     _differing(_table(resolved, names, "resolved")), pd.concat(env, ignore_index=True), sites, out)
     if out is not None:
         write_comparison(cmp, out)
     return cmp
@@ -260,5 +299,6 @@ def write_comparison(cmp: Comparison, out) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     cmp.results.to_csv(out / "comparison.csv")
     cmp.inputs.to_csv(out / "inputs.csv")
+    cmp.resolved.to_csv(out / "resolved.csv")
     html = write_comparison_report(cmp, out, figures_dir=out / "figures")
-    return [out / "comparison.csv", out / "inputs.csv", html]
+    return [out / "comparison.csv", out / "inputs.csv", out / "resolved.csv", html]
