@@ -15,7 +15,7 @@ def test_demo_runs(capsys, tmp_path):
     assert (tmp_path / "day" / "case_study" / "figures" / "soc_B1.png").is_file()
     # the scenario file ran end to end, the two layouts were compared, and the reports are named
     assert (tmp_path / "day" / "case_study" / "run.toml").is_file() and "report of the case study" in out
-    assert (tmp_path / "day" / "comparison" / "comparison.html").is_file() and "layout_terminal_2" in out
+    assert (tmp_path / "day" / "comparison.html").is_file() and "layout_terminal_2" in out
     assert main(["demo", "--no-day"]) == 0
     assert "180 of 180" not in capsys.readouterr().out
 

@@ -79,7 +79,7 @@ def test_two_files_that_differ_in_one_value_differ_in_exactly_that_input(tmp_pat
     assert inputs == ["input: fleet.battery_kwh"]
     assert list(table.loc["input: fleet.battery_kwh"]) == [250.0, 400.0]
     assert table.loc["soc_min", "small"] < table.loc["soc_min", "large"]  # the same energy from a smaller pack
-    assert (tmp_path / "cmp" / "comparison" / "comparison.html").is_file()
+    assert (tmp_path / "cmp" / "comparison.html").is_file()
     # given again, the scenario files' runs are reused (their run.toml is the same resolved scenario)
     said = []
     compare([a, b], tmp_path / "cmp", progress=False, notify=said.append)
@@ -162,3 +162,17 @@ def test_a_script_without_a_main_guard_runs(tmp_path):
     assert r.returncode == 0, r.stderr[-3000:]
     assert r.stdout.count("one ") == 1 and "many ['complete', 'complete']" in r.stdout  # the script ran once
     assert (tmp_path / "one" / "run.toml").is_file()
+
+
+def test_cli_run_prints_the_day_refuses_an_earlier_run_and_overwrites_it(tmp_path, capsys):
+    from ebussim.cli import main
+
+    toml = tmp_path / "israel.toml"
+    toml.write_text(f'title = "one bus"\n[network]\nscenario = "{ISRAEL}"\n[fleet]\nvehicle = "byd_k9"\n')
+    out = tmp_path / "run"
+    assert main(["run", str(toml), "--out", str(out), "--quiet"]) == 0
+    text = capsys.readouterr().out
+    assert "1 buses, 1 of 1 trips complete" in text and f"report -> {out / 'report.html'}" in text
+    assert main(["run", str(toml), "--out", str(out), "--quiet"]) == 2
+    assert "pass --overwrite" in capsys.readouterr().err
+    assert main(["run", str(toml), "--out", str(out), "--quiet", "--overwrite"]) == 0

@@ -254,3 +254,16 @@ def test_spec_error_survives_pickling():  # a sweep's job process sends its erro
     back = pickle.loads(pickle.dumps(e))
     assert back.problems == e.problems and str(back) == str(e)
     assert json.dumps(back.problems)
+
+
+def test_a_run_spec_is_frozen_and_pickles():
+    import pickle
+
+    s = RunSpec.from_dict({"network": {"scenario": str(ISRAEL)},
+                           "chargers": {"charger": [{"id": "t1", "stop_ids": ["T1"], "power_kw": 150}]},
+                           "optimise": {"verify": 2}})
+    assert pickle.loads(pickle.dumps(s)) == s
+    with pytest.raises(TypeError, match="frozen"):
+        s.optimise["verify"] = 5
+    with pytest.raises(TypeError, match="frozen"):
+        s.chargers.charger[0]["power_kw"] = 1

@@ -791,7 +791,7 @@ def _demo_day(out) -> None:
           f"terminal 1 (300 s) ({other.name}):")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        c = comparison([case, other], root, progress=False, notify=print)
+        c = comparison([case, other], root, progress=False, notify=print)  # the runs in root/<stem>/, the page in root
     rows = ["revenue_kwh_per_km", "soc_min", "stranded_buses", "opportunity_kwh", "stop_charger_sessions",
             "overnight_kwh"]
     print(c.results.loc[[k for k in rows if k in c.results.index]].to_string(float_format=lambda x: f"{x:.3f}"))
@@ -804,7 +804,7 @@ def _demo_day(out) -> None:
               f"instead of {100 * res.at['soc_min', a]:.1f} %; the energy per km hardly changes: where a charger "
               "stands decides whether the batteries last, not what the buses use.")
     print(f"\nreport of the case study (open this first): {r.report}")
-    print(f"comparison of the two layouts: {root / 'comparison' / 'comparison.html'}; run folders, tables, series "
+    print(f"comparison of the two layouts: {root / 'comparison.html'}; run folders, tables, series "
           f"and SOC figures (the reference's Figure 6) -> {root}/")
 
 

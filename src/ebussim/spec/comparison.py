@@ -45,6 +45,8 @@ def resolve_runs(items, out, *, build_cache=None, progress: bool = True, notify=
         if out is None:
             raise ParameterError("compare: scenario files are run first; give --out for their run folders")
         stem = Path(spec.source).stem if spec.source else f"run{k + 1}"
+        if stem in ("figures", "comparison", "inputs"):  # names of the comparison's own outputs in out
+            stem = f"run_{stem}"
         name = stem
         i = 2
         while name in names:
@@ -70,11 +72,13 @@ def resolve_runs(items, out, *, build_cache=None, progress: bool = True, notify=
 def comparison(items, out=None, *, build_cache=None, progress: bool = True, notify=None):
     """The report layer's :class:`~ebussim.report.compare.Comparison` of ``items`` (run folders,
     scenario files or RunSpecs; scenario files are run first, see the module docs); ``out``:
-    its CSV, figures and ``comparison.html`` there, the scenario files' runs beside them."""
+    its CSV, figures and ``comparison.html`` there, the scenario files' runs in ``out/<stem>/``.
+    Given only run folders it is ``compare_runs(folders, out)``, so ``ebussim compare`` can call
+    it for run folders and scenario files alike."""
     from ebussim.report.compare import compare_runs
 
     folders = resolve_runs(items, out, build_cache=build_cache, progress=progress, notify=notify)
-    return compare_runs(folders, None if out is None else Path(out) / "comparison")
+    return compare_runs(folders, out)
 
 
 def compare(items, out=None, *, build_cache=None, progress: bool = True, notify=None) -> pd.DataFrame:
@@ -82,7 +86,7 @@ def compare(items, out=None, *, build_cache=None, progress: bool = True, notify=
     (rows ``input: <key path>``, from each run's ``run.toml`` or ``run.json``), then the results
     (kWh/km split, min SOC, stranded, unmet, charging per site, delay, cost when optimised).
     ``items``: run folders, scenario files or RunSpecs (scenario files are run first into
-    ``out/<stem>/``; see the module docs); ``out/comparison/``: CSV, figures and comparison.html."""
+    ``out/<stem>/``; see the module docs); ``out``: CSV, figures and comparison.html."""
     c = comparison(items, out, build_cache=build_cache, progress=progress, notify=notify)
     inputs = c.inputs.copy()
     inputs.index = [f"input: {k}" for k in inputs.index]

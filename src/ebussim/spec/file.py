@@ -32,7 +32,6 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from types import MappingProxyType
 
 from ebussim.errors import EbussimError, ParameterError
 from ebussim.schedule.config import BuildConfig
@@ -101,6 +100,19 @@ class SpecError(ParameterError):
 
     def __reduce__(self):
         return (SpecError, (self.source, self.problems))
+
+
+class ReadOnlyDict(dict):
+    """A dict that refuses changes (the [optimise] settings and inline chargers of a frozen
+    RunSpec); unlike ``types.MappingProxyType`` it pickles, so a RunSpec can go to a worker."""
+
+    def _read_only(self, *args, **kwargs):
+        raise TypeError("a RunSpec is frozen: build a changed one with RunSpec.with_values")
+
+    __setitem__ = __delitem__ = clear = pop = popitem = setdefault = update = __ior__ = _read_only
+
+    def __reduce__(self):
+        return (ReadOnlyDict, (dict(self),))
 
 
 def _near(word, options) -> str | None:
@@ -587,7 +599,7 @@ def _chargers(s: dict, base: Path, problems) -> ChargersSpec:
                                                  "power_kw = 150}, ...] (or [[chargers.charger]] tables)"))
             return ChargersSpec()
         ok = _check_charger_records(items, "chargers.charger", problems, CHARGER_KEYS, None)
-        return ChargersSpec(charger=tuple(MappingProxyType(dict(r)) for r in items) if ok else ())
+        return ChargersSpec(charger=tuple(ReadOnlyDict(r) for r in items) if ok else ())
     return ChargersSpec()
 
 
@@ -655,7 +667,7 @@ def _optimise(s, base: Path, problems):
                 problems.append((f"optimise.{k}", f"{v!r}: {e}"))
                 continue
         out[k] = tuple(v) if isinstance(v, list) else v
-    return MappingProxyType(out)
+    return ReadOnlyDict(out)
 
 
 def _sweep(s, doc, base: Path, problems) -> tuple:
