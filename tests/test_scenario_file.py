@@ -7,10 +7,14 @@ import math
 import shutil
 import subprocess
 import sys
-import tomllib
 from pathlib import Path
 
 import pytest
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    import tomli as tomllib
 
 from ebussim.errors import EbussimError
 from ebussim.spec import RunSpec, SpecError
@@ -267,3 +271,16 @@ def test_a_run_spec_is_frozen_and_pickles():
         s.optimise["verify"] = 5
     with pytest.raises(TypeError, match="frozen"):
         s.chargers.charger[0]["power_kw"] = 1
+
+
+def test_a_sweep_over_a_build_option_gives_one_build_config_per_value():
+    from ebussim.spec.build_cache import build_key
+
+    s = RunSpec.from_toml(CASE / "case_study.toml").with_values({})
+    grid = RunSpec.from_dict({**s.to_dict(), "sweep": {"network.speed_kmh": [40, 50]}}, base_dir=CASE)
+    runs = grid.runs()
+    assert [n for n, _ in runs] == ["speed_kmh=40", "speed_kmh=50"]
+    assert [r.network.build.speed_kmh for _, r in runs] == [40.0, 50.0]
+    assert runs[1][1].network.build == s.network.build  # 50 km/h is the file's own: the same build
+    keys = {build_key(r.network.feed, r.network.build) for _, r in runs}
+    assert len(keys) == 2
