@@ -763,6 +763,7 @@ def cmd_demo(args) -> int:
         _demo_day(args.out)
     print("Next: `ebussim cycle SORT2 --vehicle solaris_urbino12_platon --out sort2.parquet`, "
           "`ebussim examples --out sumo_networks` (a copy of the shipped scenarios), "
+          "`ebussim run sumo_networks/platon_case_study/case_study.toml --out case/` (a scenario file), "
           "`ebussim simulate sumo_networks/terre_haute_shapes --out th/`")
     return 0
 

@@ -265,9 +265,8 @@ class RunSpec:
 
     def with_values(self, changes: dict) -> "RunSpec":
         """This scenario with some values changed by key path (``{"weather.ambient_c": 0}``),
-        validated again; relative paths in ``changes`` are relative to :attr:`base_dir`."""
+        validated again (a sweep stays); relative paths in ``changes`` are relative to :attr:`base_dir`."""
         doc = self.to_dict()
-        doc.pop("sweep", None)
         for path, v in changes.items():
             sec, key = path.split(".", 1)
             doc.setdefault(sec, {})
