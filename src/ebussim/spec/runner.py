@@ -114,7 +114,6 @@ def run(spec, out, *, overwrite: bool = False, workers: int | None = None, sched
 
 def _run_one(spec, out, *, overwrite, progress, build_cache, figures, report, notify) -> RunResult:
     from ebussim.day import simulate_day
-    from ebussim.runfolder import RunFolder  # noqa: F401 (the folder's rules are simulate_day's)
     from ebussim.schedule.folder import read_scenario
 
     _check_out(out, overwrite)
