@@ -176,3 +176,24 @@ def test_cli_run_prints_the_day_refuses_an_earlier_run_and_overwrites_it(tmp_pat
     assert main(["run", str(toml), "--out", str(out), "--quiet"]) == 2
     assert "pass --overwrite" in capsys.readouterr().err
     assert main(["run", str(toml), "--out", str(out), "--quiet", "--overwrite"]) == 0
+
+
+def test_optimise_hands_the_day_to_the_optimiser_or_says_it_is_missing(tmp_path):
+    """[optimise]: the day-based optimiser's closed loop into RUN/optimise/ where this version has
+    it (issue 13's ebussim.optimise.closed_loop), else a warning and nothing optimised."""
+    from ebussim.spec.file import settings_class
+
+    spec = RunSpec.from_dict({"network": {"scenario": str(CASE)}, "chargers": {"file": str(CASE / "chargers.json")},
+                              "optimise": {"verify": 1, "rounds": 1, "variants": 2000, "exact": False}})
+    if settings_class() is None:
+        with pytest.warns(UserWarning, match="nothing was optimised"):
+            r = run(spec, tmp_path / "o", progress=False, figures=False, report=False)
+        assert r.optimised is None and "nothing was optimised" in r.notes[0]
+        return
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r = run(spec, tmp_path / "o", progress=False, figures=False)
+    summary = json.loads((tmp_path / "o" / "optimise" / "summary.json").read_text())
+    assert r.optimised is not None and summary and r.notes[0].startswith(f"optimised into {tmp_path / 'o' / 'optimise'}")
+    assert (tmp_path / "o" / "optimise" / "chargers.json").is_file()
+    assert 'id="cost"' in (tmp_path / "o" / "report.html").read_text()  # the report shows the optimiser's answer

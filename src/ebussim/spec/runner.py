@@ -189,8 +189,27 @@ def _optimise(spec: RunSpec, out: Path, progress: bool):
 
     settings = cls(**dict(spec.optimise), progress=progress)
     result = optimise_day([out], settings, out / "optimise")
-    answer = result.summary.get("answer") if isinstance(result.summary, dict) else None
-    return result, f"optimised into {out / 'optimise'}/" + (f" (answer: {answer})" if answer else "")
+    summary = result.summary if isinstance(getattr(result, "summary", None), dict) else {}
+    return result, f"optimised into {out / 'optimise'}/: {_answer_text(summary.get('answer'))}"
+
+
+def _answer_text(a) -> str:
+    """The optimiser's answer in one line (its summary's ``answer``: the plan that passed in traffic)."""
+    if not a:
+        return "no layout passed in traffic (see failing.csv there)"
+    if not isinstance(a, dict):
+        return str(a)
+    n = a.get("n_stations")
+    where = f"{n} station(s) {a.get('stations')}" if n else "no stop charger"
+    parts = [where]
+    if a.get("battery_kwh") is not None:
+        parts.append(f"battery {a['battery_kwh']} kWh")
+    for k, unit in (("investment_eur", "EUR investment"), ("cost_eur_per_year", "EUR/year")):
+        if a.get(k) is not None:
+            parts.append(f"{a[k]:,.0f} {unit}")
+    if a.get("buses_below_reserve") is not None:
+        parts.append(f"{a['buses_below_reserve']} buses below the reserve in simulation")
+    return ", ".join(parts)
 
 
 def _report(out: Path):
