@@ -183,8 +183,7 @@ def test_optimise_hands_the_day_to_the_optimiser_or_says_it_is_missing(tmp_path)
     it (issue 13's ebussim.optimise.closed_loop), else a warning and nothing optimised."""
     from ebussim.spec.file import settings_class
 
-    spec = RunSpec.from_dict({"network": {"scenario": str(CASE)}, "chargers": {"file": str(CASE / "chargers.json")},
-                              "optimise": {"verify": 1, "rounds": 1, "variants": 2000, "exact": False}})
+    spec = RunSpec.from_toml(CASE / "optimise.toml")  # the shipped file
     if settings_class() is None:
         with pytest.warns(UserWarning, match="nothing was optimised"):
             r = run(spec, tmp_path / "o", progress=False, figures=False, report=False)
