@@ -196,3 +196,38 @@ def test_optimise_hands_the_day_to_the_optimiser_or_says_it_is_missing(tmp_path)
     assert r.optimised is not None and summary and r.notes[0].startswith(f"optimised into {tmp_path / 'o' / 'optimise'}")
     assert (tmp_path / "o" / "optimise" / "chargers.json").is_file()
     assert 'id="cost"' in (tmp_path / "o" / "report.html").read_text()  # the report shows the optimiser's answer
+
+
+def test_a_sweep_killed_by_a_signal_resumes_with_exactly_the_unfinished_runs(tmp_path):
+    """`ebussim run` of a sweep, SIGTERMed once its first run is complete (exit 130, the finished
+    runs stay complete), then the same command: exactly the runs that were not complete are simulated."""
+    import os
+    import signal
+    import time
+
+    import ebussim
+    from ebussim.runfolder import read_status
+
+    toml = tmp_path / "sweep.toml"
+    toml.write_text(f'[network]\nscenario = "{ISRAEL}"\n[fleet]\nvehicle = "byd_k9"\n'
+                    '[sweep]\n"weather.ambient_c" = [-10, 0, 10, 20]\n')
+    out = tmp_path / "out"
+    names = ["ambient_c=-10", "ambient_c=0", "ambient_c=10", "ambient_c=20"]
+    here = str(Path(ebussim.__file__).resolve().parents[1])
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)}
+    proc = subprocess.Popen([sys.executable, "-m", "ebussim.cli", "run", str(toml), "--out", str(out), "--workers", "1",
+                             "--quiet"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if any((read_status(out / n) or {}).get("status") == "complete" for n in names):
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err[-2000:]
+    done = [n for n in names if (read_status(out / n) or {}).get("status") == "complete"]
+    assert 1 <= len(done) < len(names)
+    again = run(toml, out, workers=1, progress=False)
+    assert again.batch.reused == done
+    assert again.batch.simulated == [n for n in names if n not in done]
+    assert (again.summary["status"] == "complete").all()
