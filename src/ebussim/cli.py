@@ -700,6 +700,48 @@ def _run_day(run, no_figures: bool) -> int:
     return 0
 
 
+def cmd_run(args) -> int:
+    """A scenario file end to end (ebussim.spec.run): build or reuse the network, simulate, tables,
+    figures, run.toml, report; a [sweep] runs every combination on a pool or Dask."""
+    from ebussim.progress import set_quiet
+    from ebussim.spec import RunSpec, run
+
+    if args.quiet:
+        set_quiet(True)  # the build's phases too, not only the simulation's
+    spec = RunSpec.from_toml(args.scenario)
+    _check_out_folder("--out", args.out)
+    if args.scheduler and not _SCHEDULER.match(args.scheduler):
+        raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address, e.g. tcp://host:8786")
+    r = run(spec, args.out, overwrite=args.overwrite, workers=args.workers, scheduler=args.scheduler,
+            progress=not args.quiet, notify=print)
+    _print_run(r)
+    return 0
+
+
+def _print_run(r) -> None:
+    """What `ebussim run` (and the demo) say about a RunResult."""
+    if r.sweep:
+        b = r.batch
+        t = r.summary
+        cols = [c for c in t.columns if c not in ("message", "start_utc", "end_utc", "wall_s", "trips", "trips_complete",
+                                                    "teleports", "buses_with_unmet", "overnight_kwh", "mean_delay_s")]
+        print(t[cols].to_string(index=False, float_format=lambda x: f"{x:.3f}"))
+        print(f"\n{len(t)} runs: {len(b.simulated)} simulated, {len(b.reused)} reused, {len(b.failed)} failed, in "
+              f"{b.wall_s:.1f} s; table -> {r.folder / 'runs.parquet'} (and runs.csv); each run's folder has its "
+              f"run.toml" + (f"; {len(r.figures)} figures (batch_*.png)" if r.figures else ""))
+        return
+    s = r.summary.iloc[0]
+    print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete; "
+          f"{s['revenue_kwh_per_km']:.3f} kWh/km needed on revenue trips; min SOC {100 * s['soc_min']:.1f} %; "
+          f"{s['stranded']} stranded below {100 * s['reserve_soc']:.0f} %; opportunity charging "
+          f"{s['opportunity_kwh']:.1f} kWh, overnight {s['overnight_kwh']:.1f} kWh")
+    for note in r.notes:
+        print(note)
+    print(f"run folder -> {r.folder}/ (run.toml: the resolved scenario; run.json, tables, series, figures/)")
+    if r.report is not None:
+        print(f"report -> {r.report}")
+
+
 def cmd_demo(args) -> int:
     """The Table 2 bus, fully loaded, on the standard bus cycles; then the case study's day in SUMO."""
     from ebussim.cycle import cycle_table
@@ -721,35 +763,50 @@ def cmd_demo(args) -> int:
         _demo_day(args.out)
     print("Next: `ebussim cycle SORT2 --vehicle solaris_urbino12_platon --out sort2.parquet`, "
           "`ebussim examples --out sumo_networks` (a copy of the shipped scenarios), "
+          "`ebussim run sumo_networks/platon_case_study/case_study.toml --out case/` (a scenario file), "
           "`ebussim simulate sumo_networks/terre_haute_shapes --out th/`")
     return 0
 
 
 def _demo_day(out) -> None:
-    """The reference case study's whole day in SUMO, next to the reference's results."""
-    import tempfile
-
-    from ebussim.day.reference import case_study_folder, run_case_study
+    """The reference case study's scenario file end to end (next to the reference's results), then
+    the same day with the charger at terminal 2 instead, compared; names the reports it wrote."""
+    from ebussim.day.reference import case_study_folder, compare
+    from ebussim.spec import run
+    from ebussim.spec.comparison import comparison
 
     # The shipped copy, installed or in the checkout; a missing one is an install fault and fails the demo.
     shipped = case_study_folder()
-    print(f"\nThe reference case study's full day in SUMO ({shipped}: 5 buses, "
+    case, other = shipped / "case_study.toml", shipped / "layout_terminal_2.toml"
+    root = Path(out) if out else Path("ebussim-demo")
+    print(f"\nThe reference case study's full day in SUMO ({case}: 5 buses, "
           "18 round trips each, 120 kW at terminal 1, 30 kW overnight):")
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(out) if out else Path(tmp) / "case_study"
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            table, r = run_case_study(folder)
-        if out:
-            from ebussim.report.day_figure import write_day_figures
-
-            write_day_figures(r)
-    s = r.summary
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r = run(case, root / "case_study", overwrite=True, progress=False, notify=print)
+    s = r.summary.iloc[0]
     print(f"{s['trips_complete']} of {s['trips']} trips, {s['revenue_km']:.0f} km, {s['stranded']} stranded; "
           f"{s['steps']:,} SUMO steps with the energy core on every bus in {s['wall_s']:.1f} s")
-    print(table.to_string(float_format=lambda x: f"{x:.3f}"))
-    if out:
-        print(f"tables, series and SOC figures (the reference's Figure 6) -> {out}/")
+    print(compare(r.day).to_string(float_format=lambda x: f"{x:.3f}"))
+    print(f"\nTwo charger layouts: the same day with the 120 kW charger at terminal 2 (160 s layover) instead of "
+          f"terminal 1 (300 s) ({other.name}):")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        c = comparison([case, other], root, progress=False, notify=print)  # the runs in root/<stem>/, the page in root
+    rows = ["revenue_kwh_per_km", "soc_min", "stranded_buses", "opportunity_kwh", "stop_charger_sessions",
+            "overnight_kwh"]
+    print(c.results.loc[[k for k in rows if k in c.results.index]].to_string(float_format=lambda x: f"{x:.3f}"))
+    res = c.results
+    if {"soc_min", "opportunity_kwh"} <= set(res.index):
+        a, b = res.columns[:2]
+        fewer = "less" if res.at["opportunity_kwh", b] < res.at["opportunity_kwh", a] else "more"
+        print(f"At terminal 2 the buses charge {fewer} at the stop ({res.at['opportunity_kwh', b]:.0f} vs "
+              f"{res.at['opportunity_kwh', a]:.0f} kWh) and the day's lowest SOC is {100 * res.at['soc_min', b]:.1f} % "
+              f"instead of {100 * res.at['soc_min', a]:.1f} %; the energy per km hardly changes: where a charger "
+              "stands decides whether the batteries last, not what the buses use.")
+    print(f"\nreport of the case study (open this first): {r.report}")
+    print(f"comparison of the two layouts: {root / 'comparison.html'}; run folders, tables, series "
+          f"and SOC figures (the reference's Figure 6) -> {root}/")
 
 
 def cmd_examples(args) -> int:
@@ -828,7 +885,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     d = sub.add_parser("demo", help="run the shipped examples: the reference bus on the standard cycles and "
                                     "the reference case study's full day in SUMO")
-    d.add_argument("--out", help="keep the case-study day's tables, series and SOC figures here")
+    d.add_argument("--out", help="folder for the case-study runs, their reports and the comparison "
+                   "(default: ebussim-demo/ in the current folder)")
     d.add_argument("--no-day", action="store_true", help="the cycles only, no SUMO run")
     d.set_defaults(func=cmd_demo)
 
@@ -964,6 +1022,18 @@ def build_parser() -> argparse.ArgumentParser:
     rr.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs and report.html")
     rr.add_argument("--quiet", action="store_true", help="no progress bar")
     rr.set_defaults(func=cmd_rerun)
+
+    ru = sub.add_parser("run", help="a scenario file (TOML) end to end: build (or reuse) the network, simulate, tables, "
+                                    "figures, report; a [sweep] runs every combination")
+    ru.add_argument("scenario", help="scenario file (.toml; see the README's Scenario files)")
+    ru.add_argument("--out", required=True, help="run folder (a sweep: the folder of its runs, runs.parquet and figures)")
+    ru.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it "
+                    "first (a sweep reuses its unchanged runs and runs the rest again without it)")
+    ru.add_argument("--workers", type=_number(1, 256, integer=True), default=None,
+                    help="a sweep's local worker processes (default: one per CPU)")
+    ru.add_argument("--scheduler", help="a sweep's runs on a Dask cluster: the scheduler's address (tcp://host:8786)")
+    ru.add_argument("--quiet", action="store_true", help="no progress bar")
+    ru.set_defaults(func=cmd_run)
 
     cp = sub.add_parser("compare", help="run folders side by side: the inputs that differ, the results (kWh/km, SOC, "
                         "stranded, charging per site, delay, cost); CSV, figures and an HTML page")
