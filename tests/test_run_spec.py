@@ -66,7 +66,7 @@ def test_the_case_study_file_runs_and_an_unchanged_build_is_reused(tmp_path):
     assert not b3.reused and b3.key != b1.key and folder != b1.folder
 
 
-def test_two_files_that_differ_in_one_value_differ_in_exactly_that_input(tmp_path):
+def test_two_files_that_differ_in_one_value_differ_in_exactly_that_input(tmp_path, capsys):
     a = tmp_path / "small.toml"
     b = tmp_path / "large.toml"
     base = f'[network]\nscenario = "{ISRAEL}"\n[fleet]\nvehicle = "byd_k9"\nbattery_kwh = {{}}\n'
@@ -84,6 +84,12 @@ def test_two_files_that_differ_in_one_value_differ_in_exactly_that_input(tmp_pat
     said = []
     compare([a, b], tmp_path / "cmp", progress=False, notify=said.append)
     assert len(said) == 2 and all("run reused" in s for s in said)
+    # and `ebussim compare` takes the scenario files as they are (reusing the same runs)
+    from ebussim.cli import main
+
+    assert main(["compare", str(a), str(b), "--out", str(tmp_path / "cmp"), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "run reused" in printed and "fleet.battery_kwh" in printed
 
 
 def _starts(root, names):

@@ -832,12 +832,13 @@ def cmd_examples(args) -> int:
 
 
 def cmd_compare(args) -> int:
-    """Run folders side by side: the inputs that differ, the results; CSV, figures and comparison.html."""
-    from ebussim.report.compare import compare_runs
+    """Run folders or scenario files side by side: the inputs that differ, the results; CSV, figures and
+    comparison.html (scenario files are run first into OUT/<stem>/, or their earlier run there reused)."""
+    from ebussim.spec.comparison import comparison
 
     if args.out:
         _check_out_folder("--out", args.out)
-    cmp = compare_runs(args.runs, args.out)
+    cmp = comparison(args.runs, args.out, progress=not args.quiet, notify=print)
     with _wide_tables():
         print("inputs that differ:" if len(cmp.inputs) else "inputs that differ: none (the runs had the same inputs)")
         if len(cmp.inputs):
@@ -1035,10 +1036,12 @@ def build_parser() -> argparse.ArgumentParser:
     ru.add_argument("--quiet", action="store_true", help="no progress bar")
     ru.set_defaults(func=cmd_run)
 
-    cp = sub.add_parser("compare", help="run folders side by side: the inputs that differ, the results (kWh/km, SOC, "
+    cp = sub.add_parser("compare", help="run folders or scenario files side by side: the inputs that differ, the results (kWh/km, SOC, "
                         "stranded, charging per site, delay, cost); CSV, figures and an HTML page")
-    cp.add_argument("runs", nargs="+", metavar="RUN", help="run folders of `ebussim simulate` (two or more)")
+    cp.add_argument("runs", nargs="+", metavar="RUN", help="run folders of `ebussim simulate`/`run`, or scenario files "
+                    "(.toml, run first into --out/<stem>/); two or more")
     cp.add_argument("--out", metavar="DIR", help="write comparison.csv, inputs.csv, figures/ and comparison.html here")
+    cp.add_argument("--quiet", action="store_true", help="no progress bar")
     cp.set_defaults(func=cmd_compare)
 
     rp = sub.add_parser("report", help="the HTML report of a run folder of `simulate` (one self-contained page)")
