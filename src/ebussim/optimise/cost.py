@@ -88,6 +88,10 @@ class CostAssumptions:
         *Chosen*: 0.15 EUR/kWh (the reference has ``p_el`` but no value).
     operating_hours_per_year
         *Chosen*: ``b_op`` = 18 h/day x 365 days = 6,570 h/year.
+    operating_days_per_year
+        *Chosen*: 365, the days a simulated day stands for when the block-based model
+        (:mod:`ebussim.optimise.block_plan`) annualises its energy, cycles and station use (the
+        same 365 days as ``b_op``).
 
     Notes
     -----
@@ -147,6 +151,7 @@ class CostAssumptions:
     charging_efficiency_min: float = 0.7
     electricity_eur_per_kwh: float = 0.15
     operating_hours_per_year: float = 18.0 * 365.0
+    operating_days_per_year: float = 365.0
 
     def __post_init__(self):
         problems = []
@@ -220,6 +225,7 @@ _ASSUMPTION_BOUNDS = {
     "cycle_life_at_full_dod": (0.0, True, math.inf),
     "charging_efficiency_min": (0.0, True, 1.0),
     "operating_hours_per_year": (0.0, True, 8784.0),  # a leap year
+    "operating_days_per_year": (0.0, True, 366.0),
 }
 
 DEFAULT_ASSUMPTIONS = CostAssumptions()
@@ -799,6 +805,73 @@ def _bool_array(func, name, value):
     if np.issubdtype(x.dtype, np.number) and np.all((x == 0) | (x == 1)):
         return x.astype(bool)
     raise ParameterError(f"{func}: {name} = {value!r}: give True/False (or 1/0) per station")
+
+
+class StationInvestment(NamedTuple):
+    """Result of :func:`station_investment_eur`: one-off cost per item of one station [EUR]."""
+
+    pole_eur: np.ndarray  # all poles of the station
+    transformer_eur: np.ndarray
+    cable_eur: np.ndarray
+    total_eur: np.ndarray
+
+
+def station_investment_eur(power_kw, terminal, a: CostAssumptions = DEFAULT_ASSUMPTIONS, n_poles=None) -> StationInvestment:
+    """One-off investment of a charging station: the capital costs that
+    :func:`infrastructure_tco_eur_per_year` depreciates (grid access is a yearly fee, no investment).
+
+    ``pole = n_poles cost_ch (P / P0_ch)^0.4``, ``transformer = cost_trafo (P / P0_trafo)^0.5``,
+    ``cable = cost_per_m x length`` (reference Figure 12, before the division by the depreciation
+    period), with the poles and cable length of :func:`infrastructure_tco_eur_per_year`.
+
+    Parameters
+    ----------
+    power_kw : array_like
+        Charging power of a pole [kW], > 0.
+    terminal : array_like of bool
+        True for a terminal stop (1 pole, 10 m of cable by default), False for an intermediate one.
+    n_poles : array_like, optional
+        Poles at the station, overriding the terminal/intermediate default.
+
+    Examples
+    --------
+    One 400 kW pole at a terminal: 2 MEUR pole, 160 kEUR x 4^0.5 transformer, 10 m x 3,200 EUR/m:
+
+    >>> r = station_investment_eur(400.0, True)
+    >>> float(r.pole_eur), float(r.transformer_eur), float(r.cable_eur)
+    (2000000.0, 320000.0, 32000.0)
+    """
+    f = "station_investment_eur"
+    p = _checked(f, "power_kw", power_kw, lo=0.0, lo_open=True, fix="give the charging power in kW")
+    is_terminal = _bool_array(f, "terminal", terminal)
+    if n_poles is None:
+        poles = np.where(is_terminal, float(a.terminal_poles), float(a.intermediate_poles))
+    else:
+        poles = _checked(f, "n_poles", n_poles, lo=1.0, fix="give a whole number of poles >= 1")
+    cable_m = np.where(is_terminal, a.terminal_cable_length_m, a.intermediate_cable_length_m)
+    pole = poles * a.pole_cost_at_reference_eur * (p / a.pole_reference_power_kw) ** a.pole_scale_exponent
+    transformer = a.transformer_cost_at_reference_eur * (p / a.transformer_reference_power_kw) ** a.transformer_scale_exponent
+    cable = a.cable_cost_eur_per_m * cable_m
+    shape = np.broadcast_shapes(np.shape(pole), np.shape(transformer), np.shape(cable))
+    parts = [_full(x, shape) for x in (pole, transformer, cable)]
+    return StationInvestment(*parts, total_eur=parts[0] + parts[1] + parts[2])
+
+
+def battery_investment_eur(battery_kwh, c_rate, a: CostAssumptions = DEFAULT_ASSUMPTIONS):
+    """One-off cost of one battery [EUR]: ``(max(spec(C), spec(0.5 C)) + c_integr) E_bat``, what
+    :func:`battery_tco_eur_per_year` depreciates over the battery's life (reference Figure 11).
+
+    Examples
+    --------
+    A 300 kWh battery charged at 1 C: (310 + 50) EUR/kWh x 300 kWh:
+
+    >>> float(battery_investment_eur(300.0, 1.0))
+    108000.0
+    """
+    f = "battery_investment_eur"
+    e = _check_positive(f, "battery_kwh", battery_kwh, "the battery capacity in kWh")
+    c = _check_c_rate(f, c_rate)
+    return (specific_battery_cost_eur_per_kwh(c, a, validate=False) + a.battery_integration_eur_per_kwh) * e
 
 
 # --------------------------------------------------------------------------------------------

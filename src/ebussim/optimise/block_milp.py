@@ -1,0 +1,330 @@
+"""The exact optimum of the block-based charging model, as MILPs (HiGHS via :func:`scipy.optimize.milp`).
+
+The model is :mod:`ebussim.optimise.block_walk`'s, priced by :mod:`ebussim.optimise.block_cost`.
+An outer loop runs over the discrete combinations (battery per vehicle type, pole power, DoD);
+their batteries and electricity are a constant of each, so inside one combination only the
+stations are decided. Variables:
+
+* ``z[s, k]`` binary: station ``s`` is built with ``k`` charge points (``sum_k z[s, k] <= 1``);
+  the objective is ``sum z[s, k] station_cost[k, s]`` (+ the combination's constant);
+* per block ``b`` and opportunity ``j`` (a dwell at a candidate station): ``Lb`` the charge on
+  arrival, after the drain since the last opportunity and the auxiliaries before the current
+  flows, and ``M`` the charge when the current stops [kWh].
+
+Rows, exactly the walk's (``pre``/``post``/``tau`` per number of points, ``k = 0``: not built):
+
+* continuity: ``Lb[j] = M[j-1] - post(z)[j-1] - drain[j] - pre(z)[j]`` with
+  ``pre(z) = pre_0 + sum_k z_k (pre_k - pre_0)``, ``post(z) = sum_k z_k post_k``
+  (``M[-1]`` = the start charge);
+* ``Lb >= need`` (reserve, margin, DoD), ``M <= top``, after the last opportunity
+  ``M - post(z) - tail >= need``;
+* charging: ``0 <= M - Lb <= sum_k z_k r tau_k`` (constant current, ``r`` the battery's
+  acceptance of the pole's power) and the CV taper ``M - e_k Lb <= top (1 - e_k) + top (1 - z_k)``
+  with ``e_k = exp(-kappa tau_k)`` (relaxed by ``top`` when ``z_k = 0``).
+
+Greedy charging is optimal for feasibility (energy costs the same wherever it is charged), so the
+MILP's feasible set is the walk's and its optimum the cheapest layout the walk passes. Every answer
+is re-evaluated with the walk and the cost tables: a cost differing from the objective by more
+than 1e-7 relative, or an answer the walk does not pass, is reported as a disagreement, never
+raised. A combination is skipped as infeasible when even every candidate at its most points
+fails (more stations and points never charge less), and as ``"bounded"`` when its constant is not
+below the best cost found (the Monte-Carlo's best included). Each program gets an equal share of
+the time left; one stopped by the limit keeps its incumbent and bound.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import sparse
+from scipy.optimize import Bounds, LinearConstraint, milp
+
+from ebussim.optimise.block_walk import taper_rate_per_h
+from ebussim.progress import Progress
+
+#: Relative tolerance of the re-evaluated cost against the program's objective.
+AGREEMENT_REL_TOL = 1e-7
+#: Least time a program gets while time is left [s] (an equal share of 60 s over ~100 Cairns programs
+#: is too short for any; the programs come cheapest bound first, so the first ones matter most).
+MIN_PROGRAM_S = 10.0
+#: HiGHS's relative gap on the station cost (its default 1e-4 accepts answers 0.01 % above the optimum).
+MIP_REL_GAP = 1e-6
+
+
+@dataclass
+class ExactPlan:
+    key: tuple | None  # (battery indices per type, power index, DoD index, points per station)
+    cost_eur_per_year: float
+    info: dict = field(default_factory=dict)
+
+
+def combinations(ctx):
+    """Every (battery indices per type, power index, DoD index) of the option grid."""
+    t_n = len(ctx.tables.types)
+    i_n = ctx.cost.battery_kwh.shape[1]
+    return [(tuple(b), p, d) for b in itertools.product(range(i_n), repeat=t_n)
+            for p in range(ctx.cost.power_kw.size) for d in range(ctx.cost.dod.size)]
+
+
+def _program(ctx, bat, p: int, d: int):
+    """(c, constraints, bounds, integrality, n_z, const) of one combination."""
+    t = ctx.tables
+    s_n, k_n = t.n_stations, t.max_points
+    n_z = s_n * k_n
+    cap = ctx.caps(np.array([bat]))[0]  # (B,)
+    need = ctx.required_soc([d])[0] * cap
+    top = t.soc_max * cap
+    power = float(ctx.cost.power_kw[p])
+    kappa = taper_rate_per_h(t)
+    real = t.opp_seq >= 0
+    var = -np.ones(t.opp_seq.shape, np.intp)
+    var[real] = np.arange(int(real.sum()))
+    n_o = int(real.sum())
+    lb_col = n_z + 2 * var  # Lb[b, j]
+    m_col = lb_col + 1  # M[b, j]
+    n_vars = n_z + 2 * n_o
+    rows, cols, vals, lo, hi = [], [], [], [], []
+    r = 0
+
+    def row(cs, vs, low, high):
+        nonlocal r
+        rows.extend([r] * len(cs))
+        cols.extend(cs)
+        vals.extend(vs)
+        lo.append(low)
+        hi.append(high)
+        r += 1
+
+    def zc(s, k):
+        return s * k_n + (k - 1)
+
+    for s in range(s_n):
+        row([zc(s, k) for k in range(1, k_n + 1)], [1.0] * k_n, -np.inf, 1.0)
+    lower = np.full(n_vars, 0.0)
+    upper = np.full(n_vars, 1.0)
+    for b in range(t.n_blocks):
+        js = np.flatnonzero(real[b])
+        start = ctx.soc_start * cap[b]
+        if js.size == 0:
+            if start - t.tail_kwh[b] < need[b] - 1e-9:
+                return None
+            continue
+        for j in js:
+            s = int(t.opp_station[b, j])
+            cs, vs = [lb_col[b, j]], [1.0]
+            for k in range(1, k_n + 1):
+                dpre = t.pre_kwh[k, b, j] - t.pre_kwh[0, b, j]
+                if dpre:
+                    cs.append(zc(s, k))
+                    vs.append(dpre)
+            rhs = -t.drain_kwh[b, j] - t.pre_kwh[0, b, j]
+            if j == js[0]:
+                rhs += start
+            else:
+                sp = int(t.opp_station[b, j - 1])
+                cs.append(m_col[b, j - 1])
+                vs.append(-1.0)
+                for k in range(1, k_n + 1):
+                    if t.post_kwh[k, b, j - 1]:
+                        cs.append(zc(sp, k))
+                        vs.append(t.post_kwh[k, b, j - 1])
+            row(cs, vs, rhs, rhs)
+            lower[lb_col[b, j]], upper[lb_col[b, j]] = need[b], max(top[b], need[b])
+            lower[m_col[b, j]], upper[m_col[b, j]] = need[b], max(top[b], need[b])
+            net = max(min(power - t.aux_kw[b, j], t.c_max[b] * cap[b]), 0.0)
+            rate = net * (1.0 - t.loss_at_1c[b] * net / cap[b])
+            row([m_col[b, j], lb_col[b, j]], [1.0, -1.0], 0.0, np.inf)
+            cs, vs = [m_col[b, j], lb_col[b, j]], [1.0, -1.0]
+            for k in range(1, k_n + 1):
+                q = rate * t.tau_h[k, b, j]
+                if q:
+                    cs.append(zc(s, k))
+                    vs.append(-q)
+            row(cs, vs, -np.inf, 0.0)
+            for k in range(1, k_n + 1):
+                tau = t.tau_h[k, b, j]
+                if tau <= 0 or not np.isfinite(kappa[b]):
+                    continue
+                e = math.exp(-kappa[b] * tau)
+                row([m_col[b, j], lb_col[b, j], zc(s, k)], [1.0, -e, top[b]], -np.inf, top[b] * (1.0 - e) + top[b])
+        jl = js[-1]
+        sl = int(t.opp_station[b, jl])
+        cs, vs = [m_col[b, jl]], [1.0]
+        for k in range(1, k_n + 1):
+            if t.post_kwh[k, b, jl]:
+                cs.append(zc(sl, k))
+                vs.append(-t.post_kwh[k, b, jl])
+        row(cs, vs, need[b] + t.tail_kwh[b], np.inf)
+    a = sparse.csr_array((np.array(vals, float), (np.array(rows), np.array(cols))), shape=(r, n_vars))
+    c = np.zeros(n_vars)
+    for s in range(s_n):
+        for k in range(1, k_n + 1):
+            c[zc(s, k)] = ctx.cost.station_eur_per_year[p, k, s]
+    integrality = np.zeros(n_vars)
+    integrality[:n_z] = 1
+    const = float(ctx.cost.fleet_eur_per_year(np.array([bat]), [p], [d])[0])
+    return c, LinearConstraint(a, np.array(lo), np.array(hi)), Bounds(lower, upper), integrality, n_z, const
+
+
+def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bool = True,
+                mip_rel_gap: float = MIP_REL_GAP) -> ExactPlan:
+    """The cheapest plan of the block model (see the module docs); ``info``: status, objective, bound,
+    gap, wall_s, programs (solved, infeasible, bounded, time limit), disagreements.
+
+    ``incumbent``: ``(key, cost_eur_per_year)`` of a plan the walk passes (the Monte-Carlo's best):
+    combinations whose constant is not below it are not solved, and when none of the solved ones is
+    cheaper it is the answer (``info["incumbent_optimal"]``)."""
+    t0 = time.perf_counter()
+    t = ctx.tables
+    combos = combinations(ctx)
+    s_n, k_max = t.n_stations, t.max_points
+    bat = np.array([c[0] for c in combos], np.intp).reshape(len(combos), -1)
+    p_idx = np.array([c[1] for c in combos], np.intp)
+    d_idx = np.array([c[2] for c in combos], np.intp)
+    full = np.full((len(combos), s_n), k_max)
+    possible, _, _, _ = ctx.evaluate(bat, p_idx, d_idx, full)
+    none_ok, _, _, _ = ctx.evaluate(bat, p_idx, d_idx, np.zeros_like(full))
+    fleet = ctx.cost.fleet_eur_per_year(bat, p_idx, d_idx)
+    cheapest_station = ctx.cost.station_eur_per_year[:, 1:, :].min(axis=(1, 2))  # (P,)
+    bound = fleet + np.where(none_ok, 0.0, cheapest_station[p_idx])
+    status = np.array(["infeasible"] * len(combos), dtype=object)
+    status[possible] = "not solved"
+    best_cost, best_key = math.inf, None
+    inc_key, incumbent = (None, math.inf) if incumbent is None else (incumbent[0], float(incumbent[1]))
+    disagreements, messages = [], []
+    proven = np.where(possible, bound, math.inf)  # lower bound per combination
+    order = [i for i in np.argsort(bound, kind="stable") if possible[i]]
+    programs = {}
+
+    def cutoff():
+        return min(best_cost, incumbent) * (1 - 1e-12)
+
+    # Phase 1: the LP relaxation of every combination that its constant does not rule out (~0.2 s
+    # each on Cairns) bounds it far tighter, and orders phase 2.
+    with Progress("block plan: exact, LP bounds", total=len(order), unit="programs", quiet=not progress) as bar:
+        for n_done, i in enumerate(order):
+            bar.update(n_done + 1)
+            if bound[i] >= cutoff():
+                status[i] = "bounded"
+                continue
+            if time.perf_counter() - t0 > time_limit_s:
+                continue
+            prog = _program(ctx, combos[i][0], int(p_idx[i]), int(d_idx[i]))
+            if prog is None:
+                status[i], proven[i] = "infeasible", math.inf
+                continue
+            c, cons, bnds, integ, n_z, const = prog
+            try:
+                lp = milp(c, constraints=cons, bounds=bnds, options={"disp": False})
+            except Exception as exc:  # a solver failure is a result, never the run's end
+                messages.append(f"combination {i}: HiGHS failed on the LP: {exc}")
+                lp = None
+            if lp is not None and lp.status == 2:
+                status[i], proven[i] = "infeasible", math.inf
+                continue
+            if lp is not None and lp.status == 0:
+                proven[i] = max(proven[i], float(lp.fun) + const)
+            programs[i] = prog
+    # Phase 2: the MILPs, cheapest LP bound first; each gets an equal share of the time left, at
+    # least MIN_PROGRAM_S while time is left.
+    order2 = sorted(programs, key=lambda i: (proven[i], i))
+    with Progress("block plan: exact (MILP)", total=len(order2), unit="programs", quiet=not progress) as bar:
+        for n_done, i in enumerate(order2):
+            if proven[i] >= cutoff():
+                status[i] = "bounded"
+                bar.update(n_done + 1)
+                continue
+            left = time_limit_s - (time.perf_counter() - t0)
+            if left <= 0:
+                break
+            todo = sum(1 for j in order2[n_done:] if proven[j] < cutoff())
+            c, cons, bnds, integ, n_z, const = programs[i]
+            try:
+                res = milp(c, constraints=cons, bounds=bnds, integrality=integ,
+                           options={"time_limit": min(left, max(left / max(todo, 1), MIN_PROGRAM_S)),
+                                    "mip_rel_gap": mip_rel_gap, "disp": False})
+            except Exception as exc:  # a solver failure is a result, never the run's end
+                status[i] = "failed"
+                messages.append(f"combination {i}: HiGHS failed: {exc}")
+                bar.update(n_done + 1)
+                continue
+            dual = getattr(res, "mip_dual_bound", None)
+            if res.status == 2:
+                status[i], proven[i] = "infeasible", math.inf
+            elif res.x is None:
+                status[i] = "time limit" if res.status == 1 else "failed"
+                messages.append(f"combination {i}: {res.message}")
+                if dual is not None and np.isfinite(dual):
+                    proven[i] = max(proven[i], float(dual) + const)
+            else:
+                z = np.round(res.x[:n_z]).reshape(s_n, k_max)
+                points = (z * np.arange(1, k_max + 1)[None, :]).sum(axis=1).astype(np.intp)
+                objective = float(res.fun) + const
+                ok, cost, _, _ = ctx.evaluate(np.array([combos[i][0]]), [p_idx[i]], [d_idx[i]], points[None])
+                cost = float(cost[0])
+                where = (f"battery {[float(ctx.cost.battery_kwh[ti, bi]) for ti, bi in enumerate(combos[i][0])]} kWh, "
+                         f"{ctx.cost.power_kw[p_idx[i]]:g} kW, DoD {ctx.cost.dod[d_idx[i]]:g}")
+                if not math.isclose(cost, objective, rel_tol=AGREEMENT_REL_TOL, abs_tol=1e-6):
+                    disagreements.append(f"{where}: the MILP's objective {objective:,.4f} EUR/year differs from the cost "
+                                         f"of its stations {cost:,.4f} by {(objective - cost) / cost:.2e} relative; "
+                                         "the cost of the stations is kept")
+                if not ok[0]:
+                    disagreements.append(f"{where}: the MILP's layout fails the linear walk (solver tolerance); not kept")
+                elif cost < best_cost:
+                    best_cost, best_key = cost, (tuple(combos[i][0]), int(p_idx[i]), int(d_idx[i]), tuple(points))
+                if res.status == 0:
+                    status[i] = "optimal"
+                    if dual is not None and np.isfinite(dual):
+                        proven[i] = max(proven[i], float(dual) + const)
+                else:
+                    status[i] = "time limit"
+                    if dual is not None and np.isfinite(dual):
+                        proven[i] = max(proven[i], float(dual) + const)
+            bar.update(n_done + 1, note=f"best {min(best_cost, incumbent):,.0f} EUR/year")
+    late = (status == "not solved") & (proven >= min(best_cost, incumbent) * (1 - 1e-12))
+    status[late] = "bounded"  # their LP bound already rules them out
+    # combinations left unsolved keep their constant as bound; bounded ones cannot beat the best
+    open_ = np.isin(status.astype(str), ["not solved", "time limit", "failed"])
+    lower = min([best_cost] + [float(x) for x in proven[open_]])
+    optimal = not open_.any() and not disagreements
+    gap = (best_cost - lower) / best_cost if math.isfinite(best_cost) and best_cost > 0 else (0.0 if optimal else math.inf)
+    counts = {s: int((status == s).sum()) for s in ("optimal", "infeasible", "bounded", "time limit", "not solved", "failed")}
+    info = {"status": "optimal" if optimal else ("time limit" if math.isfinite(best_cost) else "no solution"),
+            "objective_eur_per_year": best_cost, "bound_eur_per_year": lower, "gap": max(gap, 0.0),
+            "programs": counts, "wall_s": time.perf_counter() - t0, "disagreements": tuple(disagreements),
+            "messages": tuple(messages), "solver": "HiGHS (scipy.optimize.milp)"}
+    info["incumbent_optimal"] = False
+    if inc_key is not None and incumbent <= best_cost:  # nothing solved beats the incumbent: it is the answer
+        best_key, best_cost = inc_key, incumbent
+        lower = min([best_cost] + [float(x) for x in proven[open_]])
+        info.update(objective_eur_per_year=best_cost, bound_eur_per_year=lower,
+                    gap=max((best_cost - lower) / best_cost, 0.0) if best_cost > 0 else 0.0, incumbent_optimal=True)
+        if info["status"] == "no solution":
+            info["status"] = "time limit"
+    if disagreements:
+        warnings.warn("block plan exact: " + "; ".join(disagreements), RuntimeWarning, stacklevel=2)
+    return ExactPlan(best_key, best_cost, info)
+
+
+def brute_force(ctx, max_layouts: int = 200_000):
+    """The cheapest plan by walking every layout of every combination (tests; tiny instances only).
+    Returns (key, cost) like :func:`solve_exact`."""
+    s_n, k_max = ctx.tables.n_stations, ctx.tables.max_points
+    layouts = np.array(list(itertools.product(range(k_max + 1), repeat=s_n)), np.intp).reshape(-1, s_n)
+    combos = combinations(ctx)
+    if len(layouts) * len(combos) > max_layouts:
+        raise ValueError(f"brute_force: {len(layouts) * len(combos)} layouts, above {max_layouts}")
+    best = (None, math.inf)
+    for bat, p, d in combos:
+        n = len(layouts)
+        ok, cost, _, _ = ctx.evaluate(np.tile(bat, (n, 1)), np.full(n, p), np.full(n, d), layouts)
+        cost = np.where(ok, cost, math.inf)
+        i = int(np.argmin(cost))
+        if cost[i] < best[1]:
+            best = ((tuple(bat), p, d, tuple(layouts[i])), float(cost[i]))
+    return best
