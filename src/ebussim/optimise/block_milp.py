@@ -19,8 +19,9 @@ Rows, exactly the walk's (``pre``/``post``/``tau`` per number of points, ``k = 0
 * ``Lb >= need`` (reserve, margin, DoD), ``M <= top``, after the last opportunity
   ``M - post(z) - tail >= need``;
 * charging: ``0 <= M - Lb <= sum_k z_k r tau_k`` (constant current, ``r`` the battery's
-  acceptance of the pole's power) and the CV taper ``M - e_k Lb <= top (1 - e_k) + top (1 - z_k)``
-  with ``e_k = exp(-kappa tau_k)`` (relaxed by ``top`` when ``z_k = 0``).
+  acceptance of the pole's power) and the CV taper's lines (:data:`~ebussim.optimise.block_walk.TAPER_LINES`)
+  ``M - s Lb <= top (1 - s) + s (1 - u) r tau_k + top (1 - z_k)``, ``s = exp(-kappa u tau_k)``
+  (relaxed by ``top`` when ``z_k = 0``).
 
 Greedy charging is optimal for feasibility (energy costs the same wherever it is charged), so the
 MILP's feasible set is the walk's and its optimum the cheapest layout the walk passes. Every answer
@@ -44,7 +45,7 @@ import numpy as np
 from scipy import sparse
 from scipy.optimize import Bounds, LinearConstraint, milp
 
-from ebussim.optimise.block_walk import taper_rate_per_h
+from ebussim.optimise.block_walk import TAPER_LINES, taper_rate_per_h, taper_slope
 from ebussim.progress import Progress
 
 #: Relative tolerance of the re-evaluated cost against the program's objective.
@@ -148,10 +149,12 @@ def _program(ctx, bat, p: int, d: int):
             row(cs, vs, -np.inf, 0.0)
             for k in range(1, k_n + 1):
                 tau = t.tau_h[k, b, j]
-                if tau <= 0 or not np.isfinite(kappa[b]):
+                if tau <= 0:
                     continue
-                e = math.exp(-kappa[b] * tau)
-                row([m_col[b, j], lb_col[b, j], zc(s, k)], [1.0, -e, top[b]], -np.inf, top[b] * (1.0 - e) + top[b])
+                for u in TAPER_LINES[1:]:  # the CV taper's lines, relaxed by top where k points are not built
+                    e = float(taper_slope(kappa[b], u, tau))
+                    row([m_col[b, j], lb_col[b, j], zc(s, k)], [1.0, -e, top[b]], -np.inf,
+                        top[b] * (1.0 - e) + e * (1.0 - u) * rate * tau + top[b])
         jl = js[-1]
         sl = int(t.opp_station[b, jl])
         cs, vs = [m_col[b, jl]], [1.0]

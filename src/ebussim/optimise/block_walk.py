@@ -17,18 +17,21 @@ its *charging opportunities*, the dwells at candidate stations, and what happens
   once per ``k``.
 
 At an opportunity the battery takes as much as it can (greedy charging is optimal for
-feasibility, since energy costs the same wherever it is charged), bounded by two lines:
+feasibility, since energy costs the same wherever it is charged). The charge ``L`` [kWh] follows
+``dL/dt = min(r, kappa (top - L))``: constant current ``r = net (1 - loss_at_1c net / E)``,
+``net = min(P - aux, C_max E)`` (the pole's DC power less the auxiliaries, limited by the battery's
+C-rate; the internal loss of ``block_soc``), then the CV taper of ``block_soc`` (acceptance falling
+linearly from ``cv_start_soc`` to 0 at ``soc_max``), ``kappa = C_max (1 - loss_at_1c C_max) /
+(soc_max - cv_start_soc)``. The level reached after ``tau`` is a concave function of the level
+before, the lower envelope of the lines (one per ``u`` in [0, 1], ``s_u = exp(-kappa u tau)``)::
 
-* constant current: ``L + r tau``, ``r = net (1 - loss_at_1c net / E)`` with
-  ``net = min(P - aux, C_max E)`` (the pole's DC power less the auxiliaries, limited by the
-  battery's C-rate; the internal loss of ``block_soc``);
-* the CV taper: acceptance falls linearly from ``cv_start_soc`` to 0 at ``soc_max``, so above
-  ``cv_start_soc`` the level approaches the top exponentially:
-  ``top - (top - L) exp(-kappa tau)``, ``kappa = C_max (1 - loss_at_1c C_max) / (soc_max - cv_start_soc)``.
+    L_after <= top (1 - s_u) + s_u ((1 - u) r tau + L)
 
-The same two lines are the MILP's rows (:mod:`ebussim.optimise.block_milp`), so the walk is the
-MILP's model evaluated greedily; the minimum of the two lines is an outer bound of the true CC-CV
-curve near the corner, which is why every plan is re-checked with ``block_soc``.
+``u = 0`` is the CC line ``L + r tau``, ``u = 1`` the CV asymptote ``top - (top - L) exp(-kappa
+tau)``, those between its tangents. The walk and the MILP (:mod:`ebussim.optimise.block_milp`) use
+the same lines, :data:`TAPER_LINES`, so the walk is the MILP's model evaluated greedily; a few
+lines are an outer bound of the curve (slightly optimistic between tangents), which is one reason
+every plan is re-checked with ``block_soc``.
 """
 
 from __future__ import annotations
@@ -40,6 +43,10 @@ import numpy as np
 import pandas as pd
 
 from ebussim.optimise.blocks import QUANTILES, Layout, plug_windows
+
+#: The charging lines u of the CC-CV reach (see the module docs): 0 the CC line, 1 the CV asymptote, and
+#: tangents between (chosen: two; on the synthetic test day the walk is then 0.3 pp from block_soc).
+TAPER_LINES = (0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0)
 
 
 @dataclass
@@ -232,6 +239,12 @@ def taper_rate_per_h(t: BlockTables) -> np.ndarray:
     return np.where(np.isfinite(t.c_max), np.maximum(k, 0.0), np.inf)
 
 
+def taper_slope(kappa, u: float, tau_h):
+    """``s_u = exp(-kappa u tau)`` of the charging line ``u`` (see the module docs); 1 where tau = 0."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        return np.where(np.asarray(tau_h) > 0, np.exp(-np.asarray(kappa) * u * np.asarray(tau_h)), 1.0)
+
+
 def walk(t: BlockTables, cap_kwh, power_kw, points, soc_start: float):
     """The lowest charge of every block for V layouts at once [kWh], greedy charging (module docs).
 
@@ -257,9 +270,10 @@ def walk(t: BlockTables, cap_kwh, power_kw, points, soc_start: float):
         tau = t.tau_h[k, bidx, j]
         net = np.maximum(np.minimum(power - t.aux_kw[None, :, j], cmax_cap), 0.0)
         rate = net * (1.0 - t.loss_at_1c[None, :] * net / cap)
-        with np.errstate(invalid="ignore", over="ignore"):
-            e = np.where(tau > 0, np.exp(-kappa * tau), 1.0)
-        after = np.minimum(level + rate * tau, top - (top - level) * e)
+        after = level + rate * tau  # u = 0: the CC line
+        for u in TAPER_LINES[1:]:
+            s = taper_slope(kappa, u, tau)
+            np.minimum(after, top * (1.0 - s) + s * ((1.0 - u) * rate * tau + level), out=after)
         after = np.maximum(after, level)  # (a level above the top, never reached from soc_start <= soc_max)
         charged += after - level
         level = after - t.post_kwh[k, bidx, j]
