@@ -146,12 +146,16 @@ def test_every_plan_feasible_agrees_with_block_soc():
         assert plan.feasible == ok
 
 
-def test_same_seed_same_plans_and_the_seed_matters():
+def test_same_seed_same_plans_whatever_the_workers_and_the_seed_matters():
     demand = day(shuttle())
     s = settings(battery_kwh_options=(90.0, 100.0, 150.0), power_kw_options=(150.0, 300.0, 450.0), candidates=("A", "B"),
                  max_points=2, exact=False, variants=300)
     a, b = (plan_charging(demand, s, progress=False) for _ in range(2))
     assert [(p.cost_eur_per_year, p.stations) for p in a.plans] == [(p.cost_eur_per_year, p.stations) for p in b.plans]
+    pooled = plan_charging(demand, dataclasses.replace(s, variants=5000, workers=2), progress=False)
+    alone = plan_charging(demand, dataclasses.replace(s, variants=5000), progress=False)
+    assert pooled.search["monte_carlo"]["workers"] == 2
+    assert [(p.cost_eur_per_year, p.points) for p in pooled.plans] == [(p.cost_eur_per_year, p.points) for p in alone.plans]
     c = plan_charging(demand, dataclasses.replace(s, seed=11, variants=40), progress=False)
     d = plan_charging(demand, dataclasses.replace(s, seed=12, variants=40), progress=False)
     assert c.search["monte_carlo"]["feasible"] != d.search["monte_carlo"]["feasible"] or \

@@ -28,9 +28,10 @@ MILP's feasible set is the walk's and its optimum the cheapest layout the walk p
 is re-evaluated with the walk and the cost tables: a cost differing from the objective by more
 than 1e-7 relative, or an answer the walk does not pass, is reported as a disagreement, never
 raised. A combination is skipped as infeasible when even every candidate at its most points
-fails (more stations and points never charge less), and as ``"bounded"`` when its constant is not
-below the best cost found (the Monte-Carlo's best included). Each program gets an equal share of
-the time left; one stopped by the limit keeps its incumbent and bound.
+fails (more stations and points never charge less), and as ``"bounded"`` when its constant or its
+LP relaxation is not below the best cost found (the Monte-Carlo's best included), or when its MILP
+with the row ``cost <= best`` has no solution. Each program gets an equal share of the time left
+(at least :data:`MIN_PROGRAM_S`); one stopped by the limit keeps its incumbent and bound.
 """
 
 from __future__ import annotations
@@ -53,6 +54,8 @@ AGREEMENT_REL_TOL = 1e-7
 #: Least time a program gets while time is left [s] (an equal share of 60 s over ~100 Cairns programs
 #: is too short for any; the programs come cheapest bound first, so the first ones matter most).
 MIN_PROGRAM_S = 10.0
+#: Share of the time limit the LP bounds may take (the rest is for the MILPs).
+LP_SHARE = 0.4
 #: HiGHS's relative gap on the station cost (its default 1e-4 accepts answers 0.01 % above the optimum).
 MIP_REL_GAP = 1e-6
 
@@ -108,6 +111,8 @@ def _program(ctx, bat, p: int, d: int):
         row([zc(s, k) for k in range(1, k_n + 1)], [1.0] * k_n, -np.inf, 1.0)
     lower = np.full(n_vars, 0.0)
     upper = np.full(n_vars, 1.0)
+    for s in range(s_n):  # more points than useful only cost (the same plug windows)
+        upper[[zc(s, k) for k in range(t.useful_points[s] + 1, k_n + 1)]] = 0.0
     for b in range(t.n_blocks):
         js = np.flatnonzero(real[b])
         start = ctx.soc_start * cap[b]
@@ -207,19 +212,29 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     def cutoff():
         return min(best_cost, incumbent) * (1 - 1e-12)
 
-    # Phase 1: the LP relaxation of every combination that its constant does not rule out (~0.2 s
-    # each on Cairns) bounds it far tighter, and orders phase 2.
-    with Progress("block plan: exact, LP bounds", total=len(order), unit="programs", quiet=not progress) as bar:
-        for n_done, i in enumerate(order):
+    # A smaller DoD only raises the SOC a block must keep, so with the same batteries and power its
+    # layouts are a subset: a lower bound on the station cost at one DoD holds at every smaller one.
+    group = {}
+    for i in order:
+        group.setdefault((combos[i][0], combos[i][1]), []).append(i)
+
+    def station_bound(i, station_lb):
+        for j in group[(combos[i][0], combos[i][1])]:
+            if ctx.cost.dod[d_idx[j]] <= ctx.cost.dod[d_idx[i]]:
+                proven[j] = max(proven[j], fleet[j] + station_lb)
+
+    # Phase 1: the LP relaxation at the deepest DoD of each (batteries, power) (~0.2 s on Cairns)
+    # bounds the whole group far tighter than its constant, and orders phase 2.
+    heads = sorted(((max(g, key=lambda i: (ctx.cost.dod[d_idx[i]], -i)), g) for g in group.values()),
+                   key=lambda hg: min(bound[i] for i in hg[1]))
+    with Progress("block plan: exact, LP bounds", total=len(heads), unit="programs", quiet=not progress) as bar:
+        for n_done, (i, g) in enumerate(heads):
             bar.update(n_done + 1)
-            if bound[i] >= cutoff():
-                status[i] = "bounded"
-                continue
-            if time.perf_counter() - t0 > time_limit_s:
-                continue
+            if min(proven[j] for j in g) >= cutoff() or time.perf_counter() - t0 > LP_SHARE * time_limit_s:
+                continue  # (a group left without its LP keeps its constants as bounds)
             prog = _program(ctx, combos[i][0], int(p_idx[i]), int(d_idx[i]))
-            if prog is None:
-                status[i], proven[i] = "infeasible", math.inf
+            if prog is None:  # a block cannot pass even without charging needs: infeasible at every DoD <= this
+                station_bound(i, math.inf)
                 continue
             c, cons, bnds, integ, n_z, const = prog
             try:
@@ -228,11 +243,15 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
                 messages.append(f"combination {i}: HiGHS failed on the LP: {exc}")
                 lp = None
             if lp is not None and lp.status == 2:
-                status[i], proven[i] = "infeasible", math.inf
-                continue
-            if lp is not None and lp.status == 0:
-                proven[i] = max(proven[i], float(lp.fun) + const)
-            programs[i] = prog
+                station_bound(i, math.inf)
+            elif lp is not None and lp.status == 0:
+                station_bound(i, float(lp.fun))
+                programs[i] = prog
+    for i in order:
+        if not math.isfinite(proven[i]):
+            status[i] = "infeasible"
+        elif i not in programs:
+            programs[i] = None  # built when its turn comes
     # Phase 2: the MILPs, cheapest LP bound first; each gets an equal share of the time left, at
     # least MIN_PROGRAM_S while time is left.
     order2 = sorted(programs, key=lambda i: (proven[i], i))
@@ -246,9 +265,19 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
             if left <= 0:
                 break
             todo = sum(1 for j in order2[n_done:] if proven[j] < cutoff())
+            if programs[i] is None:
+                programs[i] = _program(ctx, combos[i][0], int(p_idx[i]), int(d_idx[i]))
+                if programs[i] is None:
+                    status[i], proven[i] = "infeasible", math.inf
+                    bar.update(n_done + 1)
+                    continue
             c, cons, bnds, integ, n_z, const = programs[i]
+            target = min(best_cost, incumbent)
+            rows = [cons]
+            if math.isfinite(target):  # only a cheaper plan is wanted: HiGHS prunes by it (Cairns: 2-5 s, not 20-30 s)
+                rows.append(LinearConstraint(sparse.csr_array(c[None, :]), -np.inf, target * (1 - 1e-9) - const))
             try:
-                res = milp(c, constraints=cons, bounds=bnds, integrality=integ,
+                res = milp(c, constraints=rows, bounds=bnds, integrality=integ,
                            options={"time_limit": min(left, max(left / max(todo, 1), MIN_PROGRAM_S)),
                                     "mip_rel_gap": mip_rel_gap, "disp": False})
             except Exception as exc:  # a solver failure is a result, never the run's end
@@ -257,13 +286,17 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
                 bar.update(n_done + 1)
                 continue
             dual = getattr(res, "mip_dual_bound", None)
-            if res.status == 2:
-                status[i], proven[i] = "infeasible", math.inf
+            if res.status == 2:  # nothing below the target: bounded by it
+                if math.isfinite(target):
+                    status[i] = "bounded"
+                    station_bound(i, target - const)
+                else:
+                    status[i], proven[i] = "infeasible", math.inf
             elif res.x is None:
                 status[i] = "time limit" if res.status == 1 else "failed"
                 messages.append(f"combination {i}: {res.message}")
-                if dual is not None and np.isfinite(dual):
-                    proven[i] = max(proven[i], float(dual) + const)
+                if dual is not None and np.isfinite(dual):  # (with the cutoff row: a bound below the target)
+                    station_bound(i, min(float(dual), target - const))
             else:
                 z = np.round(res.x[:n_z]).reshape(s_n, k_max)
                 points = (z * np.arange(1, k_max + 1)[None, :]).sum(axis=1).astype(np.intp)
@@ -280,14 +313,9 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
                     disagreements.append(f"{where}: the MILP's layout fails the linear walk (solver tolerance); not kept")
                 elif cost < best_cost:
                     best_cost, best_key = cost, (tuple(combos[i][0]), int(p_idx[i]), int(d_idx[i]), tuple(points))
-                if res.status == 0:
-                    status[i] = "optimal"
-                    if dual is not None and np.isfinite(dual):
-                        proven[i] = max(proven[i], float(dual) + const)
-                else:
-                    status[i] = "time limit"
-                    if dual is not None and np.isfinite(dual):
-                        proven[i] = max(proven[i], float(dual) + const)
+                status[i] = "optimal" if res.status == 0 else "time limit"
+                if dual is not None and np.isfinite(dual):  # (with the cutoff row: a bound below the target)
+                    station_bound(i, min(float(dual), target - const))
             bar.update(n_done + 1, note=f"best {min(best_cost, incumbent):,.0f} EUR/year")
     late = (status == "not solved") & (proven >= min(best_cost, incumbent) * (1 - 1e-12))
     status[late] = "bounded"  # their LP bound already rules them out

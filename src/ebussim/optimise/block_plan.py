@@ -77,7 +77,7 @@ class BlockPlanSettings:
     connect_s: float = 0.0  # from stopping to current flowing (the chargers file's default)
     variants: int = 20_000
     seed: int = 0
-    workers: int | None = None  # chunks run in this process (the walk is numpy-bound)
+    workers: int | None = None  # Monte-Carlo chunks on a forked pool of this many processes (None, 1: here)
     exact: bool = True
     exact_time_limit_s: float = 60.0
     prices: str | Path | None = None
@@ -310,39 +310,103 @@ def _draw(ctx: _Context, rng, n: int):
     d = rng.integers(0, ctx.cost.dod.size, size=n)
     density = rng.uniform(0.0, 1.0, size=(n, 1))  # a variant's own density: sparse and dense layouts both tried
     built = rng.random((n, s_n)) < density
-    points = np.where(built, rng.integers(1, ctx.tables.max_points + 1, size=(n, s_n)), 0)
+    useful = ctx.tables.useful_points[None, :]  # (more points would only cost: their windows are the same)
+    points = np.where(built, 1 + np.floor(rng.random((n, s_n)) * useful).astype(np.intp), 0)
     return bat, p, d, points
 
 
+def _chunk(ctx: _Context, seed, size: int, keep_n: int):
+    """One chunk of variants: the ``keep_n`` cheapest the walk passes [(key, cost)] and the feasible count."""
+    rng = np.random.default_rng(seed)
+    bat, p, d, points = _draw(ctx, rng, size)
+    feasible, cost, _, _ = ctx.evaluate(bat, p, d, points)
+    best = []
+    for i in np.flatnonzero(feasible)[np.argsort(cost[feasible], kind="stable")][:keep_n]:
+        best.append(((tuple(int(x) for x in bat[i]), int(p[i]), int(d[i]), tuple(int(x) for x in points[i])),
+                     float(cost[i])))
+    return best, int(feasible.sum())
+
+
+_POOL_CTX = None  # the context a forked pool worker evaluates (set before the fork)
+
+
+def _pool_chunk(seed, size, keep_n):
+    return _chunk(_POOL_CTX, seed, size, keep_n)
+
+
+def _pool_start():
+    from ebussim.runfolder import child_signals, die_with_parent
+
+    child_signals()
+    die_with_parent()
+
+
+def _chunk_results(ctx: _Context, seeds, sizes, keep_n: int, workers: int):
+    """(index, result) of every chunk: in this process, or on a forked pool of ``workers``."""
+    if workers <= 1 or len(sizes) == 1:
+        for i, (seed, size) in enumerate(zip(seeds, sizes)):
+            yield i, _chunk(ctx, seed, size, keep_n)
+        return
+    import concurrent.futures as cf
+    import multiprocessing as mp
+
+    from ebussim.runfolder import signals_blocked, stop_pool
+
+    global _POOL_CTX
+    _POOL_CTX = ctx
+    pool = cf.ProcessPoolExecutor(max_workers=min(workers, len(sizes)), mp_context=mp.get_context("fork"),
+                                  initializer=_pool_start)
+    try:
+        with signals_blocked():
+            futs = {pool.submit(_pool_chunk, seed, size, keep_n): i for i, (seed, size) in enumerate(zip(seeds, sizes))}
+        for f in cf.as_completed(futs):
+            yield futs[f], f.result()
+    except BaseException:
+        stop_pool(pool, join_s=2.0)
+        raise
+    else:
+        pool.shutdown(wait=True)
+    finally:
+        _POOL_CTX = None
+
+
 def _monte_carlo(ctx: _Context, progress: bool):
+    """Seeded chunks of random variants, chunk ``i`` from ``SeedSequence(seed).spawn(n)[i]`` and merged in
+    chunk order: the result depends on the seed and the number of variants, not on ``workers``."""
+    import multiprocessing as mp
+
+    from ebussim.errors import RunStopped
+
     s = ctx.settings
     n = int(s.variants)
     sizes = [min(CHUNK, n - a) for a in range(0, n, CHUNK)]
     seeds = np.random.SeedSequence(int(s.seed)).spawn(len(sizes))
     keep_n = int(s.keep) * CHECKS_PER_PLAN * 4
-    found = {}
-    n_feasible = 0
+    workers = int(s.workers or 1) if "fork" in mp.get_all_start_methods() else 1
+    results = [None] * len(sizes)
     t0 = time.perf_counter()
+    done, best = 0, math.inf
     with Progress("block plan: Monte-Carlo", total=n, unit="variants", quiet=not progress) as bar:
-        done = 0
-        for seed, size in zip(seeds, sizes):
-            rng = np.random.default_rng(seed)
-            bat, p, d, points = _draw(ctx, rng, size)
-            feasible, cost, _, _ = ctx.evaluate(bat, p, d, points)
-            n_feasible += int(feasible.sum())
-            for i in np.flatnonzero(feasible)[np.argsort(cost[feasible], kind="stable")][:keep_n]:
-                key = (tuple(bat[i]), int(p[i]), int(d[i]), tuple(points[i]))
-                if key not in found:
-                    found[key] = float(cost[i])
-            if len(found) > 4 * keep_n:  # keep the best only (ties: the first drawn)
-                found = dict(sorted(found.items(), key=lambda kv: kv[1])[:keep_n])
-            done += size
-            best = min(found.values()) if found else math.inf
-            bar.update(done, note=f"best {best:,.0f} EUR/year" if found else "no feasible plan yet")
+        chunks = _chunk_results(ctx, seeds, sizes, keep_n, workers)
+        try:
+            for i, r in chunks:
+                results[i] = r
+                done += sizes[i]
+                best = min([best] + [c for _, c in r[0][:1]])
+                bar.update(done, note=f"best {best:,.0f} EUR/year" if math.isfinite(best) else "no feasible plan yet")
+        except KeyboardInterrupt:
+            raise RunStopped(f"block plan: Monte-Carlo stopped after {done:,} of {n:,} variants; no result") from None
+        finally:
+            chunks.close()
+    found = {}
+    for r in results:  # chunk order, then cost order: ties keep the first drawn
+        for key, c in r[0]:
+            found.setdefault(key, c)
     plans = sorted(found.items(), key=lambda kv: kv[1])[:keep_n]
+    n_feasible = sum(r[1] for r in results)
     info = {"variants": n, "feasible": n_feasible, "feasible_share": n_feasible / n,
             "best_cost_eur_per_year": plans[0][1] if plans else math.inf, "wall_s": time.perf_counter() - t0,
-            "seed": int(s.seed)}
+            "seed": int(s.seed), "workers": workers}
     return plans, info
 
 
@@ -371,9 +435,10 @@ def _neighbours(ctx: _Context, key):
             gone = points.copy()
             gone[s] = 0
             out.append((b2, p2, d2, gone))
+    useful = ctx.tables.useful_points
     for s in range(points.size):
         for step in (-1, 1):
-            if 0 < points[s] + step <= k_max and (step > 0 or points[s] > 1):
+            if 0 < points[s] + step <= min(k_max, useful[s]) and (step > 0 or points[s] > 1):
                 q = points.copy()
                 q[s] += step
                 out.append((bat, p, d, q))

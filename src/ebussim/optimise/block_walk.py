@@ -73,6 +73,7 @@ class BlockTables:
     energy_day_kwh: np.ndarray  # (B,) the block's whole energy without opportunity charging
     use_h_per_day: np.ndarray  # (K + 1, S) hours the current flows at each station per day (runs averaged)
     n_runs: int
+    useful_points: np.ndarray = None  # (S,) more points than this change no plug window there (they only cost)
 
     @property
     def n_stations(self) -> int:
@@ -218,9 +219,14 @@ def build_tables(demand, stations, max_points: int, *, quantile: str = "high", c
     blocks = pd.DataFrame(rows, columns=["run", "bus", "vehicle_id"])
     types = sorted(blocks["vehicle_id"].unique().tolist())
     blocks["type"] = blocks["vehicle_id"].map({t: i for i, t in enumerate(types)}).astype(int)
+    useful = np.full(s_n, max_points, np.intp)
+    for st in range(s_n):  # where k points already plug every bus as k + 1 would, the extra point only costs
+        at = opp_station == st
+        while useful[st] > 1 and all(np.array_equal(x[useful[st], at], x[useful[st] - 1, at]) for x in (pre, tau, post)):
+            useful[st] -= 1
     return BlockTables(stations, bus_stops, blocks, types, blocks["type"].to_numpy(), vals["c_max"], vals["soc_max"],
                        vals["cv_start"], vals["loss_at_1c"], opp_station, opp_seq, drain, aux_kw, pre, tau, post, tail,
-                       energy, use_h, n_runs)
+                       energy, use_h, n_runs, useful)
 
 
 def charge_rate_kw(t: BlockTables, power_kw, cap_kwh):
