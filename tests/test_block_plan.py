@@ -183,6 +183,14 @@ def test_dod_limit_and_reserve_margin_raise_the_required_soc():
     grid = dict(candidates=("B",), battery_kwh_options=(100.0, 150.0, 200.0, 250.0))
     loose = plan_charging(demand, settings(**grid), progress=False).best
     assert loose.battery_kwh["bus12"] == 150.0 and loose.stations == ()  # 0.367 >= reserve 0.2
+    # without stations the battery charges at the depot only: priced at the 0.5 C floor, whatever the power
+    assert math.isnan(loose.power_kw)
+    assert loose.cost_items.set_index("item").loc["battery", "investment_eur"] == pytest.approx((300 + 50) * 150)
+    two_powers = plan_charging(demand, settings(**grid, power_kw_options=(150.0, 450.0)), progress=False)
+    assert two_powers.best.cost_eur_per_year == pytest.approx(loose.cost_eur_per_year)
+    keys = {(tuple(p.battery_kwh.items()), p.dod, tuple(sorted(p.points.items())), p.power_kw if p.points else None)
+            for p in two_powers.plans}
+    assert len(keys) == len(two_powers.plans)  # distinct plans: no depot-only plan twice for two powers
     deep = plan_charging(demand, settings(**grid, dod_options=(0.5,)), progress=False).best
     assert deep.battery_kwh["bus12"] == 200.0 and (deep.predicted["required_soc"] == 0.5).all()  # 0.525 >= 1 - 0.5
     margin = plan_charging(demand, settings(**grid, reserve_margin={"bus1": 0.3}), progress=False).best

@@ -12,6 +12,9 @@ candidate station. Its yearly cost is, with :mod:`ebussim.optimise.cost`'s funct
   ``E_day x days / (DoD E_bat)`` (the reference's one cycle of depth DoD per charge, as energy);
 * **electricity**: ``p_el E_day x days / eta(C)`` per bus (all of the day's energy, the depot's
   overnight charge included, at the plan's charging efficiency);
+* a plan **without stations** charges at the depot only, whatever its power option: its batteries
+  are priced at ``battery_cost_floor_c_rate`` (0.5 C, the reference's floor; e.g. 120 kW into
+  240 kWh) for cost and efficiency (:attr:`BlockCost.depot_only`);
 * per built **station** with ``k`` points of power ``P``:
   :func:`~ebussim.optimise.cost.infrastructure_tco_eur_per_year` with ``n_poles = k`` (pole,
   transformer, cable, grid tier by the hours the current flows there per year); as in the
@@ -71,10 +74,12 @@ class BlockCost:
         blocks = tables.blocks.assign(energy=tables.energy_day_kwh, c_max=tables.c_max)
         per_bus = blocks.groupby(["type", "bus"]).agg(energy=("energy", "mean"), c_max=("c_max", "first")).reset_index()
         t_n = len(tables.types)
-        c_rate = np.zeros((t_n, bat.shape[1], power.size))
-        batt = np.zeros((t_n, bat.shape[1], power.size, dods.size))
-        invest = np.zeros((t_n, bat.shape[1], power.size))
-        elec = np.zeros((t_n, bat.shape[1], power.size))
+        # the fleet's cost per power, and last (index P) for a plan without stations: depot charging only
+        n_p = power.size + 1
+        c_rate = np.zeros((t_n, bat.shape[1], n_p))
+        batt = np.zeros((t_n, bat.shape[1], n_p, dods.size))
+        invest = np.zeros((t_n, bat.shape[1], n_p))
+        elec = np.zeros((t_n, bat.shape[1], n_p))
         n_buses = np.zeros(t_n)
         for t in range(t_n):
             g = per_bus[per_bus["type"] == t]
@@ -83,6 +88,8 @@ class BlockCost:
             cap = bat[t][None, :, None, None]
             c_max = g["c_max"].to_numpy()[:, None, None, None]
             c = np.minimum(power[None, None, :, None], c_max * cap) / cap  # (n, I, P, 1)
+            depot = np.minimum(a.battery_cost_floor_c_rate, c_max) * np.ones_like(cap)  # (n, I, 1, 1)
+            c = np.concatenate([np.broadcast_to(c, (len(g), bat.shape[1], power.size, 1)), depot], axis=2)
             cycles = e_day * days / (dods[None, None, None, :] * cap)
             life = C.battery_life_years(np.broadcast_to(dods, cycles.shape), cycles, a, validate=False)
             spec = C.specific_battery_cost_eur_per_kwh(c, a, validate=False) + a.battery_integration_eur_per_kwh
@@ -112,8 +119,14 @@ class BlockCost:
         return cls(bat, power, dods, n_buses, c_rate, batt, invest, elec, total, total_inv, per_year, inv,
                    np.asarray(terminal, bool), use, a)
 
+    @property
+    def depot_only(self) -> int:
+        """The power index of a plan without stations (its batteries priced at the depot's C-rate)."""
+        return self.power_kw.size
+
     def fleet_eur_per_year(self, bat_idx, p_idx, d_idx):
-        """Batteries + electricity of V plans [EUR/year]; bat_idx (V, T), p_idx, d_idx (V,)."""
+        """Batteries + electricity of V plans [EUR/year]; bat_idx (V, T), p_idx, d_idx (V,); p_idx =
+        :attr:`depot_only` for a plan without stations."""
         bat_idx = np.asarray(bat_idx, np.intp)
         t = np.arange(bat_idx.shape[1])[None, :]
         p = np.asarray(p_idx, np.intp)[:, None]
@@ -124,21 +137,23 @@ class BlockCost:
         """Total yearly cost of V plans [EUR/year]; points (V, S) int."""
         points = np.asarray(points, np.intp)
         s = np.arange(points.shape[1])[None, :]
-        p = np.asarray(p_idx, np.intp)[:, None]
-        return self.fleet_eur_per_year(bat_idx, p_idx, d_idx) + self.station_eur_per_year[p, points, s].sum(axis=1)
+        p = np.asarray(p_idx, np.intp)
+        fleet = self.fleet_eur_per_year(bat_idx, np.where(points.any(axis=1), p, self.depot_only), d_idx)
+        return fleet + self.station_eur_per_year[p[:, None], points, s].sum(axis=1)
 
     def items(self, tables, bat_idx, p_idx: int, d_idx: int, points) -> pd.DataFrame:
         """One plan's cost per item: item, station, vehicle_id, quantity, investment_eur, cost_eur_per_year."""
         rows = []
+        pf = p_idx if np.any(np.asarray(points) > 0) else self.depot_only
         for t, vid in enumerate(tables.types):
             i = int(bat_idx[t])
             rows.append({"item": "battery", "station": "", "vehicle_id": vid, "quantity": int(self.buses_per_type[t]),
-                         "detail": f"{self.battery_kwh[t, i]:g} kWh at {self.c_rate[t, i, p_idx]:.3g} C, DoD {self.dod[d_idx]:g}",
-                         "investment_eur": float(self.battery_invest_eur[t, i, p_idx]),
-                         "cost_eur_per_year": float(self.battery_eur_per_year[t, i, p_idx, d_idx])})
+                         "detail": f"{self.battery_kwh[t, i]:g} kWh at {self.c_rate[t, i, pf]:.3g} C, DoD {self.dod[d_idx]:g}",
+                         "investment_eur": float(self.battery_invest_eur[t, i, pf]),
+                         "cost_eur_per_year": float(self.battery_eur_per_year[t, i, pf, d_idx])})
             rows.append({"item": "electricity", "station": "", "vehicle_id": vid, "quantity": int(self.buses_per_type[t]),
                          "detail": f"{self.assumptions.electricity_eur_per_kwh:g} EUR/kWh", "investment_eur": 0.0,
-                         "cost_eur_per_year": float(self.electricity_eur_per_year[t, i, p_idx])})
+                         "cost_eur_per_year": float(self.electricity_eur_per_year[t, i, pf])})
         for s in np.flatnonzero(np.asarray(points) > 0):
             k = int(points[s])
             for n in ("pole", "transformer", "cable", "grid"):

@@ -5,8 +5,9 @@ An outer loop runs over the discrete combinations (battery per vehicle type, pol
 their batteries and electricity are a constant of each, so inside one combination only the
 stations are decided. Variables:
 
-* ``z[s, k]`` binary: station ``s`` is built with ``k`` charge points (``sum_k z[s, k] <= 1``);
-  the objective is ``sum z[s, k] station_cost[k, s]`` (+ the combination's constant);
+* ``z[s, k]`` binary: station ``s`` is built with ``k`` charge points (``sum_k z[s, k] <= 1``,
+  at least one station: plans without any are depot charging, the same for every power, walked and
+  priced apart); the objective is ``sum z[s, k] station_cost[k, s]`` (+ the combination's constant);
 * per block ``b`` and opportunity ``j`` (a dwell at a candidate station): ``Lb`` the charge on
   arrival, after the drain since the last opportunity and the auxiliaries before the current
   flows, and ``M`` the charge when the current stops [kWh].
@@ -109,6 +110,7 @@ def _program(ctx, bat, p: int, d: int):
 
     for s in range(s_n):
         row([zc(s, k) for k in range(1, k_n + 1)], [1.0] * k_n, -np.inf, 1.0)
+    row(list(range(n_z)), [1.0] * n_z, 1.0, np.inf)  # at least one station (no station: priced apart, depot only)
     lower = np.full(n_vars, 0.0)
     upper = np.full(n_vars, 1.0)
     for s in range(s_n):  # more points than useful only cost (the same plug windows)
@@ -199,10 +201,15 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     none_ok, _, _, _ = ctx.evaluate(bat, p_idx, d_idx, np.zeros_like(full))
     fleet = ctx.cost.fleet_eur_per_year(bat, p_idx, d_idx)
     cheapest_station = ctx.cost.station_eur_per_year[:, 1:, :].min(axis=(1, 2))  # (P,)
-    bound = fleet + np.where(none_ok, 0.0, cheapest_station[p_idx])
+    bound = fleet + cheapest_station[p_idx]  # the programs build at least one station
     status = np.array(["infeasible"] * len(combos), dtype=object)
     status[possible] = "not solved"
     best_cost, best_key = math.inf, None
+    # Plans without stations (depot charging only, the same for every power) are walked directly.
+    depot = ctx.cost.fleet_eur_per_year(bat, np.full(len(combos), ctx.cost.depot_only), d_idx)
+    for i in np.flatnonzero(none_ok):
+        if depot[i] < best_cost:
+            best_cost, best_key = float(depot[i]), (tuple(combos[i][0]), 0, int(d_idx[i]), (0,) * s_n)
     inc_key, incumbent = (None, math.inf) if incumbent is None else (incumbent[0], float(incumbent[1]))
     disagreements, messages = [], []
     proven = np.where(possible, bound, math.inf)  # lower bound per combination

@@ -322,9 +322,14 @@ def _chunk(ctx: _Context, seed, size: int, keep_n: int):
     feasible, cost, _, _ = ctx.evaluate(bat, p, d, points)
     best = []
     for i in np.flatnonzero(feasible)[np.argsort(cost[feasible], kind="stable")][:keep_n]:
-        best.append(((tuple(int(x) for x in bat[i]), int(p[i]), int(d[i]), tuple(int(x) for x in points[i])),
-                     float(cost[i])))
+        best.append((_key(bat[i], p[i], d[i], points[i]), float(cost[i])))
     return best, int(feasible.sum())
+
+
+def _key(bat, p, d, points) -> tuple:
+    """A plan as a hashable key; without stations the power is moot (power index 0)."""
+    points = tuple(int(x) for x in points)
+    return (tuple(int(x) for x in bat), int(p) if any(points) else 0, int(d), points)
 
 
 _POOL_CTX = None  # the context a forked pool worker evaluates (set before the fork)
@@ -461,7 +466,7 @@ def _descend(ctx: _Context, starts, max_rounds: int = 500):
             rounds += 1
             if not c[i] < cost * (1 - 1e-12):
                 break
-            key = (tuple(int(x) for x in nb[i][0]), int(nb[i][1]), int(nb[i][2]), tuple(int(x) for x in nb[i][3]))
+            key = _key(*nb[i])
             cost = float(c[i])
         reached[key] = cost
     return sorted(reached.items(), key=lambda kv: kv[1]), rounds
@@ -515,7 +520,8 @@ def check_plan(ctx: _Context, bat_idx, p_idx: int, d_idx: int, points, source: s
     pred.insert(1, "vehicle_id", pred["bus"].map(vid))
     items = ctx.cost.items(t, bat_idx, int(p_idx), int(d_idx), points)
     total = float(ctx.cost.total(bat_idx[None], [p_idx], [d_idx], points[None])[0])
-    return ChargingPlan(layout, battery, float(ctx.cost.dod[d_idx]), float(ctx.cost.power_kw[p_idx]),
+    power = float(ctx.cost.power_kw[p_idx]) if layout.stations else math.nan  # (no station: depot only)
+    return ChargingPlan(layout, battery, float(ctx.cost.dod[d_idx]), power,
                         float(items["investment_eur"].sum()), total, items, pred, bool(pred["feasible"].all()), source,
                         {t.stations[s]: int(points[s]) for s in np.flatnonzero(points > 0)})
 
