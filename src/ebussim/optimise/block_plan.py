@@ -559,6 +559,10 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     ``search`` (Monte-Carlo: variants, feasible share, best cost, wall_s; exact: status, objective,
     bound, gap, wall_s; ``mc_vs_exact_gap_pct``), ``failing`` (when no plan passes) and ``candidates``.
     """
+    from ebussim.optimise.day_input import DayDemand
+
+    if not isinstance(demand, DayDemand):
+        raise ParameterError(f"plan_charging: demand is a {type(demand).__name__}; give DayDemand.from_runs(run folders)")
     if not isinstance(settings, BlockPlanSettings):
         raise ParameterError(f"plan_charging: settings is a {type(settings).__name__}; give BlockPlanSettings(...)")
     t0 = time.perf_counter()
@@ -608,5 +612,9 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     search["check"] = {"plans_checked": checked, "walk_feasible_block_soc_infeasible": disagree,
                        "wall_s": time.perf_counter() - t_check}
     failing = None if best is not None else _failing(ctx)
+    if failing is not None and failing.empty:  # the limits pass block_soc, yet no plan the search checked did
+        search["note"] = (f"the largest battery with every candidate at the largest power and points passes block_soc, "
+                          f"but none of the {checked} plans checked did (the linear walk passed them); give more "
+                          "variants or exact=True")
     search["wall_s"] = time.perf_counter() - t0
     return BlockPlanResult(plans, best, search, failing, ctx.candidates)
