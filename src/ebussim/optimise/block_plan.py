@@ -556,8 +556,23 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
 
     Returns a :class:`BlockPlanResult`: ``plans`` (distinct, feasible first, cheapest first, at most
     ``settings.keep``; feasibility from ``block_soc``), ``best`` (the cheapest feasible, or None),
-    ``search`` (Monte-Carlo: variants, feasible share, best cost, wall_s; exact: status, objective,
-    bound, gap, wall_s; ``mc_vs_exact_gap_pct``), ``failing`` (when no plan passes) and ``candidates``.
+    ``failing`` (when no plan passes: per failing bus its lowest SOC, stop, time and shortfall with
+    the largest battery and every candidate at the largest power and points), ``candidates`` and
+    ``search``:
+
+    * ``candidates``, ``opportunities``, ``blocks``, ``combinations`` (battery x power x DoD), ``wall_s``;
+    * ``monte_carlo``: ``variants``, ``feasible``, ``feasible_share``, ``best_cost_eur_per_year``,
+      ``wall_s``, ``seed``, ``workers``;
+    * ``descent`` (local descent from the Monte-Carlo's best five): ``best_cost_eur_per_year``, ``rounds``;
+    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"time limit"``, ``"no solution"``),
+      ``objective_eur_per_year``, ``bound_eur_per_year``, ``gap`` (a fraction), ``programs`` (count
+      per status), ``disagreements`` (solver vs cost model, never raised), ``incumbent_optimal``
+      (nothing solved beat the Monte-Carlo + descent best), ``wall_s``;
+    * ``mc_vs_exact_gap_pct``, ``descent_vs_exact_gap_pct``: how far above the exact answer [%];
+    * ``check``: ``plans_checked`` with ``block_soc``, ``walk_feasible_block_soc_infeasible``, ``wall_s``.
+
+    The Monte-Carlo and the descent are deterministic for a seed; the exact search under a time
+    limit depends on the machine's speed (its status and gap say whether it finished).
     """
     from ebussim.optimise.day_input import DayDemand
 
