@@ -163,11 +163,11 @@ def build_tables(demand, stations, max_points: int, *, quantile: str = "high", c
         stop = g["to_stop"].to_numpy()
         seq = g["seq"].to_numpy()
         at = np.array([kd == "dwell" and s in station_of_bs for kd, s in zip(kind, stop)], bool)
-        # an opportunity: some number of points gives the bus current there
-        opp = [i for i in np.flatnonzero(at)
-               if any((run, bus, seq[i]) in windows[k] and windows[k][(run, bus, seq[i])][1] > windows[k][(run, bus, seq[i])][0]
-                      for k in range(1, n_k))]
-        opp = np.array(opp, np.intp)
+        def current_flows(i):  # with some number of points the bus gets current there
+            found = (windows[k].get((run, bus, seq[i])) for k in range(1, n_k))
+            return any(w is not None and w[1] > w[0] for w in found)
+
+        opp = np.array([i for i in np.flatnonzero(at) if current_flows(i)], np.intp)
         drains = base_drain[idx].copy()
         drains[opp] = 0.0
         csum = np.concatenate([[0.0], np.cumsum(drains)])
