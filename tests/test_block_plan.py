@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -13,6 +14,7 @@ import pytest
 
 from ebussim.errors import ParameterError
 from ebussim.optimise import cost as C
+from ebussim.optimise import block_milp
 from ebussim.optimise.block_milp import brute_force, solve_exact
 from ebussim.optimise.block_plan import BlockPlanSettings, _context, check_plan, plan_charging
 from ebussim.optimise.blocks import Layout, block_soc
@@ -259,3 +261,57 @@ def test_bad_settings_are_refused_all_at_once():
         plan_charging(day(shuttle()), settings(candidates=("Z",)), progress=False)
     with pytest.raises(ParameterError, match="reserve_margin: bus.*nobody"):
         plan_charging(day(shuttle()), settings(candidates=("B",), reserve_margin={"nobody": 0.1}), progress=False)
+
+
+def _two_bus_day():
+    b2 = [("drive", "C", 8.0, 600.0), ("dwell", "C", 400.0, "u1"), ("drive", "B", 30.0, 1500.0),
+          ("dwell", "B", 500.0, "u1"), ("drive", "C", 30.0, 1800.0), ("dwell", "C", 120.0, "u2"),
+          ("drive", "B", 25.0, 1500.0)]
+    return day(shuttle() | {"bus2": b2}, aux_kw=5.0)
+
+
+def test_a_solver_time_out_or_failure_is_reported_with_what_was_found(monkeypatch):
+    demand = _two_bus_day()
+    s = settings(battery_kwh_options=(80.0, 100.0), candidates=("A", "B", "C"), max_points=2, variants=400)
+    real = block_milp.milp
+
+    def timed_out(c, **kw):
+        if "integrality" not in kw:
+            return real(c, **kw)  # the LP bounds stay real
+        return SimpleNamespace(status=1, x=None, fun=None, mip_dual_bound=0.0, message="Time limit reached")
+
+    monkeypatch.setattr(block_milp, "milp", timed_out)
+    r = plan_charging(demand, s, progress=False)
+    ex = r.search["exact"]
+    assert ex["programs"]["time limit"] >= 1 and ex["status"] == "time limit"
+    assert r.best is not None and r.best.source.startswith("monte-carlo")  # what the search found is kept
+    assert 0 <= ex["gap"] < 1 and ex["bound_eur_per_year"] <= r.best.cost_eur_per_year
+
+    def broken(c, **kw):
+        if "integrality" not in kw:
+            return real(c, **kw)
+        raise RuntimeError("HiGHS crashed")
+
+    monkeypatch.setattr(block_milp, "milp", broken)
+    r = plan_charging(demand, s, progress=False)
+    assert r.search["exact"]["programs"]["failed"] >= 1 and r.best is not None
+    assert any("HiGHS crashed" in m for m in r.search["exact"]["messages"])
+
+
+def test_an_objective_that_disagrees_with_the_cost_model_is_reported_not_raised(monkeypatch):
+    demand = _two_bus_day()
+    ctx = _context(demand, settings(battery_kwh_options=(80.0, 100.0), candidates=("A", "B", "C"), max_points=2))
+    real = block_milp.milp
+
+    def off(c, **kw):
+        res = real(c, **kw)
+        if "integrality" in kw and res.x is not None:
+            res.fun = res.fun * 1.001 + 1.0  # 0.1 % off, as the per-line MILP once was
+        return res
+
+    monkeypatch.setattr(block_milp, "milp", off)
+    with pytest.warns(RuntimeWarning, match="differs from the cost of its stations"):
+        ex = solve_exact(ctx, progress=False)
+    assert ex.info["disagreements"] and ex.info["status"] == "disagreement"
+    bat, p, d, points = ex.key  # the cost kept is the cost model's
+    assert ex.cost_eur_per_year == pytest.approx(float(ctx.cost.total(np.array([bat]), [p], [d], np.array([points]))[0]))

@@ -564,7 +564,8 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     * ``monte_carlo``: ``variants``, ``feasible``, ``feasible_share``, ``best_cost_eur_per_year``,
       ``wall_s``, ``seed``, ``workers``;
     * ``descent`` (local descent from the Monte-Carlo's best five): ``best_cost_eur_per_year``, ``rounds``;
-    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"time limit"``, ``"no solution"``),
+    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"time limit"``, ``"disagreement"``,
+      ``"no solution"``), ``block_soc_feasible`` (block_soc's word on the exact answer),
       ``objective_eur_per_year``, ``bound_eur_per_year``, ``gap`` (a fraction), ``programs`` (count
       per status), ``disagreements`` (solver vs cost model, never raised), ``incumbent_optimal``
       (nothing solved beat the Monte-Carlo + descent best), ``wall_s``;
@@ -626,6 +627,9 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     best = plans[0] if plans and plans[0].feasible else None
     search["check"] = {"plans_checked": checked, "walk_feasible_block_soc_infeasible": disagree,
                        "wall_s": time.perf_counter() - t_check}
+    if "exact" in search:  # block_soc's word on the exact answer (a disagreement is reported, not raised)
+        exact_plans = [pl for pl in plans if pl.source == "exact"]
+        search["exact"]["block_soc_feasible"] = exact_plans[0].feasible if exact_plans else None
     failing = None if best is not None else _failing(ctx)
     if failing is not None and failing.empty:  # the limits pass block_soc, yet no plan the search checked did
         search["note"] = (f"the largest battery with every candidate at the largest power and points passes block_soc, "
