@@ -169,7 +169,7 @@ def test_no_plan_within_the_limits_names_the_block_the_stop_and_the_shortfall():
     demand = day(shuttle(charge_dwell_s=1.0) | {"bus2": [("drive", "C", 10.0, 600.0), ("dwell", "C", 900.0, "u1"),
                                                           ("drive", "A", 20.0, 900.0)]})
     result = plan_charging(demand, settings(candidates=("B",)), progress=False)
-    assert result.best is None
+    assert result.best is None and result.search["exact"]["status"] == "infeasible"
     f = result.failing
     assert list(f["bus"]) == ["bus1"]  # bus2 passes without any charger
     row = f.iloc[0]

@@ -332,8 +332,11 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     optimal = not open_.any() and not disagreements
     gap = (best_cost - lower) / best_cost if math.isfinite(best_cost) and best_cost > 0 else (0.0 if optimal else math.inf)
     counts = {s: int((status == s).sum()) for s in ("optimal", "infeasible", "bounded", "time limit", "not solved", "failed")}
-    info = {"status": "optimal" if optimal else ("disagreement" if disagreements else
-                                                 "time limit" if math.isfinite(best_cost) else "no solution"),
+    if optimal:
+        state = "optimal" if math.isfinite(best_cost) else "infeasible"  # (infeasible: proven, nothing passes)
+    else:
+        state = "disagreement" if disagreements else "time limit" if math.isfinite(best_cost) else "no solution"
+    info = {"status": state,
             "objective_eur_per_year": best_cost, "bound_eur_per_year": lower, "gap": max(gap, 0.0),
             "programs": counts, "wall_s": time.perf_counter() - t0, "disagreements": tuple(disagreements),
             "messages": tuple(messages), "solver": "HiGHS (scipy.optimize.milp)"}

@@ -564,8 +564,8 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     * ``monte_carlo``: ``variants``, ``feasible``, ``feasible_share``, ``best_cost_eur_per_year``,
       ``wall_s``, ``seed``, ``workers``;
     * ``descent`` (local descent from the Monte-Carlo's best five): ``best_cost_eur_per_year``, ``rounds``;
-    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"time limit"``, ``"disagreement"``,
-      ``"no solution"``), ``block_soc_feasible`` (block_soc's word on the exact answer),
+    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"infeasible"`` (proven: no plan
+      within the limits), ``"time limit"``, ``"disagreement"``, ``"no solution"``), ``block_soc_feasible`` (block_soc's word on the exact answer),
       ``objective_eur_per_year``, ``bound_eur_per_year``, ``gap`` (a fraction), ``programs`` (count
       per status), ``disagreements`` (solver vs cost model, never raised), ``incumbent_optimal``
       (nothing solved beat the Monte-Carlo + descent best), ``wall_s``;
