@@ -86,6 +86,7 @@ def test_a_block_that_fails_without_a_charger_passes_with_one_at_its_terminal():
     best = result.best
     assert best is not None and best.feasible
     assert best.stations == ("B",)  # A's dwells (300 s before the first trip, 60 s) cannot carry the day alone
+    assert result.search["exact"]["status"] == "optimal" and result.search["exact"]["block_soc_feasible"] is True
     # By hand: at B the current flows from one step (1 s) after arrival for 599 s at min(300 kW, 2 C x 100 kWh)
     # = 200 kW: 33.28 kWh, SOC 0.65 -> 0.98 (the taper above 0.8 takes some: the walk's exponential bound);
     # the day's low is then after the last leg.

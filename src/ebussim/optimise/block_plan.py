@@ -609,13 +609,14 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
                 search[f"{name}_vs_exact_gap_pct"] = (100.0 * (c - ex.cost_eur_per_year) / ex.cost_eur_per_year
                                                       if math.isfinite(c) and ex.cost_eur_per_year > 0 else math.nan)
     pool.sort(key=lambda p: (p[1], p[2] != "exact"))
-    plans, checked, disagree = [], 0, 0
+    plans, checked, disagree, by_key = [], 0, 0, {}
     t_check = time.perf_counter()
     limit = int(settings.keep) * CHECKS_PER_PLAN
     with Progress("block plan: block_soc check", total=min(limit, len(pool)), unit="plans", quiet=not progress) as bar:
         for key, c, source in pool[:limit]:
             bat, p, d, points = key
             plan = check_plan(ctx, np.array(bat), p, d, np.array(points), source)
+            by_key[key] = plan
             checked += 1
             disagree += not plan.feasible
             plans.append(plan)
@@ -628,8 +629,8 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     search["check"] = {"plans_checked": checked, "walk_feasible_block_soc_infeasible": disagree,
                        "wall_s": time.perf_counter() - t_check}
     if "exact" in search:  # block_soc's word on the exact answer (a disagreement is reported, not raised)
-        exact_plans = [pl for pl in plans if pl.source == "exact"]
-        search["exact"]["block_soc_feasible"] = exact_plans[0].feasible if exact_plans else None
+        answer = by_key.get(ex.key) if ex.key is not None else None
+        search["exact"]["block_soc_feasible"] = None if answer is None else answer.feasible
     failing = None if best is not None else _failing(ctx)
     if failing is not None and failing.empty:  # the limits pass block_soc, yet no plan the search checked did
         search["note"] = (f"the largest battery with every candidate at the largest power and points passes block_soc, "
