@@ -328,6 +328,9 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     status[late] = "bounded"  # their LP bound already rules them out
     # combinations left unsolved keep their constant as bound; bounded ones cannot beat the best
     open_ = np.isin(status.astype(str), ["not solved", "time limit", "failed"])
+    incumbent_optimal = inc_key is not None and incumbent <= best_cost
+    if incumbent_optimal:  # nothing solved beats the incumbent: it is the answer
+        best_key, best_cost = inc_key, incumbent
     lower = min([best_cost] + [float(x) for x in proven[open_]])
     optimal = not open_.any() and not disagreements
     gap = (best_cost - lower) / best_cost if math.isfinite(best_cost) and best_cost > 0 else (0.0 if optimal else math.inf)
@@ -336,18 +339,9 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
         state = "optimal" if math.isfinite(best_cost) else "infeasible"  # (infeasible: proven, nothing passes)
     else:
         state = "disagreement" if disagreements else "time limit" if math.isfinite(best_cost) else "no solution"
-    info = {"status": state,
-            "objective_eur_per_year": best_cost, "bound_eur_per_year": lower, "gap": max(gap, 0.0),
+    info = {"status": state, "objective_eur_per_year": best_cost, "bound_eur_per_year": lower, "gap": max(gap, 0.0),
             "programs": counts, "wall_s": time.perf_counter() - t0, "disagreements": tuple(disagreements),
-            "messages": tuple(messages), "solver": "HiGHS (scipy.optimize.milp)"}
-    info["incumbent_optimal"] = False
-    if inc_key is not None and incumbent <= best_cost:  # nothing solved beats the incumbent: it is the answer
-        best_key, best_cost = inc_key, incumbent
-        lower = min([best_cost] + [float(x) for x in proven[open_]])
-        info.update(objective_eur_per_year=best_cost, bound_eur_per_year=lower,
-                    gap=max((best_cost - lower) / best_cost, 0.0) if best_cost > 0 else 0.0, incumbent_optimal=True)
-        if info["status"] == "no solution":
-            info["status"] = "time limit"
+            "messages": tuple(messages), "solver": "HiGHS (scipy.optimize.milp)", "incumbent_optimal": incumbent_optimal}
     if disagreements:
         warnings.warn("block plan exact: " + "; ".join(disagreements), RuntimeWarning, stacklevel=2)
     return ExactPlan(best_key, best_cost, info)
