@@ -316,3 +316,26 @@ def test_an_objective_that_disagrees_with_the_cost_model_is_reported_not_raised(
     assert ex.info["disagreements"] and ex.info["status"] == "disagreement"
     bat, p, d, points = ex.key  # the cost kept is the cost model's
     assert ex.cost_eur_per_year == pytest.approx(float(ctx.cost.total(np.array([bat]), [p], [d], np.array([points]))[0]))
+
+
+def test_the_vectorised_program_is_the_row_by_row_one():
+    from scipy.optimize import milp
+
+    demand = _two_bus_day()
+    ctx = _context(demand, settings(battery_kwh_options=(80.0, 100.0), power_kw_options=(150.0, 300.0),
+                                    dod_options=(0.6, 0.8), candidates=("A", "B", "C"), max_points=2))
+    solved = 0
+    for bat, p, d in block_milp.combinations(ctx):
+        fast, slow = block_milp._program(ctx, bat, p, d), block_milp._program_loop(ctx, bat, p, d)
+        assert (fast is None) == (slow is None)
+        if fast is None:
+            continue
+        assert fast[0].tolist() == slow[0].tolist() and fast[5] == slow[5]
+        assert fast[1].A.nnz == slow[1].A.nnz and fast[1].A.shape == slow[1].A.shape
+        for relax in (True, False):
+            got = [milp(pr[0], constraints=pr[1], bounds=pr[2], integrality=None if relax else pr[3]) for pr in (fast, slow)]
+            assert got[0].status == got[1].status
+            if got[0].status == 0:
+                assert got[0].fun == pytest.approx(got[1].fun, rel=1e-9, abs=1e-6)
+                solved += 1
+    assert solved > 0

@@ -77,7 +77,91 @@ def combinations(ctx):
 
 
 def _program(ctx, bat, p: int, d: int):
-    """(c, constraints, bounds, integrality, n_z, const) of one combination."""
+    """(c, constraints, bounds, integrality, n_z, const) of one combination, or None when a block
+    without any charging opportunity fails (the rows of the module docs, built with numpy;
+    :func:`_program_loop` is the same program row by row, kept as the test's oracle)."""
+    t = ctx.tables
+    s_n, k_n = t.n_stations, t.max_points
+    n_z = s_n * k_n
+    cap = ctx.caps(np.array([bat]))[0]  # (B,)
+    need = ctx.required_soc([d])[0] * cap
+    top = t.soc_max * cap
+    real = t.opp_seq >= 0
+    n_per = real.sum(axis=1)
+    empty = n_per == 0
+    if np.any(ctx.soc_start * cap[empty] - t.tail_kwh[empty] < need[empty] - 1e-9):
+        return None
+    ob, oj = np.nonzero(real)  # the opportunities, block by block, in order
+    n_o = ob.size
+    o = np.arange(n_o)
+    lb_col, m_col = n_z + 2 * o, n_z + 2 * o + 1
+    first, last = oj == 0, oj == n_per[ob] - 1
+    zcol = t.opp_station[ob, oj][:, None] * k_n + np.arange(k_n)[None, :]  # (O, K): z[s_o, k]
+    pre0 = t.pre_kwh[0, ob, oj]
+    dpre = (t.pre_kwh[1:, ob, oj] - pre0[None, :]).T  # (O, K)
+    post = t.post_kwh[1:, ob, oj].T
+    tau = t.tau_h[1:, ob, oj].T
+    cap_o, top_o, need_o = cap[ob], top[ob], need[ob]
+    net = np.maximum(np.minimum(float(ctx.cost.power_kw[p]) - t.aux_kw[ob, oj], t.c_max[ob] * cap_o), 0.0)
+    rate = net * (1.0 - t.loss_at_1c[ob] * net / cap_o)
+    kappa = taper_rate_per_h(t)[ob]
+    rows, cols, vals, lo, hi = [], [], [], [], []
+    n_rows = 0
+
+    def block(n, r_of, c, v, low, high):
+        """n rows; entries at rows r_of (0..n-1), columns c, values v."""
+        nonlocal n_rows
+        rows.append(n_rows + np.asarray(r_of, np.intp))
+        cols.append(np.asarray(c, np.intp))
+        vals.append(np.asarray(v, float))
+        lo.append(np.broadcast_to(np.asarray(low, float), (n,)))
+        hi.append(np.broadcast_to(np.asarray(high, float), (n,)))
+        n_rows += n
+
+    def per_k(r_of, zc, v):  # the nonzero z entries of rows r_of (O', ) x K
+        keep = v != 0
+        return np.broadcast_to(np.asarray(r_of)[:, None], v.shape)[keep], zc[keep], v[keep]
+
+    block(s_n, np.repeat(np.arange(s_n), k_n), np.arange(n_z), np.ones(n_z), -np.inf, 1.0)  # one k per station
+    block(1, np.zeros(n_z, np.intp), np.arange(n_z), np.ones(n_z), 1.0, np.inf)  # at least one station
+    # continuity: Lb[o] + sum z (pre_k - pre_0) - M[o-1] + sum z' post_k[o-1] = -drain - pre_0 (+ start)
+    prev = o[~first] - 1
+    pr, pc, pv = per_k(o, zcol, dpre)
+    qr, qc, qv = per_k(o[~first], zcol[prev], post[prev])
+    rhs = -t.drain_kwh[ob, oj] - pre0 + np.where(first, ctx.soc_start * cap_o, 0.0)
+    block(n_o, np.concatenate([o, pr, o[~first], qr]), np.concatenate([lb_col, pc, m_col[prev], qc]),
+          np.concatenate([np.ones(n_o), pv, -np.ones(prev.size), qv]), rhs, rhs)
+    block(n_o, np.repeat(o, 2), np.column_stack([m_col, lb_col]).ravel(), np.tile([1.0, -1.0], n_o), 0.0, np.inf)
+    cr, cc, cv = per_k(o, zcol, -(rate[:, None] * tau))  # M - Lb - sum z r tau_k <= 0
+    block(n_o, np.concatenate([np.repeat(o, 2), cr]), np.concatenate([np.column_stack([m_col, lb_col]).ravel(), cc]),
+          np.concatenate([np.tile([1.0, -1.0], n_o), cv]), -np.inf, 0.0)
+    oo, kk = np.nonzero(tau > 0)
+    for u in TAPER_LINES[1:]:  # M - e Lb + top z <= top (1 - e) + e (1 - u) r tau + top
+        e = taper_slope(kappa[oo], u, tau[oo, kk])
+        n = oo.size
+        block(n, np.tile(np.arange(n), 3), np.concatenate([m_col[oo], lb_col[oo], zcol[oo, kk]]),
+              np.concatenate([np.ones(n), -e, top_o[oo]]), -np.inf,
+              top_o[oo] * (1.0 - e) + e * (1.0 - u) * rate[oo] * tau[oo, kk] + top_o[oo])
+    ol = o[last]  # after the last opportunity: M - sum z post_k - tail >= need
+    fr, fc, fv = per_k(np.arange(ol.size), zcol[ol], -post[ol])
+    block(ol.size, np.concatenate([np.arange(ol.size), fr]), np.concatenate([m_col[ol], fc]),
+          np.concatenate([np.ones(ol.size), fv]), need_o[ol] + t.tail_kwh[ob[ol]], np.inf)
+    n_vars = n_z + 2 * n_o
+    a = sparse.csr_array((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_rows, n_vars))
+    lower, upper = np.zeros(n_vars), np.ones(n_vars)
+    upper[:n_z] = (np.arange(k_n)[None, :] < t.useful_points[:, None]).ravel()  # more points than useful only cost
+    lower[lb_col] = lower[m_col] = need_o
+    upper[lb_col] = upper[m_col] = np.maximum(top_o, need_o)
+    c = np.zeros(n_vars)
+    c[:n_z] = ctx.cost.station_eur_per_year[p, 1:, :].T.ravel()
+    integrality = np.zeros(n_vars)
+    integrality[:n_z] = 1
+    const = float(ctx.cost.fleet_eur_per_year(np.array([bat]), [p], [d])[0])
+    return c, LinearConstraint(a, np.concatenate(lo), np.concatenate(hi)), Bounds(lower, upper), integrality, n_z, const
+
+
+def _program_loop(ctx, bat, p: int, d: int):
+    """:func:`_program` row by row (the test's oracle)."""
     t = ctx.tables
     s_n, k_n = t.n_stations, t.max_points
     n_z = s_n * k_n
@@ -272,10 +356,26 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
             if left <= 0:
                 break
             todo = sum(1 for j in order2[n_done:] if proven[j] < cutoff())
-            if programs[i] is None:
+            if programs[i] is None:  # no LP yet (a shallower DoD's bounds it): its own LP first, ~4x cheaper
                 programs[i] = _program(ctx, combos[i][0], int(p_idx[i]), int(d_idx[i]))
                 if programs[i] is None:
                     status[i], proven[i] = "infeasible", math.inf
+                    bar.update(n_done + 1)
+                    continue
+                c, cons, bnds, integ, n_z, const = programs[i]
+                try:
+                    lp = milp(c, constraints=cons, bounds=bnds, options={"disp": False})
+                except Exception as exc:
+                    messages.append(f"combination {i}: HiGHS failed on the LP: {exc}")
+                    lp = None
+                if lp is not None and lp.status == 2:
+                    status[i], proven[i] = "infeasible", math.inf
+                    bar.update(n_done + 1)
+                    continue
+                if lp is not None and lp.status == 0:
+                    station_bound(i, float(lp.fun))
+                if proven[i] >= cutoff():
+                    status[i] = "bounded"
                     bar.update(n_done + 1)
                     continue
             c, cons, bnds, integ, n_z, const = programs[i]
