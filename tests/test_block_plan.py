@@ -339,3 +339,18 @@ def test_the_vectorised_program_is_the_row_by_row_one():
                 assert got[0].fun == pytest.approx(got[1].fun, rel=1e-9, abs=1e-6)
                 solved += 1
     assert solved > 0
+
+
+def test_every_run_of_several_days_must_pass():
+    # two traffic seeds of one day: 95 kWh and 113 kWh; DoD 0.6 (keep 0.4 SOC), no station pays off
+    one, other = day(shuttle()), day(shuttle(leg_kwh=36.0))
+    legs = pd.concat([one.legs, other.legs.assign(run=1)], ignore_index=True)
+    both = dataclasses.replace(one, runs=("seed1", "seed2"), legs=legs, segments=segment_table(legs),
+                               dwells=dwell_table(legs))
+    grid = dict(candidates=("B",), battery_kwh_options=(150.0, 175.0, 200.0), dod_options=(0.6,), quantile="observed")
+    alone = plan_charging(one, settings(**grid), progress=False).best
+    assert alone.battery_kwh["bus12"] == 175.0  # 1 - 95 / 175 = 0.457
+    best = plan_charging(both, settings(**grid), progress=False).best
+    assert best.battery_kwh["bus12"] == 200.0  # the second run: 1 - 113 / 175 = 0.354, 1 - 113 / 200 = 0.435
+    row = best.predicted.iloc[0]
+    assert row["runs"] == 2 and row["run"] == 1 and row["soc_min"] == pytest.approx(1 - 113 / 200)
