@@ -416,8 +416,8 @@ def _monte_carlo(ctx: _Context, progress: bool):
 
 
 def _neighbours(ctx: _Context, key):
-    """Plans one step from ``key``: a station with one point fewer or more, or gone; another battery,
-    power or DoD (one step), alone or together with a station gone."""
+    """Plans one step from ``key``: a station with one point fewer or more, gone, or moved to another
+    candidate; another battery, power or DoD (one step), alone or together with a station gone."""
     bat, p, d, points = np.array(key[0]), key[1], key[2], np.array(key[3])
     k_max, i_n = ctx.tables.max_points, ctx.cost.battery_kwh.shape[1]
     base = [(bat, p, d)]
@@ -447,6 +447,11 @@ def _neighbours(ctx: _Context, key):
                 q = points.copy()
                 q[s] += step
                 out.append((bat, p, d, q))
+    for s in np.flatnonzero(points > 0):  # a station moved to another candidate stop (one point there)
+        for s2 in np.flatnonzero(points == 0):
+            q = points.copy()
+            q[s], q[s2] = 0, 1
+            out.append((bat, p, d, q))
     return out
 
 
