@@ -88,6 +88,18 @@ class RunRecord:
             self._cache["series"] = read_series(self.folder)
         return self._cache["series"]
 
+    def charger_table(self) -> pd.DataFrame:
+        """``chargers.csv``: per charger (the depot last) sessions, energy, occupancy, buses that waited,
+        waiting hours and buses that left uncharged; read once (empty where the run has none)."""
+        if "chargers" not in self._cache:
+            p = self.folder / "chargers.csv"
+            try:
+                t = pd.read_csv(p, dtype={"charger": str}) if p.is_file() else pd.DataFrame()
+            except (pd.errors.EmptyDataError, pd.errors.ParserError, OSError, ValueError):
+                t = pd.DataFrame()
+            self._cache["chargers"] = t
+        return self._cache["chargers"]
+
     @property
     def dt_s(self) -> float:
         """The simulation step [s]: the smallest positive time step of any bus in the series."""
