@@ -203,7 +203,9 @@ def verify_plans(base, plans, out_root, *, names=None, seeds: int = 1, workers=N
                          "left_uncharged": int(stop_ch["left_uncharged"].sum()) if len(stop_ch) else 0})
         for x in b.itertuples(index=False):
             block_rows.append({"plan": name, "seed_index": j, "bus": str(x.bus), "sim_soc_min": float(x.soc_min),
-                               "needed_kwh": float(x.needed_kwh), "unmet_kwh": float(x.unmet_kwh)})
+                               "needed_kwh": float(x.needed_kwh), "unmet_kwh": float(x.unmet_kwh),
+                               "stranded_at_s": float(getattr(x, "stranded_at_s", np.nan)),
+                               "stranded_trip": getattr(x, "stranded_trip", None)})
     runs = pd.DataFrame(run_rows)
     blocks = _block_table(names, plans, pd.DataFrame(block_rows), reserve)
     table = _plan_table(names, plans, runs, blocks)
@@ -220,7 +222,7 @@ def _predicted(plan) -> pd.Series:
 
 def _block_table(names, plans, rows: pd.DataFrame, reserve: float) -> pd.DataFrame:
     cols = ["plan", "bus", "runs", "runs_below_reserve", "predicted_soc_min", "sim_soc_min", "error_pp", "sim_empty",
-            "block_energy_p95_kwh", "unmet_kwh_max"]
+            "block_energy_p95_kwh", "unmet_kwh_max", "stranded_at_s", "stranded_trip"]
     if not len(rows):
         return pd.DataFrame(columns=cols)
     out = []
@@ -233,7 +235,9 @@ def _block_table(names, plans, rows: pd.DataFrame, reserve: float) -> pd.DataFra
                                    runs_below_reserve=("sim_soc_min", lambda s: int((s < reserve).sum())),
                                    sim_soc_min=("sim_soc_min", "min"),
                                    block_energy_p95_kwh=("needed_kwh", lambda s: float(np.quantile(s, 0.95))),
-                                   unmet_kwh_max=("unmet_kwh", "max")).reset_index()
+                                   unmet_kwh_max=("unmet_kwh", "max"),
+                                   stranded_at_s=("stranded_at_s", "min"),
+                                   stranded_trip=("stranded_trip", "first")).reset_index()
         per.insert(0, "plan", name)
         per["predicted_soc_min"] = per["bus"].map(pred)
         per["error_pp"] = 100 * (per["predicted_soc_min"] - per["sim_soc_min"])
