@@ -457,8 +457,9 @@ def _optimise_settings(args):
     from ebussim.optimise.study import OptimiseSettings
 
     return OptimiseSettings(
-        variants=args.variants, seed=args.seed, chunk=args.chunk, workers=args.workers, scheduler=args.scheduler,
-        exact=args.exact, exact_time_limit_s=args.exact_time_limit_s, vary=args.vary, dod=args.dod,
+        variants=1_000_000 if args.variants is None else args.variants, seed=args.seed, chunk=args.chunk,
+        workers=args.workers, scheduler=args.scheduler, exact=args.exact,
+        exact_time_limit_s=120.0 if args.exact_time_limit_s is None else args.exact_time_limit_s, vary=args.vary, dod=args.dod,
         charge_time_s=args.charge_time_s, max_pole_power_kw=args.max_pole_power_kw, max_battery_kwh=args.max_battery_kwh,
         vehicle=args.vehicle, cycle=args.cycle, mass_feedback=not args.no_mass_feedback,
         routes=tuple(args.routes) if args.routes else None, progress=not args.quiet,
@@ -499,6 +500,13 @@ def cmd_optimise(args) -> int:
     from ebussim.optimise.study import RESULT_FILES, optimise_network
     from ebussim.report.optimise_figures import write_optimise_figures
 
+    if _is_run_folder(args.network[0]):
+        return cmd_optimise_day(args)
+    _refuse_day_options(args)
+    if len(args.network) > 1:
+        raise ParameterError(f"optimise {' '.join(args.network)}: several inputs are run folders of `ebussim simulate` "
+                             f"only; {args.network[0]} is none (no run.json): give one network, feed or .json")
+    args.network = args.network[0]
     _check_vehicle(args.vehicle)
     if args.scheduler and not _SCHEDULER.match(args.scheduler):
         raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address [PROTOCOL://]HOST:PORT, "
@@ -545,6 +553,120 @@ def _optimise(args, out: Path, settings) -> int:
                    "cost_eur_per_year"]].round(2).to_string(index=False))
     write_optimise_figures(r, out)
     print(f"results -> {out}/ ({', '.join(RESULT_FILES)})")
+    return 0
+
+
+# --- optimise RUN [RUN ...]: the closed loop on simulated days (ebussim.optimise.closed_loop) ---------------
+
+#: Options of the per-line study only, with their defaults (given with a run folder they are refused).
+_PER_LINE_OPTIONS = {"vary": False, "routes": None, "dod": 0.3, "charge_time_s": 300.0, "vehicle": None,
+                     "cycle": "SORT2", "no_mass_feedback": False, "chunk": 100_000, "max_pole_power_kw": 600.0}
+#: Options of the day-based path only (None: not given).
+_DAY_OPTIONS = ("verify", "rounds", "seeds", "battery_kwh", "power_kw", "prices", "quantile", "no_exact")
+
+
+def _is_run_folder(path: str) -> bool:
+    """A folder with run.json or run_status.json: a run of ``simulate`` (read_run says if it is not one)."""
+    p = Path(path)
+    return p.is_dir() and ((p / "run.json").is_file() or (p / "run_status.json").is_file())
+
+
+def _option(name: str) -> str:
+    return "--" + name.replace("_", "-")
+
+
+def _refuse_day_options(args) -> None:
+    given = [_option(k) for k in _DAY_OPTIONS if getattr(args, k) not in (None, False)]
+    if given:
+        raise ParameterError(f"{', '.join(given)}: only with run folders of `ebussim simulate` (the day-based "
+                             f"optimiser); {args.network[0]} is a network, feed or .json")
+
+
+def _closed_loop_settings(args):
+    """``ebussim optimise RUN``'s options as :class:`~ebussim.optimise.closed_loop.ClosedLoopSettings`."""
+    from ebussim.optimise.closed_loop import ClosedLoopSettings
+
+    d = ClosedLoopSettings()
+    return ClosedLoopSettings(
+        verify=d.verify if args.verify is None else args.verify, rounds=d.rounds if args.rounds is None else args.rounds,
+        seeds=d.seeds if args.seeds is None else args.seeds,
+        battery_kwh_options=tuple(args.battery_kwh) if args.battery_kwh else None,
+        power_kw_options=tuple(args.power_kw) if args.power_kw else None, prices=args.prices,
+        variants=args.variants, seed=args.seed, exact=False if args.no_exact else (True if args.exact else None),
+        exact_time_limit_s=args.exact_time_limit_s, quantile=args.quantile,
+        max_battery_kwh=None if args.max_battery_kwh == 500.0 else args.max_battery_kwh,
+        workers=args.workers, scheduler=args.scheduler, progress=not args.quiet)
+
+
+def _print_round(row: dict) -> None:
+    """One line per round of the closed loop (numbers from the loop's rounds table only)."""
+    head = f"round {row['round']}: model on {row['demand_runs']} day(s)"
+    if row.get("buses_with_margin"):
+        head += f", reserve margin on {row['buses_with_margin']} buses (up to {100 * row['margin_max']:.1f} pp)"
+    if not row.get("verified"):
+        print(f"{head}: {row['note']}")
+        return
+    below = row["cheapest_buses_below_reserve"]
+    print(f"{head}: {row['verified']} plans simulated, {row['passing']} pass; cheapest {row['cheapest']} "
+          f"{row['cheapest_cost_eur_per_year']:,.0f} EUR/year (investment {row['cheapest_investment_eur']:,.0f} EUR; "
+          f"stations {row['cheapest_stations']}; battery {row['cheapest_battery_kwh']:g} kWh): "
+          f"{below} buses below the reserve in traffic"
+          + (f", shortfall {row['cheapest_shortfall_kwh']:.1f} kWh" if below else "")
+          + f"; model min SOC error {row['cheapest_model_error_pp_mean_abs']:.2f} pp mean |e|, "
+          f"{row['cheapest_model_error_pp_max']:+.2f} pp most optimistic")
+    if not row["passing"]:
+        print(f"  feedback: {row['note']}")
+
+
+def cmd_optimise_day(args) -> int:
+    """The closed loop on simulated days: plan, verify in traffic, feed back, report the answer."""
+    from ebussim.optimise.closed_loop import RESULT_FILES, optimise_day
+
+    given = [_option(k) for k, v in _PER_LINE_OPTIONS.items() if getattr(args, k) != v]
+    if given:
+        raise ParameterError(f"{', '.join(given)}: options of the per-line optimiser (a network, feed or .json); "
+                             f"with run folders the model takes energies, dwells and blocks from the simulated days")
+    if args.exact and args.no_exact:
+        raise ParameterError("--exact and --no-exact: give one of them (default: the block model's, exact)")
+    if args.scheduler and not _SCHEDULER.match(args.scheduler):
+        raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address [PROTOCOL://]HOST:PORT, "
+                             "e.g. tcp://10.0.0.5:8786")
+    settings = _closed_loop_settings(args)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+
+        def on_round(row):
+            for w in caught:
+                print(f"warning: {w.message}", file=sys.stderr)
+            caught.clear()
+            _print_round(row)
+
+        try:
+            r = optimise_day(args.network, settings, args.out, overwrite=args.overwrite, on_round=on_round)
+        finally:
+            for w in caught:
+                print(f"warning: {w.message}", file=sys.stderr)
+    s = r.summary
+    if r.answer is None:
+        print(f"no plan passes in traffic after {s['rounds']} round(s): the failing blocks are in {r.out}/failing.csv")
+        if r.failing is not None and len(r.failing) and "bus" in r.failing:
+            cols = [c for c in ("bus", "sim_soc_min", "soc_min", "shortfall_kwh", "stranded_trip", "stop_id", "hint")
+                    if c in r.failing]
+            print(r.failing[cols].head(20).to_string(index=False, float_format=lambda x: f"{x:.3f}"))
+        return 1
+    a = s["answer"]
+    print(f"answer: {a['plan']} (round {a['round']}): {a['n_stations']} stations, {a['points']} points, battery "
+          f"{a['battery_kwh']:g} kWh; investment {a['investment_eur']:,.0f} EUR, {a['cost_eur_per_year']:,.0f} EUR/year; "
+          f"in traffic {a['buses_below_reserve']} buses below the reserve ({a['share_text']}), min SOC "
+          f"{100 * a['soc_min']:.1f} % (margin {100 * a['margin']:.1f} pp), P95 block energy {a['block_energy_p95_kwh']:.0f} kWh")
+    fr = s.get("first_round") or {}
+    if fr.get("cheapest") and fr["cheapest"] != a["plan"]:
+        print(f"first-round model answer {fr['cheapest']}: {fr['cheapest_cost_eur_per_year']:,.0f} EUR/year, "
+              f"{fr['cheapest_buses_below_reserve']} buses below the reserve in traffic")
+    print(r.stations[["stop_id", "name", "lat_deg", "lon_deg", "power_kw", "points", "investment_eur",
+                      "cost_eur_per_year"]].to_string(index=False, float_format=lambda x: f"{x:,.5g}"))
+    print(f"loop: {s['wall_s']:.0f} s ({s['plan_wall_s']:.0f} s planning, {s['simulation_wall_s']:.0f} s simulating)")
+    print(f"results -> {r.out}/ ({', '.join(RESULT_FILES)}; the days in runs/)")
     return 0
 
 
@@ -842,16 +964,19 @@ def build_parser() -> argparse.ArgumentParser:
     pr.set_defaults(func=cmd_profile)
 
     op = sub.add_parser("optimise", help="cheapest charging infrastructure: Monte-Carlo search and exact optimum")
-    op.add_argument("network", help="virtual[:SEED] (a Figure 13-like grid), a network .json, or a GTFS feed (.zip or folder)")
+    op.add_argument("network", nargs="+", help="virtual[:SEED] (a Figure 13-like grid), a network .json, a GTFS feed (.zip or "
+                    "folder), or run folders of `ebussim simulate` (RUN [RUN ...]: the day-based optimiser, verified in traffic)")
     op.add_argument("--out", required=True, help="folder for tables, figures and summary.json (new or empty)")
     op.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
-    op.add_argument("--variants", type=_number(1, 10**10, integer=True), default=1_000_000, help="Monte-Carlo variants (default 1,000,000)")
+    op.add_argument("--variants", type=_number(1, 10**10, integer=True), default=None,
+                    help="Monte-Carlo variants (default 1,000,000; with run folders the block model's default)")
     op.add_argument("--seed", type=_SEED, default=0, help="random seed (default 0); same seed, same result")
     op.add_argument("--chunk", type=_number(1, 10**8, integer=True), default=100_000, help="variants per chunk (default 100,000)")
     op.add_argument("--workers", type=_number(1, 1024, integer=True), default=None, help="local processes (default: all CPUs; 1 = this process)")
     op.add_argument("--scheduler", help="Dask scheduler address (tcp://host:8786): run the chunks on that cluster")
     op.add_argument("--exact", action="store_true", help="also solve the exact optimum (MILP with HiGHS) and report the gap")
-    op.add_argument("--exact-time-limit-s", type=_number(0, 86400, lo_open=True, unit=" s"), default=120.0, help="time limit of each MILP (default 120 s)")
+    op.add_argument("--exact-time-limit-s", type=_number(0, 86400, lo_open=True, unit=" s"), default=None,
+                    help="time limit of each MILP (default 120 s; with run folders the block model's default)")
     op.add_argument("--vary", action="store_true", help="let variants choose DoD and charging time from a grid")
     op.add_argument("--dod", type=_number(0, 1, lo_open=True), default=0.3, help="depth of discharge without --vary (default 0.3)")
     op.add_argument("--charge-time-s", type=_number(0, 7200, lo_open=True, unit=" s"), default=300.0, help="charging time per stop without --vary (default 300)")
@@ -862,6 +987,22 @@ def build_parser() -> argparse.ArgumentParser:
     op.add_argument("--no-mass-feedback", action="store_true", help="battery mass does not raise the consumption")
     op.add_argument("--routes", nargs="+", help="GTFS: only these route ids")
     op.add_argument("--quiet", action="store_true", help="no progress bar")
+    # run folders (the day-based optimiser, ebussim.optimise.closed_loop)
+    op.add_argument("--verify", type=_number(1, 1000, integer=True), default=None, metavar="K",
+                    help="run folders: simulate the K cheapest distinct plans in traffic per round (default 3)")
+    op.add_argument("--rounds", type=_number(1, 1000, integer=True), default=None, metavar="R",
+                    help="run folders: at most R rounds of re-planning with the observed shortfall (default 3)")
+    op.add_argument("--seeds", type=_number(1, 1000, integer=True), default=None, metavar="N",
+                    help="run folders: every plan (and the base run) over N seeds; the share of runs below the reserve "
+                    "with its 95 %% interval (default 1)")
+    op.add_argument("--battery-kwh", type=_number(0, 2000, lo_open=True, unit=" kWh"), nargs="+", default=None,
+                    help="run folders: candidate battery sizes (default: the block model's grid up to --max-battery-kwh)")
+    op.add_argument("--power-kw", type=_number(0, 10_000, lo_open=True, unit=" kW"), nargs="+", default=None,
+                    help="run folders: candidate pole powers (default: the block model's)")
+    op.add_argument("--prices", metavar="FILE", help="run folders: prices (TOML or JSON of cost fields; default: the reference's)")
+    op.add_argument("--quantile", choices=("observed", "median", "high"), default=None,
+                    help="run folders: segment energy the model plans with (default: the block model's, high = P95)")
+    op.add_argument("--no-exact", action="store_true", help="run folders: Monte-Carlo only, no MILP")
     op.set_defaults(func=cmd_optimise)
 
     gt = sub.add_parser("gtfs", help="GTFS feeds: inspect them, build SUMO scenarios from them")
