@@ -35,6 +35,8 @@ SUMO_USES = {
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
+    "test_closed_loop.py": {"case_base", "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",
+                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes"},
     "test_coupled.py": {"test_coupled_run_on_the_israel_example"},
     "test_day.py": {"th_morning", "th_traffic", "test_reserve_reached_is_reported_and_the_run_goes_on",
                     "test_per_trip_energy_matches_sumos_battery_device",
@@ -69,6 +71,9 @@ SLOW = {
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
     "test_cli.py": {"test_demo_runs"},  # 5.7 s
+    "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
+                            "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10 s (2 days)
+                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes"},  # ~20 s (2+ rounds)
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s
