@@ -263,3 +263,34 @@ def test_several_inputs_must_all_be_runs(tmp_path, capsys):
     assert cli.main(["optimise", str(CASE), str(run), "--out", str(tmp_path / "o")]) == 2
     assert "several inputs are run folders of `ebussim simulate` only" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+# --- stops with the feed's names and positions ------------------------------------------------------------------
+
+SHARED = ROOT.parent / "shared"
+
+
+@pytest.mark.parametrize("name,feed,date", [("terre_haute_shapes", "gtfs/terre_haute/terre-haute-gtfs.zip", "2017-06-07"),
+                                            ("cairns_shapes", "gtfs/cairns_gtfs.zip", "2014-06-10")])
+def test_shipped_stops_carry_the_feeds_names_and_positions(name, feed, date):
+    """stops.csv of a built example names every stop as the feed does (stop_name) and gives the feed's stop_lat,
+    stop_lon; the stations table takes them from there."""
+    from ebussim.gtfs import read_feed
+
+    path = SHARED / "data" / feed
+    if not path.exists():
+        pytest.skip(f"{path} is missing (the public data checkout beside this one as ../shared)")
+    scen = read_scenario(ROOT / "sumo_networks" / name)
+    stops = scen.stops
+    f = read_feed(path, date=date).stops.set_index("stop_id")
+    sid = stops["stop_id"].astype(str)
+    assert (stops["name"].to_numpy() == f.loc[sid, "stop_name"].str.strip().to_numpy()).all()
+    np.testing.assert_allclose(stops["gtfs_lat_deg"], f.loc[sid, "lat_deg"], atol=1e-9)
+    np.testing.assert_allclose(stops["gtfs_lon_deg"], f.loc[sid, "lon_deg"], atol=1e-9)
+    assert (stops["name"] != sid).mean() > 0.9  # real names, not the ids
+    layout = _at_stops(scen, list(dict.fromkeys(sid))[:2], 300.0)
+    t = station_table(layout, scen)
+    assert (t["coordinates_from"] == "gtfs").all() and list(t["name"]) == list(f.loc[t["stop_id"], "stop_name"].str.strip())
+    # the busStop on the lane lies near the feed's stop (the net's projection of the same place, a few metres off)
+    bs = scen.bus_stops.groupby("stop_id")[["lat_deg", "lon_deg"]].mean().loc[t["stop_id"]]
+    assert np.allclose(bs["lat_deg"], t["lat_deg"], atol=1e-3) and np.allclose(bs["lon_deg"], t["lon_deg"], atol=1e-3)

@@ -84,6 +84,10 @@ def build_one(name, spec, shared: Path):
         for f in Path(tmp).iterdir():
             if f.is_file():
                 shutil.copy2(f, dest / f.name)
+    # The scenario reads its tables on first use: read them from the copy (the build's temp folder is gone).
+    from ebussim.schedule.folder import read_scenario
+
+    notes = scen.notes
     cfg = dest / "scenario.sumocfg"
     net = dest / "scenario.net.xml"
     if net.stat().st_size > GZIP_ABOVE_BYTES:
@@ -111,6 +115,7 @@ def build_one(name, spec, shared: Path):
     if p.returncode != 0:
         raise SystemExit(f"{name}: sumo failed:\n{p.stderr[-2000:]}")
     r = stops_reached(dest)
+    scen = read_scenario(dest, notes=notes)
     peak = _peak_running(dest / "summary.out.xml") if cars is not None else None
     for out in ("stops.out.xml", "tripinfo.out.xml", "summary.out.xml"):
         (dest / out).unlink(missing_ok=True)

@@ -10,8 +10,8 @@ are exactly its GTFS stop's busStops is written by ``stop_ids`` (what a planner 
 :func:`station_table` is ``stations.csv``: per station its GTFS stop id, the stop's name and
 coordinates, the busStops, pole power, points, connection delay and its investment and annual cost
 (from the plan's ``cost_items`` where it has them). Names and coordinates come from the scenario's
-``stops.csv`` (``name``, ``lat_deg``/``lon_deg``: the GTFS stop_name, stop_lat, stop_lon as the build
-writes them); a folder without them gets the busStops' position through the net's projection
+``stops.csv`` (``name``, ``gtfs_lat_deg``/``gtfs_lon_deg``: the GTFS stop_name, stop_lat, stop_lon as the
+build writes them); a folder without them gets the busStops' position through the net's projection
 (:attr:`ebussim.schedule.folder.Scenario.bus_stops`, the mean over the stop's busStops) and the
 stop id as its name.
 """
@@ -90,9 +90,9 @@ def station_places(scenario) -> pd.DataFrame:
     sid = stops["stop_id"].astype(str)
     name = stops["name"].astype(str) if "name" in stops else sid
     out = pd.DataFrame({"stop_id": sid, "name": name.where(name.ne("") & name.ne("nan"), sid)})
-    if {"lat_deg", "lon_deg"} <= set(stops.columns):
-        out["lat_deg"] = pd.to_numeric(stops["lat_deg"], errors="coerce").to_numpy()
-        out["lon_deg"] = pd.to_numeric(stops["lon_deg"], errors="coerce").to_numpy()
+    if {"gtfs_lat_deg", "gtfs_lon_deg"} <= set(stops.columns):
+        out["lat_deg"] = pd.to_numeric(stops["gtfs_lat_deg"], errors="coerce").to_numpy()
+        out["lon_deg"] = pd.to_numeric(stops["gtfs_lon_deg"], errors="coerce").to_numpy()
     else:
         out["lat_deg"] = np.nan
         out["lon_deg"] = np.nan

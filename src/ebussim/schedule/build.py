@@ -150,5 +150,5 @@ def build_gtfs_scenario(feed_path, out_dir, config: BuildConfig | None = None, *
     length = float(veh.values.get("length_m", 12.0))
     with Progress("scenario files", note=str(out)):
         scen = write_scenario(mapped, trips, stop_times, blocks, out, name=name, depot_xy=depot_xy, traffic_file=traffic_file,
-                              vtype=vtype, bus_length_m=length)
+                              vtype=vtype, bus_length_m=length, feed_stops=feed.stops)
     return scen, nb

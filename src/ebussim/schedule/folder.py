@@ -37,7 +37,9 @@ TABLES = {
     "trips": ("trips.csv", ("trip_id", "block", "bus", "route_id"), ("start_s", "end_s", "stops"), {"route_id"}),
     "blocks": ("blocks.csv", ("block", "bus"), ("trips", "depart_s", "first_departure_s", "last_arrival_s",
                                                  "pull_out_m", "pull_in_m", "route_edges"), set()),
-    "stops": ("stops.csv", ("bus_stop", "stop_id", "lane_id", "name"), ("start_pos_m", "end_pos_m"), {"name"}),
+    "stops": ("stops.csv", ("bus_stop", "stop_id", "lane_id", "name"), ("start_pos_m", "end_pos_m", "gtfs_lat_deg",
+                                                                          "gtfs_lon_deg"),
+              {"name", "gtfs_lat_deg", "gtfs_lon_deg"}),
     "fleet": ("fleet.csv", ("route_id",), ("trips", "blocks", "peak_simultaneous_trips"), set()),
 }
 
@@ -90,7 +92,9 @@ class Scenario:
 
     @property
     def stops(self) -> pd.DataFrame:
-        """``stops.csv``: one busStop per GTFS stop and lane: bus_stop, stop_id, lane_id, start_pos_m, end_pos_m, name."""
+        """``stops.csv``: one busStop per GTFS stop and lane: bus_stop, stop_id, lane_id, start_pos_m, end_pos_m, name
+        (the feed's stop_name), and where the build had the feed's stops gtfs_lat_deg, gtfs_lon_deg (the feed's
+        stop_lat, stop_lon)."""
         return self._table("stops")
 
     @property
@@ -300,7 +304,10 @@ def _read_table(folder: Path, name: str, absent: bool) -> pd.DataFrame:
     if missing:
         raise ScenarioError(f"{path}: no column(s) {', '.join(missing)} (it has {', '.join(map(str, df.columns[:10]))}); {fix}")
     for c in numeric:
-        if c not in df.columns or pd.api.types.is_numeric_dtype(df[c]):
+        if c not in df.columns:  # an optional number (stops.csv's gtfs_lat_deg of a folder built without them)
+            df[c] = np.nan
+            continue
+        if pd.api.types.is_numeric_dtype(df[c]):
             continue
         values = pd.to_numeric(df[c], errors="coerce")
         bad = values.isna() & df[c].notna()

@@ -34,16 +34,30 @@ BUS_STOP_LENGTH_M = 20.0
 PARKING_LENGTH_M = 150.0
 
 
-def _bus_stops(stops: pd.DataFrame, net) -> pd.DataFrame:
-    """One busStop per (GTFS stop, lane): a stop served in both directions gets one on each side."""
+def _bus_stops(stops: pd.DataFrame, net, feed_stops: pd.DataFrame | None = None) -> pd.DataFrame:
+    """One busStop per (GTFS stop, lane): a stop served in both directions gets one on each side.
+
+    ``feed_stops`` (the feed's stops: stop_id, stop_name, lat_deg, lon_deg) gives each busStop its
+    stop's name (the stop id where the feed has none) and the feed's position of the stop
+    (``gtfs_lat_deg``, ``gtfs_lon_deg``: what a planner finds the stop by; the busStop's own
+    position on the lane is :attr:`Scenario.bus_stops`' ``lat_deg``/``lon_deg``)."""
+    info = {}
+    if feed_stops is not None and len(feed_stops):
+        f = feed_stops.drop_duplicates("stop_id").set_index(feed_stops["stop_id"].drop_duplicates().astype(str))
+        info = {sid: (str(r.get("stop_name", "") or ""), float(r.get("lat_deg", np.nan)), float(r.get("lon_deg", np.nan)))
+                for sid, r in f.iterrows()}
     rows = []
     for (stop_id, lane_id), g in stops.groupby(["stop_id", "lane_id"], sort=False):
         lane_len = net.getLane(lane_id).getLength()
         pos = float(np.median(g["pos_m"]))
         length = min(BUS_STOP_LENGTH_M, lane_len)
         end = min(max(pos, length), lane_len)
-        rows.append({"bus_stop": f"{stop_id}@{lane_id}", "stop_id": stop_id, "lane_id": lane_id,
-                     "start_pos_m": end - length, "end_pos_m": end, "name": g.get("stop_name", pd.Series([stop_id])).iloc[0]})
+        name, lat, lon = info.get(str(stop_id), ("", np.nan, np.nan))
+        row = {"bus_stop": f"{stop_id}@{lane_id}", "stop_id": stop_id, "lane_id": lane_id,
+               "start_pos_m": end - length, "end_pos_m": end, "name": name.strip() or stop_id}
+        if info:
+            row.update(gtfs_lat_deg=lat, gtfs_lon_deg=lon)
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -112,6 +126,7 @@ def write_scenario(
     dwell_default_s: float = 20.0,
     pull_out_buffer_s: float = 300.0,
     time_to_teleport_s: float = 300.0,
+    feed_stops: pd.DataFrame | None = None,
 ) -> Scenario:
     """Write the scenario files.
 
@@ -127,6 +142,8 @@ def write_scenario(
         reached sooner after the last.
     vtype : an lxml ``<vType>`` element for the buses (e.g. a catalogue bus mapped onto SUMO's
         Energy model); default: a plain bus type ``vtype_id``.
+    feed_stops : the feed's stops (stop_id, stop_name, lat_deg, lon_deg): stops.csv then names each
+        stop as the feed does and gives its position (``gtfs_lat_deg``, ``gtfs_lon_deg``).
     """
     import sumolib
 
@@ -147,7 +164,7 @@ def write_scenario(
         raise ParameterError("write_scenario: no trip of the day has a route on the network")
     blocks, split_notes = _split_unroutable(blocks, net_build.route_edges, net)
     notes.extend(split_notes)
-    bus_stops = _bus_stops(st[st["trip_id"].isin(blocks["trip_id"])], net)
+    bus_stops = _bus_stops(st[st["trip_id"].isin(blocks["trip_id"])], net, feed_stops)
     stop_key = {(r.stop_id, r.lane_id): r.bus_stop for r in bus_stops.itertuples()}
 
     depot_edges = None
