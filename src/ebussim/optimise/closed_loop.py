@@ -116,7 +116,7 @@ class ClosedLoopSettings:
                  "max_battery_kwh": self.max_battery_kwh, "workers": self.workers}
         kw = {k: v for k, v in given.items() if v is not None}
         return BlockPlanSettings(**kw, seed=self.seed, reserve_margin=dict(reserve_margin or {}) or None,
-                                 keep=max(keep or 0, 2 * self.verify, 10))
+                                 keep=max(keep or 0, 4 * self.verify, 10))
 
 
 @dataclass
@@ -211,7 +211,7 @@ def _loop(records, settings, out: Path, planner, on_round) -> ClosedLoopResult:
         result = planner(demand, settings.plan_settings(margins))
         plan_wall += time.perf_counter() - tp
         results.append(result)
-        feasible = [p for p in result.plans if p.feasible][: settings.verify]
+        feasible = _distinct_in_traffic([p for p in result.plans if p.feasible], settings.verify)
         row = {"round": rnd, "demand_runs": len(demand_runs), "buses_with_margin": len(margins),
                "margin_max": max(margins.values()) if margins else 0.0,
                "model_plans": len(result.plans), "model_feasible": len(feasible)}
@@ -307,6 +307,23 @@ def _loop(records, settings, out: Path, planner, on_round) -> ClosedLoopResult:
     (out / "summary.json").write_text(json.dumps(_plain(summary), indent=1), encoding="utf-8")
     return ClosedLoopResult(out, answer, answer_row, rounds, plans, verification, blocks, stations, failing, summary,
                             results)
+
+
+def _distinct_in_traffic(plans, k: int) -> list:
+    """The first ``k`` plans that differ in what a simulation sees: stations and batteries (two plans that
+    differ only in their depth-of-discharge limit, a cost assumption, run the same day)."""
+    from ebussim.optimise.verify import plan_battery_kwh
+
+    seen, out = set(), []
+    for p in plans:
+        key = (p.layout, plan_battery_kwh(p))
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append(p)
+        if len(out) == k:
+            break
+    return out
 
 
 def _write_answer(plan, base, out: Path) -> pd.DataFrame:
