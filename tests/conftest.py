@@ -36,7 +36,9 @@ SUMO_USES = {
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
     "test_closed_loop.py": {"case_base", "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",
-                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes"},
+                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",
+                            "test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traffic",
+                            "test_verification_on_dask_gives_the_pools_tables"},
     "test_coupled.py": {"test_coupled_run_on_the_israel_example"},
     "test_day.py": {"th_morning", "th_traffic", "test_reserve_reached_is_reported_and_the_run_goes_on",
                     "test_per_trip_energy_matches_sumos_battery_device",
@@ -73,7 +75,9 @@ SLOW = {
     "test_cli.py": {"test_demo_runs"},  # 5.7 s
     "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
                             "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10 s (2 days)
-                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes"},  # ~20 s (2+ rounds)
+                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",  # ~30 s (2 rounds)
+                            "test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traffic",  # ~20 s
+                            "test_verification_on_dask_gives_the_pools_tables"},  # ~40 s (8 days, a cluster)
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s

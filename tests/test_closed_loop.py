@@ -294,3 +294,46 @@ def test_shipped_stops_carry_the_feeds_names_and_positions(name, feed, date):
     # the busStop on the lane lies near the feed's stop (the net's projection of the same place, a few metres off)
     bs = scen.bus_stops.groupby("stop_id")[["lat_deg", "lon_deg"]].mean().loc[t["stop_id"]]
     assert np.allclose(bs["lat_deg"], t["lat_deg"], atol=1e-3) and np.allclose(bs["lon_deg"], t["lon_deg"], atol=1e-3)
+
+
+def test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traffic(case_base, tmp_path, capsys):
+    """The whole command on a real day: block model, verification in traffic, the answer's files; what it
+    prints is the summary's numbers."""
+    out = tmp_path / "opt"
+    code = cli.main(["optimise", str(case_base), "--out", str(out), "--verify", "2", "--rounds", "2", "--workers", "2",
+                     "--variants", "2000", "--quiet"])
+    printed = capsys.readouterr().out
+    s = json.loads((out / "summary.json").read_text())
+    rounds = pd.read_csv(out / "rounds.csv")
+    assert len(rounds) == s["rounds"] and json.loads((out / "run_status.json").read_text())["status"] == "complete"
+    assert code == 0 and s["passes"] and s["answer"]["buses_below_reserve"] == 0
+    a = s["answer"]
+    assert f"{a['cost_eur_per_year']:,.0f} EUR/year" in printed and f"battery {a['battery_kwh']:g} kWh" in printed
+    plans = pd.read_csv(out / "plans.csv")
+    passing = plans[plans["passes"]]
+    assert a["cost_eur_per_year"] == pytest.approx(passing["cost_eur_per_year"].min())  # the cheapest that passes
+    st = pd.read_csv(out / "stations.csv", dtype={"stop_id": str})
+    assert " ".join(st["stop_id"]) == a["stations"] and st["investment_eur"].notna().all()
+    assert pd.read_csv(out / "battery.csv")["battery_kwh"].tolist() == [a["battery_kwh"]]
+    # the chargers file goes into simulate as it is: the same day again gives the verified result
+    ch = read_chargers(out / "chargers.json", read_scenario(CASE).stops)
+    assert {c.id for c in ch if not c.depot} == set(st["stop_id"])
+
+
+def test_verification_on_dask_gives_the_pools_tables(case_base, tmp_path):
+    """The same plans over two seeds on a Dask LocalCluster and on the local pool: the same table."""
+    from dask.distributed import Client, LocalCluster
+
+    from ebussim.optimise.day_input import DayDemand
+    from ebussim.optimise.verify import verify_plans
+
+    demand = DayDemand.from_runs(case_base)
+    plans = [_hand_plan(demand, ["T1"], 200.0), _hand_plan(demand, ["T1", "T2"], 240.0)]
+    pool = verify_plans(case_base, plans, tmp_path / "pool", seeds=2, workers=2, progress=False)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        dask = verify_plans(case_base, plans, tmp_path / "dask", seeds=2, scheduler=client, progress=False)
+    pd.testing.assert_frame_equal(pool.plans, dask.plans)
+    cols = [c for c in pool.runs.columns if c != "message"]
+    pd.testing.assert_frame_equal(pool.runs[cols], dask.runs[cols])
+    assert (pool.runs["seed"].tolist() == [42, 43, 42, 43]) and len(pool.blocks) == 10

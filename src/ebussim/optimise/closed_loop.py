@@ -260,8 +260,9 @@ def _loop(records, settings, out: Path, planner, on_round) -> ClosedLoopResult:
         for b in v.blocks.itertuples(index=False):
             if b.runs_below_reserve > 0 and np.isfinite(b.error_pp):
                 new[b.bus] = max(new.get(b.bus, 0.0), b.error_pp / 100.0)
+        top = float(demand.config.get("soc_start", 1.0)) - reserve - 0.01  # the model takes margins below soc_start
         for bus, e in new.items():
-            margins[bus] = max(margins.get(bus, 0.0), e)
+            margins[bus] = min(max(margins.get(bus, 0.0), e), top)
         done = v.runs.loc[v.runs["status"] == "complete", "run"]
         demand_runs += [runs_root / n for n in done]
         row.update(note=f"no plan passes: {len(new)} buses get a reserve margin (up to {100 * max(new.values(), default=0):.1f} pp)"
