@@ -70,7 +70,8 @@ def one_network(net: str, out: Path, args) -> dict:
     from ebussim.optimise.verify import verify_plans
 
     base = base_run(net, out, args.workers)
-    settings = ClosedLoopSettings(verify=args.verify, rounds=args.rounds, seeds=args.seeds, workers=args.workers,
+    seeds = args.seeds_of(net)
+    settings = ClosedLoopSettings(verify=args.verify, rounds=args.rounds, seeds=seeds, workers=args.workers,
                                   progress=not args.quiet)
     t0 = time.perf_counter()
     loop = optimise_day([base], settings, out / net / "loop", overwrite=True, on_round=lambda r: print(f"{net}: {r}"))
@@ -99,7 +100,7 @@ def one_network(net: str, out: Path, args) -> dict:
         pts = {s.id: s.points for s in a.layout.stations}
         tries = [(f"cheaper_{b:g}", price(demand, ps, pts, a.power_kw, b, f"the answer's stations, {b:g} kWh")) for b in smaller]
     for name, plan in extra + tries:
-        v = verify_plans(base, [plan], out / net / "extra", names=[name], seeds=args.seeds, workers=args.workers,
+        v = verify_plans(base, [plan], out / net / "extra", names=[name], seeds=seeds, workers=args.workers,
                          progress=not args.quiet)
         row = v.plans.iloc[0].to_dict()
         row["plan"] = name
@@ -122,7 +123,8 @@ def fmt_eur(x) -> str:
 def plan_line(net, label, r) -> str:
     return (f"| {net} | {label} | {r.get('n_stations', '-')} ({r.get('points', '-')} points, {r.get('power_kw', '-')} kW) | "
             f"{r.get('battery_kwh', float('nan')):g} | {fmt_eur(r.get('investment_eur'))} | {fmt_eur(r.get('cost_eur_per_year'))} | "
-            f"{r.get('buses_below_reserve', '-')} | {100 * r.get('soc_min', float('nan')):.1f} % |")
+            f"{r.get('buses_below_reserve', '-')} | {100 * r.get('soc_min', float('nan')):.1f} % | {r.get('share_text', '-')} | "
+            f"{r.get('block_energy_p95_kwh', float('nan')):.0f} |")
 
 
 def main(argv=None) -> int:
@@ -131,11 +133,14 @@ def main(argv=None) -> int:
     p.add_argument("--networks", nargs="+", default=["terre_haute_shapes", "cairns_shapes"])
     p.add_argument("--verify", type=int, default=3)
     p.add_argument("--rounds", type=int, default=3)
-    p.add_argument("--seeds", type=int, default=1)
+    p.add_argument("--seeds", nargs="+", default=["terre_haute_shapes=3", "cairns_shapes=1"],
+                   help="seeds per network as NET=N (default terre_haute_shapes=3 cairns_shapes=1; others 1)")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--no-dask", action="store_true", help="skip the Dask LocalCluster comparison")
     p.add_argument("--quiet", action="store_true")
     args = p.parse_args(argv)
+    per = dict(x.split("=", 1) for x in args.seeds)
+    args.seeds_of = lambda net: int(per.get(net, 1))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     from ebussim.optimise.closed_loop import ClosedLoopSettings, optimise_day
@@ -146,7 +151,7 @@ def main(argv=None) -> int:
     fb = next((r for r in results if len(r["loop"].rounds) > 1), None)
     fb_how = "as above"
     if fb is None:
-        s = ClosedLoopSettings(verify=1, rounds=args.rounds, seeds=args.seeds, workers=args.workers, quantile="median",
+        s = ClosedLoopSettings(verify=1, rounds=args.rounds, seeds=1, workers=args.workers, quantile="median",
                                progress=not args.quiet)
         t0 = time.perf_counter()
         loop = optimise_day([first["base"]], s, out / first["net"] / "loop_median", overwrite=True)
@@ -157,8 +162,8 @@ def main(argv=None) -> int:
         from dask.distributed import LocalCluster
 
         with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-            s = ClosedLoopSettings(verify=args.verify, rounds=args.rounds, seeds=args.seeds, workers=args.workers,
-                                   scheduler=cluster.scheduler_address, progress=not args.quiet)
+            s = ClosedLoopSettings(verify=args.verify, rounds=args.rounds, seeds=args.seeds_of(first["net"]),
+                                   workers=args.workers, scheduler=cluster.scheduler_address, progress=not args.quiet)
             t0 = time.perf_counter()
             loop = optimise_day([first["base"]], s, out / first["net"] / "loop_dask", overwrite=True)
             dask = {"loop": loop, "wall_s": time.perf_counter() - t0}
@@ -167,8 +172,9 @@ def main(argv=None) -> int:
         dask["same"] = bool(a.plans[cols].equals(b.plans[cols]))
 
     print("\n## The closed loop (measured by `python tools/closed_loop_table.py`)\n")
-    print("| network | plan | stations | battery kWh | investment EUR | EUR/year | buses below reserve in traffic | min SOC in traffic |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| network | plan | stations | battery kWh | investment EUR | EUR/year | buses below reserve in traffic | "
+          "min SOC in traffic | runs with a bus below the reserve | P95 block energy kWh |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         loop, net = r["loop"], r["net"]
         print(plan_line(net, "naive baseline (every terminal, largest battery)", r["naive"]))
@@ -180,7 +186,7 @@ def main(argv=None) -> int:
         if loop.answer_row is not None:
             print(plan_line(net, f"**verified answer** ({loop.answer_row['plan']})", loop.answer_row))
         else:
-            print(f"| {net} | no plan passes | | | | | | |")
+            print(f"| {net} | no plan passes | | | | | | | | |")
     print("\n| network | stations of the answer (stop id: name) | loop wall time | rounds | first-round vs verified |")
     print("|---|---|---|---|---|")
     for r in results:
@@ -207,7 +213,7 @@ def main(argv=None) -> int:
     for r in results:
         print(f"  ebussim simulate sumo_networks/{r['net']} --out {r['base']}")
         print(f"  ebussim optimise {r['base']} --out {out / r['net'] / 'loop'} --verify {args.verify} --rounds {args.rounds} "
-              f"--seeds {args.seeds} --workers {args.workers}")
+              f"--seeds {args.seeds_of(r['net'])} --workers {args.workers}")
     summary = {r["net"]: {"answer": r["loop"].summary.get("answer"), "rounds": r["loop"].summary["rounds"],
                           "wall_s": r["wall_s"], "naive": {k: r["naive"].get(k) for k in ("cost_eur_per_year", "buses_below_reserve")},
                           "cheaper_failing": None if r["cheaper_failing"] is None else
