@@ -5,8 +5,9 @@ An outer loop runs over the discrete combinations (battery per vehicle type, pol
 their batteries and electricity are a constant of each, so inside one combination only the
 stations are decided. Variables:
 
-* ``z[s, k]`` binary: station ``s`` is built with ``k`` charge points (``sum_k z[s, k] <= 1``);
-  the objective is ``sum z[s, k] station_cost[k, s]`` (+ the combination's constant);
+* ``z[s, k]`` binary: station ``s`` is built with ``k`` charge points (``sum_k z[s, k] <= 1``,
+  at least one station: plans without any are depot charging, the same for every power, walked and
+  priced apart); the objective is ``sum z[s, k] station_cost[k, s]`` (+ the combination's constant);
 * per block ``b`` and opportunity ``j`` (a dwell at a candidate station): ``Lb`` the charge on
   arrival, after the drain since the last opportunity and the auxiliaries before the current
   flows, and ``M`` the charge when the current stops [kWh].
@@ -19,17 +20,19 @@ Rows, exactly the walk's (``pre``/``post``/``tau`` per number of points, ``k = 0
 * ``Lb >= need`` (reserve, margin, DoD), ``M <= top``, after the last opportunity
   ``M - post(z) - tail >= need``;
 * charging: ``0 <= M - Lb <= sum_k z_k r tau_k`` (constant current, ``r`` the battery's
-  acceptance of the pole's power) and the CV taper ``M - e_k Lb <= top (1 - e_k) + top (1 - z_k)``
-  with ``e_k = exp(-kappa tau_k)`` (relaxed by ``top`` when ``z_k = 0``).
+  acceptance of the pole's power) and the CV taper's lines (:data:`~ebussim.optimise.block_walk.TAPER_LINES`)
+  ``M - s Lb <= top (1 - s) + s (1 - u) r tau_k + top (1 - z_k)``, ``s = exp(-kappa u tau_k)``
+  (relaxed by ``top`` when ``z_k = 0``).
 
 Greedy charging is optimal for feasibility (energy costs the same wherever it is charged), so the
 MILP's feasible set is the walk's and its optimum the cheapest layout the walk passes. Every answer
 is re-evaluated with the walk and the cost tables: a cost differing from the objective by more
 than 1e-7 relative, or an answer the walk does not pass, is reported as a disagreement, never
 raised. A combination is skipped as infeasible when even every candidate at its most points
-fails (more stations and points never charge less), and as ``"bounded"`` when its constant is not
-below the best cost found (the Monte-Carlo's best included). Each program gets an equal share of
-the time left; one stopped by the limit keeps its incumbent and bound.
+fails (more stations and points never charge less), and as ``"bounded"`` when its constant or its
+LP relaxation is not below the best cost found (the Monte-Carlo's best included), or when its MILP
+with the row ``cost <= best`` has no solution. Each program gets an equal share of the time left
+(at least :data:`MIN_PROGRAM_S`); one stopped by the limit keeps its incumbent and bound.
 """
 
 from __future__ import annotations
@@ -44,7 +47,7 @@ import numpy as np
 from scipy import sparse
 from scipy.optimize import Bounds, LinearConstraint, milp
 
-from ebussim.optimise.block_walk import taper_rate_per_h
+from ebussim.optimise.block_walk import TAPER_LINES, taper_rate_per_h, taper_slope
 from ebussim.progress import Progress
 
 #: Relative tolerance of the re-evaluated cost against the program's objective.
@@ -52,6 +55,8 @@ AGREEMENT_REL_TOL = 1e-7
 #: Least time a program gets while time is left [s] (an equal share of 60 s over ~100 Cairns programs
 #: is too short for any; the programs come cheapest bound first, so the first ones matter most).
 MIN_PROGRAM_S = 10.0
+#: Share of the time limit the LP bounds may take (the rest is for the MILPs).
+LP_SHARE = 0.4
 #: HiGHS's relative gap on the station cost (its default 1e-4 accepts answers 0.01 % above the optimum).
 MIP_REL_GAP = 1e-6
 
@@ -105,8 +110,11 @@ def _program(ctx, bat, p: int, d: int):
 
     for s in range(s_n):
         row([zc(s, k) for k in range(1, k_n + 1)], [1.0] * k_n, -np.inf, 1.0)
+    row(list(range(n_z)), [1.0] * n_z, 1.0, np.inf)  # at least one station (no station: priced apart, depot only)
     lower = np.full(n_vars, 0.0)
     upper = np.full(n_vars, 1.0)
+    for s in range(s_n):  # more points than useful only cost (the same plug windows)
+        upper[[zc(s, k) for k in range(t.useful_points[s] + 1, k_n + 1)]] = 0.0
     for b in range(t.n_blocks):
         js = np.flatnonzero(real[b])
         start = ctx.soc_start * cap[b]
@@ -148,10 +156,12 @@ def _program(ctx, bat, p: int, d: int):
             row(cs, vs, -np.inf, 0.0)
             for k in range(1, k_n + 1):
                 tau = t.tau_h[k, b, j]
-                if tau <= 0 or not np.isfinite(kappa[b]):
+                if tau <= 0:
                     continue
-                e = math.exp(-kappa[b] * tau)
-                row([m_col[b, j], lb_col[b, j], zc(s, k)], [1.0, -e, top[b]], -np.inf, top[b] * (1.0 - e) + top[b])
+                for u in TAPER_LINES[1:]:  # the CV taper's lines, relaxed by top where k points are not built
+                    e = float(taper_slope(kappa[b], u, tau))
+                    row([m_col[b, j], lb_col[b, j], zc(s, k)], [1.0, -e, top[b]], -np.inf,
+                        top[b] * (1.0 - e) + e * (1.0 - u) * rate * tau + top[b])
         jl = js[-1]
         sl = int(t.opp_station[b, jl])
         cs, vs = [m_col[b, jl]], [1.0]
@@ -191,10 +201,15 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     none_ok, _, _, _ = ctx.evaluate(bat, p_idx, d_idx, np.zeros_like(full))
     fleet = ctx.cost.fleet_eur_per_year(bat, p_idx, d_idx)
     cheapest_station = ctx.cost.station_eur_per_year[:, 1:, :].min(axis=(1, 2))  # (P,)
-    bound = fleet + np.where(none_ok, 0.0, cheapest_station[p_idx])
+    bound = fleet + cheapest_station[p_idx]  # the programs build at least one station
     status = np.array(["infeasible"] * len(combos), dtype=object)
     status[possible] = "not solved"
     best_cost, best_key = math.inf, None
+    # Plans without stations (depot charging only, the same for every power) are walked directly.
+    depot = ctx.cost.fleet_eur_per_year(bat, np.full(len(combos), ctx.cost.depot_only), d_idx)
+    for i in np.flatnonzero(none_ok):
+        if depot[i] < best_cost:
+            best_cost, best_key = float(depot[i]), (tuple(combos[i][0]), 0, int(d_idx[i]), (0,) * s_n)
     inc_key, incumbent = (None, math.inf) if incumbent is None else (incumbent[0], float(incumbent[1]))
     disagreements, messages = [], []
     proven = np.where(possible, bound, math.inf)  # lower bound per combination
@@ -204,19 +219,29 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     def cutoff():
         return min(best_cost, incumbent) * (1 - 1e-12)
 
-    # Phase 1: the LP relaxation of every combination that its constant does not rule out (~0.2 s
-    # each on Cairns) bounds it far tighter, and orders phase 2.
-    with Progress("block plan: exact, LP bounds", total=len(order), unit="programs", quiet=not progress) as bar:
-        for n_done, i in enumerate(order):
+    # A smaller DoD only raises the SOC a block must keep, so with the same batteries and power its
+    # layouts are a subset: a lower bound on the station cost at one DoD holds at every smaller one.
+    group = {}
+    for i in order:
+        group.setdefault((combos[i][0], combos[i][1]), []).append(i)
+
+    def station_bound(i, station_lb):
+        for j in group[(combos[i][0], combos[i][1])]:
+            if ctx.cost.dod[d_idx[j]] <= ctx.cost.dod[d_idx[i]]:
+                proven[j] = max(proven[j], fleet[j] + station_lb)
+
+    # Phase 1: the LP relaxation at the deepest DoD of each (batteries, power) (~0.2 s on Cairns)
+    # bounds the whole group far tighter than its constant, and orders phase 2.
+    heads = sorted(((max(g, key=lambda i: (ctx.cost.dod[d_idx[i]], -i)), g) for g in group.values()),
+                   key=lambda hg: min(bound[i] for i in hg[1]))
+    with Progress("block plan: exact, LP bounds", total=len(heads), unit="programs", quiet=not progress) as bar:
+        for n_done, (i, g) in enumerate(heads):
             bar.update(n_done + 1)
-            if bound[i] >= cutoff():
-                status[i] = "bounded"
-                continue
-            if time.perf_counter() - t0 > time_limit_s:
-                continue
+            if min(proven[j] for j in g) >= cutoff() or time.perf_counter() - t0 > LP_SHARE * time_limit_s:
+                continue  # (a group left without its LP keeps its constants as bounds)
             prog = _program(ctx, combos[i][0], int(p_idx[i]), int(d_idx[i]))
-            if prog is None:
-                status[i], proven[i] = "infeasible", math.inf
+            if prog is None:  # a block cannot pass even without charging needs: infeasible at every DoD <= this
+                station_bound(i, math.inf)
                 continue
             c, cons, bnds, integ, n_z, const = prog
             try:
@@ -225,11 +250,15 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
                 messages.append(f"combination {i}: HiGHS failed on the LP: {exc}")
                 lp = None
             if lp is not None and lp.status == 2:
-                status[i], proven[i] = "infeasible", math.inf
-                continue
-            if lp is not None and lp.status == 0:
-                proven[i] = max(proven[i], float(lp.fun) + const)
-            programs[i] = prog
+                station_bound(i, math.inf)
+            elif lp is not None and lp.status == 0:
+                station_bound(i, float(lp.fun))
+                programs[i] = prog
+    for i in order:
+        if not math.isfinite(proven[i]):
+            status[i] = "infeasible"
+        elif i not in programs:
+            programs[i] = None  # built when its turn comes
     # Phase 2: the MILPs, cheapest LP bound first; each gets an equal share of the time left, at
     # least MIN_PROGRAM_S while time is left.
     order2 = sorted(programs, key=lambda i: (proven[i], i))
@@ -243,9 +272,19 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
             if left <= 0:
                 break
             todo = sum(1 for j in order2[n_done:] if proven[j] < cutoff())
+            if programs[i] is None:
+                programs[i] = _program(ctx, combos[i][0], int(p_idx[i]), int(d_idx[i]))
+                if programs[i] is None:
+                    status[i], proven[i] = "infeasible", math.inf
+                    bar.update(n_done + 1)
+                    continue
             c, cons, bnds, integ, n_z, const = programs[i]
+            target = min(best_cost, incumbent)
+            rows = [cons]
+            if math.isfinite(target):  # only a cheaper plan is wanted: HiGHS prunes by it (Cairns: 2-5 s, not 20-30 s)
+                rows.append(LinearConstraint(sparse.csr_array(c[None, :]), -np.inf, target * (1 - 1e-9) - const))
             try:
-                res = milp(c, constraints=cons, bounds=bnds, integrality=integ,
+                res = milp(c, constraints=rows, bounds=bnds, integrality=integ,
                            options={"time_limit": min(left, max(left / max(todo, 1), MIN_PROGRAM_S)),
                                     "mip_rel_gap": mip_rel_gap, "disp": False})
             except Exception as exc:  # a solver failure is a result, never the run's end
@@ -254,13 +293,17 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
                 bar.update(n_done + 1)
                 continue
             dual = getattr(res, "mip_dual_bound", None)
-            if res.status == 2:
-                status[i], proven[i] = "infeasible", math.inf
+            if res.status == 2:  # nothing below the target: bounded by it
+                if math.isfinite(target):
+                    status[i] = "bounded"
+                    station_bound(i, target - const)
+                else:
+                    status[i], proven[i] = "infeasible", math.inf
             elif res.x is None:
                 status[i] = "time limit" if res.status == 1 else "failed"
                 messages.append(f"combination {i}: {res.message}")
-                if dual is not None and np.isfinite(dual):
-                    proven[i] = max(proven[i], float(dual) + const)
+                if dual is not None and np.isfinite(dual):  # (with the cutoff row: a bound below the target)
+                    station_bound(i, min(float(dual), target - const))
             else:
                 z = np.round(res.x[:n_z]).reshape(s_n, k_max)
                 points = (z * np.arange(1, k_max + 1)[None, :]).sum(axis=1).astype(np.intp)
@@ -277,14 +320,9 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
                     disagreements.append(f"{where}: the MILP's layout fails the linear walk (solver tolerance); not kept")
                 elif cost < best_cost:
                     best_cost, best_key = cost, (tuple(combos[i][0]), int(p_idx[i]), int(d_idx[i]), tuple(points))
-                if res.status == 0:
-                    status[i] = "optimal"
-                    if dual is not None and np.isfinite(dual):
-                        proven[i] = max(proven[i], float(dual) + const)
-                else:
-                    status[i] = "time limit"
-                    if dual is not None and np.isfinite(dual):
-                        proven[i] = max(proven[i], float(dual) + const)
+                status[i] = "optimal" if res.status == 0 else "time limit"
+                if dual is not None and np.isfinite(dual):  # (with the cutoff row: a bound below the target)
+                    station_bound(i, min(float(dual), target - const))
             bar.update(n_done + 1, note=f"best {min(best_cost, incumbent):,.0f} EUR/year")
     late = (status == "not solved") & (proven >= min(best_cost, incumbent) * (1 - 1e-12))
     status[late] = "bounded"  # their LP bound already rules them out
@@ -294,7 +332,8 @@ def solve_exact(ctx, *, time_limit_s: float = 60.0, incumbent=None, progress: bo
     optimal = not open_.any() and not disagreements
     gap = (best_cost - lower) / best_cost if math.isfinite(best_cost) and best_cost > 0 else (0.0 if optimal else math.inf)
     counts = {s: int((status == s).sum()) for s in ("optimal", "infeasible", "bounded", "time limit", "not solved", "failed")}
-    info = {"status": "optimal" if optimal else ("time limit" if math.isfinite(best_cost) else "no solution"),
+    info = {"status": "optimal" if optimal else ("disagreement" if disagreements else
+                                                 "time limit" if math.isfinite(best_cost) else "no solution"),
             "objective_eur_per_year": best_cost, "bound_eur_per_year": lower, "gap": max(gap, 0.0),
             "programs": counts, "wall_s": time.perf_counter() - t0, "disagreements": tuple(disagreements),
             "messages": tuple(messages), "solver": "HiGHS (scipy.optimize.milp)"}

@@ -77,7 +77,7 @@ class BlockPlanSettings:
     connect_s: float = 0.0  # from stopping to current flowing (the chargers file's default)
     variants: int = 20_000
     seed: int = 0
-    workers: int | None = None  # chunks run in this process (the walk is numpy-bound)
+    workers: int | None = None  # Monte-Carlo chunks on a forked pool of this many processes (None, 1: here)
     exact: bool = True
     exact_time_limit_s: float = 60.0
     prices: str | Path | None = None
@@ -310,39 +310,108 @@ def _draw(ctx: _Context, rng, n: int):
     d = rng.integers(0, ctx.cost.dod.size, size=n)
     density = rng.uniform(0.0, 1.0, size=(n, 1))  # a variant's own density: sparse and dense layouts both tried
     built = rng.random((n, s_n)) < density
-    points = np.where(built, rng.integers(1, ctx.tables.max_points + 1, size=(n, s_n)), 0)
+    useful = ctx.tables.useful_points[None, :]  # (more points would only cost: their windows are the same)
+    points = np.where(built, 1 + np.floor(rng.random((n, s_n)) * useful).astype(np.intp), 0)
     return bat, p, d, points
 
 
+def _chunk(ctx: _Context, seed, size: int, keep_n: int):
+    """One chunk of variants: the ``keep_n`` cheapest the walk passes [(key, cost)] and the feasible count."""
+    rng = np.random.default_rng(seed)
+    bat, p, d, points = _draw(ctx, rng, size)
+    feasible, cost, _, _ = ctx.evaluate(bat, p, d, points)
+    best = []
+    for i in np.flatnonzero(feasible)[np.argsort(cost[feasible], kind="stable")][:keep_n]:
+        best.append((_key(bat[i], p[i], d[i], points[i]), float(cost[i])))
+    return best, int(feasible.sum())
+
+
+def _key(bat, p, d, points) -> tuple:
+    """A plan as a hashable key; without stations the power is moot (power index 0)."""
+    points = tuple(int(x) for x in points)
+    return (tuple(int(x) for x in bat), int(p) if any(points) else 0, int(d), points)
+
+
+_POOL_CTX = None  # the context a forked pool worker evaluates (set before the fork)
+
+
+def _pool_chunk(seed, size, keep_n):
+    return _chunk(_POOL_CTX, seed, size, keep_n)
+
+
+def _pool_start():
+    from ebussim.runfolder import child_signals, die_with_parent
+
+    child_signals()
+    die_with_parent()
+
+
+def _chunk_results(ctx: _Context, seeds, sizes, keep_n: int, workers: int):
+    """(index, result) of every chunk: in this process, or on a forked pool of ``workers``."""
+    if workers <= 1 or len(sizes) == 1:
+        for i, (seed, size) in enumerate(zip(seeds, sizes)):
+            yield i, _chunk(ctx, seed, size, keep_n)
+        return
+    import concurrent.futures as cf
+    import multiprocessing as mp
+
+    from ebussim.runfolder import signals_blocked, stop_pool
+
+    global _POOL_CTX
+    _POOL_CTX = ctx
+    pool = cf.ProcessPoolExecutor(max_workers=min(workers, len(sizes)), mp_context=mp.get_context("fork"),
+                                  initializer=_pool_start)
+    try:
+        with signals_blocked():
+            futs = {pool.submit(_pool_chunk, seed, size, keep_n): i for i, (seed, size) in enumerate(zip(seeds, sizes))}
+        for f in cf.as_completed(futs):
+            yield futs[f], f.result()
+    except BaseException:
+        stop_pool(pool, join_s=2.0)
+        raise
+    else:
+        pool.shutdown(wait=True)
+    finally:
+        _POOL_CTX = None
+
+
 def _monte_carlo(ctx: _Context, progress: bool):
+    """Seeded chunks of random variants, chunk ``i`` from ``SeedSequence(seed).spawn(n)[i]`` and merged in
+    chunk order: the result depends on the seed and the number of variants, not on ``workers``."""
+    import multiprocessing as mp
+
+    from ebussim.errors import RunStopped
+
     s = ctx.settings
     n = int(s.variants)
     sizes = [min(CHUNK, n - a) for a in range(0, n, CHUNK)]
     seeds = np.random.SeedSequence(int(s.seed)).spawn(len(sizes))
     keep_n = int(s.keep) * CHECKS_PER_PLAN * 4
-    found = {}
-    n_feasible = 0
+    workers = int(s.workers or 1) if "fork" in mp.get_all_start_methods() else 1
+    results = [None] * len(sizes)
     t0 = time.perf_counter()
+    done, best = 0, math.inf
     with Progress("block plan: Monte-Carlo", total=n, unit="variants", quiet=not progress) as bar:
-        done = 0
-        for seed, size in zip(seeds, sizes):
-            rng = np.random.default_rng(seed)
-            bat, p, d, points = _draw(ctx, rng, size)
-            feasible, cost, _, _ = ctx.evaluate(bat, p, d, points)
-            n_feasible += int(feasible.sum())
-            for i in np.flatnonzero(feasible)[np.argsort(cost[feasible], kind="stable")][:keep_n]:
-                key = (tuple(bat[i]), int(p[i]), int(d[i]), tuple(points[i]))
-                if key not in found:
-                    found[key] = float(cost[i])
-            if len(found) > 4 * keep_n:  # keep the best only (ties: the first drawn)
-                found = dict(sorted(found.items(), key=lambda kv: kv[1])[:keep_n])
-            done += size
-            best = min(found.values()) if found else math.inf
-            bar.update(done, note=f"best {best:,.0f} EUR/year" if found else "no feasible plan yet")
+        chunks = _chunk_results(ctx, seeds, sizes, keep_n, workers)
+        try:
+            for i, r in chunks:
+                results[i] = r
+                done += sizes[i]
+                best = min([best] + [c for _, c in r[0][:1]])
+                bar.update(done, note=f"best {best:,.0f} EUR/year" if math.isfinite(best) else "no feasible plan yet")
+        except KeyboardInterrupt:
+            raise RunStopped(f"block plan: Monte-Carlo stopped after {done:,} of {n:,} variants; no result") from None
+        finally:
+            chunks.close()
+    found = {}
+    for r in results:  # chunk order, then cost order: ties keep the first drawn
+        for key, c in r[0]:
+            found.setdefault(key, c)
     plans = sorted(found.items(), key=lambda kv: kv[1])[:keep_n]
+    n_feasible = sum(r[1] for r in results)
     info = {"variants": n, "feasible": n_feasible, "feasible_share": n_feasible / n,
             "best_cost_eur_per_year": plans[0][1] if plans else math.inf, "wall_s": time.perf_counter() - t0,
-            "seed": int(s.seed)}
+            "seed": int(s.seed), "workers": workers}
     return plans, info
 
 
@@ -371,9 +440,10 @@ def _neighbours(ctx: _Context, key):
             gone = points.copy()
             gone[s] = 0
             out.append((b2, p2, d2, gone))
+    useful = ctx.tables.useful_points
     for s in range(points.size):
         for step in (-1, 1):
-            if 0 < points[s] + step <= k_max and (step > 0 or points[s] > 1):
+            if 0 < points[s] + step <= min(k_max, useful[s]) and (step > 0 or points[s] > 1):
                 q = points.copy()
                 q[s] += step
                 out.append((bat, p, d, q))
@@ -396,7 +466,7 @@ def _descend(ctx: _Context, starts, max_rounds: int = 500):
             rounds += 1
             if not c[i] < cost * (1 - 1e-12):
                 break
-            key = (tuple(int(x) for x in nb[i][0]), int(nb[i][1]), int(nb[i][2]), tuple(int(x) for x in nb[i][3]))
+            key = _key(*nb[i])
             cost = float(c[i])
         reached[key] = cost
     return sorted(reached.items(), key=lambda kv: kv[1]), rounds
@@ -450,7 +520,8 @@ def check_plan(ctx: _Context, bat_idx, p_idx: int, d_idx: int, points, source: s
     pred.insert(1, "vehicle_id", pred["bus"].map(vid))
     items = ctx.cost.items(t, bat_idx, int(p_idx), int(d_idx), points)
     total = float(ctx.cost.total(bat_idx[None], [p_idx], [d_idx], points[None])[0])
-    return ChargingPlan(layout, battery, float(ctx.cost.dod[d_idx]), float(ctx.cost.power_kw[p_idx]),
+    power = float(ctx.cost.power_kw[p_idx]) if layout.stations else math.nan  # (no station: depot only)
+    return ChargingPlan(layout, battery, float(ctx.cost.dod[d_idx]), power,
                         float(items["investment_eur"].sum()), total, items, pred, bool(pred["feasible"].all()), source,
                         {t.stations[s]: int(points[s]) for s in np.flatnonzero(points > 0)})
 
@@ -485,9 +556,29 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
 
     Returns a :class:`BlockPlanResult`: ``plans`` (distinct, feasible first, cheapest first, at most
     ``settings.keep``; feasibility from ``block_soc``), ``best`` (the cheapest feasible, or None),
-    ``search`` (Monte-Carlo: variants, feasible share, best cost, wall_s; exact: status, objective,
-    bound, gap, wall_s; ``mc_vs_exact_gap_pct``), ``failing`` (when no plan passes) and ``candidates``.
+    ``failing`` (when no plan passes: per failing bus its lowest SOC, stop, time and shortfall with
+    the largest battery and every candidate at the largest power and points), ``candidates`` and
+    ``search``:
+
+    * ``candidates``, ``opportunities``, ``blocks``, ``combinations`` (battery x power x DoD), ``wall_s``;
+    * ``monte_carlo``: ``variants``, ``feasible``, ``feasible_share``, ``best_cost_eur_per_year``,
+      ``wall_s``, ``seed``, ``workers``;
+    * ``descent`` (local descent from the Monte-Carlo's best five): ``best_cost_eur_per_year``, ``rounds``;
+    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"time limit"``, ``"disagreement"``,
+      ``"no solution"``), ``block_soc_feasible`` (block_soc's word on the exact answer),
+      ``objective_eur_per_year``, ``bound_eur_per_year``, ``gap`` (a fraction), ``programs`` (count
+      per status), ``disagreements`` (solver vs cost model, never raised), ``incumbent_optimal``
+      (nothing solved beat the Monte-Carlo + descent best), ``wall_s``;
+    * ``mc_vs_exact_gap_pct``, ``descent_vs_exact_gap_pct``: how far above the exact answer [%];
+    * ``check``: ``plans_checked`` with ``block_soc``, ``walk_feasible_block_soc_infeasible``, ``wall_s``.
+
+    The Monte-Carlo and the descent are deterministic for a seed; the exact search under a time
+    limit depends on the machine's speed (its status and gap say whether it finished).
     """
+    from ebussim.optimise.day_input import DayDemand
+
+    if not isinstance(demand, DayDemand):
+        raise ParameterError(f"plan_charging: demand is a {type(demand).__name__}; give DayDemand.from_runs(run folders)")
     if not isinstance(settings, BlockPlanSettings):
         raise ParameterError(f"plan_charging: settings is a {type(settings).__name__}; give BlockPlanSettings(...)")
     t0 = time.perf_counter()
@@ -536,6 +627,13 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     best = plans[0] if plans and plans[0].feasible else None
     search["check"] = {"plans_checked": checked, "walk_feasible_block_soc_infeasible": disagree,
                        "wall_s": time.perf_counter() - t_check}
+    if "exact" in search:  # block_soc's word on the exact answer (a disagreement is reported, not raised)
+        exact_plans = [pl for pl in plans if pl.source == "exact"]
+        search["exact"]["block_soc_feasible"] = exact_plans[0].feasible if exact_plans else None
     failing = None if best is not None else _failing(ctx)
+    if failing is not None and failing.empty:  # the limits pass block_soc, yet no plan the search checked did
+        search["note"] = (f"the largest battery with every candidate at the largest power and points passes block_soc, "
+                          f"but none of the {checked} plans checked did (the linear walk passed them); give more "
+                          "variants or exact=True")
     search["wall_s"] = time.perf_counter() - t0
     return BlockPlanResult(plans, best, search, failing, ctx.candidates)

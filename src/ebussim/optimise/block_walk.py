@@ -17,18 +17,21 @@ its *charging opportunities*, the dwells at candidate stations, and what happens
   once per ``k``.
 
 At an opportunity the battery takes as much as it can (greedy charging is optimal for
-feasibility, since energy costs the same wherever it is charged), bounded by two lines:
+feasibility, since energy costs the same wherever it is charged). The charge ``L`` [kWh] follows
+``dL/dt = min(r, kappa (top - L))``: constant current ``r = net (1 - loss_at_1c net / E)``,
+``net = min(P - aux, C_max E)`` (the pole's DC power less the auxiliaries, limited by the battery's
+C-rate; the internal loss of ``block_soc``), then the CV taper of ``block_soc`` (acceptance falling
+linearly from ``cv_start_soc`` to 0 at ``soc_max``), ``kappa = C_max (1 - loss_at_1c C_max) /
+(soc_max - cv_start_soc)``. The level reached after ``tau`` is a concave function of the level
+before, the lower envelope of the lines (one per ``u`` in [0, 1], ``s_u = exp(-kappa u tau)``)::
 
-* constant current: ``L + r tau``, ``r = net (1 - loss_at_1c net / E)`` with
-  ``net = min(P - aux, C_max E)`` (the pole's DC power less the auxiliaries, limited by the
-  battery's C-rate; the internal loss of ``block_soc``);
-* the CV taper: acceptance falls linearly from ``cv_start_soc`` to 0 at ``soc_max``, so above
-  ``cv_start_soc`` the level approaches the top exponentially:
-  ``top - (top - L) exp(-kappa tau)``, ``kappa = C_max (1 - loss_at_1c C_max) / (soc_max - cv_start_soc)``.
+    L_after <= top (1 - s_u) + s_u ((1 - u) r tau + L)
 
-The same two lines are the MILP's rows (:mod:`ebussim.optimise.block_milp`), so the walk is the
-MILP's model evaluated greedily; the minimum of the two lines is an outer bound of the true CC-CV
-curve near the corner, which is why every plan is re-checked with ``block_soc``.
+``u = 0`` is the CC line ``L + r tau``, ``u = 1`` the CV asymptote ``top - (top - L) exp(-kappa
+tau)``, those between its tangents. The walk and the MILP (:mod:`ebussim.optimise.block_milp`) use
+the same lines, :data:`TAPER_LINES`, so the walk is the MILP's model evaluated greedily; a few
+lines are an outer bound of the curve (slightly optimistic between tangents), which is one reason
+every plan is re-checked with ``block_soc``.
 """
 
 from __future__ import annotations
@@ -40,6 +43,10 @@ import numpy as np
 import pandas as pd
 
 from ebussim.optimise.blocks import QUANTILES, Layout, plug_windows
+
+#: The charging lines u of the CC-CV reach (see the module docs): 0 the CC line, 1 the CV asymptote, and
+#: tangents between (chosen: two; on the synthetic test day the walk is then 0.3 pp from block_soc).
+TAPER_LINES = (0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0)
 
 
 @dataclass
@@ -66,6 +73,7 @@ class BlockTables:
     energy_day_kwh: np.ndarray  # (B,) the block's whole energy without opportunity charging
     use_h_per_day: np.ndarray  # (K + 1, S) hours the current flows at each station per day (runs averaged)
     n_runs: int
+    useful_points: np.ndarray = None  # (S,) more points than this change no plug window there (they only cost)
 
     @property
     def n_stations(self) -> int:
@@ -155,11 +163,11 @@ def build_tables(demand, stations, max_points: int, *, quantile: str = "high", c
         stop = g["to_stop"].to_numpy()
         seq = g["seq"].to_numpy()
         at = np.array([kd == "dwell" and s in station_of_bs for kd, s in zip(kind, stop)], bool)
-        # an opportunity: some number of points gives the bus current there
-        opp = [i for i in np.flatnonzero(at)
-               if any((run, bus, seq[i]) in windows[k] and windows[k][(run, bus, seq[i])][1] > windows[k][(run, bus, seq[i])][0]
-                      for k in range(1, n_k))]
-        opp = np.array(opp, np.intp)
+        def current_flows(i):  # with some number of points the bus gets current there
+            found = (windows[k].get((run, bus, seq[i])) for k in range(1, n_k))
+            return any(w is not None and w[1] > w[0] for w in found)
+
+        opp = np.array([i for i in np.flatnonzero(at) if current_flows(i)], np.intp)
         drains = base_drain[idx].copy()
         drains[opp] = 0.0
         csum = np.concatenate([[0.0], np.cumsum(drains)])
@@ -211,9 +219,14 @@ def build_tables(demand, stations, max_points: int, *, quantile: str = "high", c
     blocks = pd.DataFrame(rows, columns=["run", "bus", "vehicle_id"])
     types = sorted(blocks["vehicle_id"].unique().tolist())
     blocks["type"] = blocks["vehicle_id"].map({t: i for i, t in enumerate(types)}).astype(int)
+    useful = np.full(s_n, max_points, np.intp)
+    for st in range(s_n):  # where k points already plug every bus as k + 1 would, the extra point only costs
+        at = opp_station == st
+        while useful[st] > 1 and all(np.array_equal(x[useful[st], at], x[useful[st] - 1, at]) for x in (pre, tau, post)):
+            useful[st] -= 1
     return BlockTables(stations, bus_stops, blocks, types, blocks["type"].to_numpy(), vals["c_max"], vals["soc_max"],
                        vals["cv_start"], vals["loss_at_1c"], opp_station, opp_seq, drain, aux_kw, pre, tau, post, tail,
-                       energy, use_h, n_runs)
+                       energy, use_h, n_runs, useful)
 
 
 def charge_rate_kw(t: BlockTables, power_kw, cap_kwh):
@@ -230,6 +243,12 @@ def taper_rate_per_h(t: BlockTables) -> np.ndarray:
     with np.errstate(invalid="ignore"):
         k = t.c_max * (1.0 - t.loss_at_1c * np.where(np.isfinite(t.c_max), t.c_max, 0.0)) / span
     return np.where(np.isfinite(t.c_max), np.maximum(k, 0.0), np.inf)
+
+
+def taper_slope(kappa, u: float, tau_h):
+    """``s_u = exp(-kappa u tau)`` of the charging line ``u`` (see the module docs); 1 where tau = 0."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        return np.where(np.asarray(tau_h) > 0, np.exp(-np.asarray(kappa) * u * np.asarray(tau_h)), 1.0)
 
 
 def walk(t: BlockTables, cap_kwh, power_kw, points, soc_start: float):
@@ -257,9 +276,10 @@ def walk(t: BlockTables, cap_kwh, power_kw, points, soc_start: float):
         tau = t.tau_h[k, bidx, j]
         net = np.maximum(np.minimum(power - t.aux_kw[None, :, j], cmax_cap), 0.0)
         rate = net * (1.0 - t.loss_at_1c[None, :] * net / cap)
-        with np.errstate(invalid="ignore", over="ignore"):
-            e = np.where(tau > 0, np.exp(-kappa * tau), 1.0)
-        after = np.minimum(level + rate * tau, top - (top - level) * e)
+        after = level + rate * tau  # u = 0: the CC line
+        for u in TAPER_LINES[1:]:
+            s = taper_slope(kappa, u, tau)
+            np.minimum(after, top * (1.0 - s) + s * ((1.0 - u) * rate * tau + level), out=after)
         after = np.maximum(after, level)  # (a level above the top, never reached from soc_start <= soc_max)
         charged += after - level
         level = after - t.post_kwh[k, bidx, j]
