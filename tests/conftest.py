@@ -74,10 +74,10 @@ SLOW = {
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
     "test_cli.py": {"test_demo_runs"},  # 5.7 s
     "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
-                            "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10 s (2 days)
+                            "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10-30 s (2 days)
                             "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",  # ~30 s (2 rounds)
                             "test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traffic",  # ~20 s
-                            "test_verification_on_dask_gives_the_pools_tables"},  # ~40 s (8 days, a cluster)
+                            "test_verification_on_dask_gives_the_pools_tables"},  # ~60 s (4 days, a cluster)
     "test_day.py": {"th_traffic",  # 17.3 s
                     "test_the_reference_case_study_day_next_to_the_reference",  # 4.2 s
                     "test_a_target_soc_policy_holds_buses_at_the_charger_and_the_delay_propagates"},  # 4.0 s

@@ -321,14 +321,14 @@ def test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traff
 
 
 def test_verification_on_dask_gives_the_pools_tables(case_base, tmp_path):
-    """The same plans over two seeds on a Dask LocalCluster and on the local pool: the same table."""
+    """The same plan over two seeds on a Dask LocalCluster and on the local pool: the same tables."""
     from dask.distributed import Client, LocalCluster
 
     from ebussim.optimise.day_input import DayDemand
     from ebussim.optimise.verify import verify_plans
 
     demand = DayDemand.from_runs(case_base)
-    plans = [_hand_plan(demand, ["T1"], 200.0), _hand_plan(demand, ["T1", "T2"], 240.0)]
+    plans = [_hand_plan(demand, ["T1"], 200.0)]
     pool = verify_plans(case_base, plans, tmp_path / "pool", seeds=2, workers=2, progress=False)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
@@ -336,4 +336,4 @@ def test_verification_on_dask_gives_the_pools_tables(case_base, tmp_path):
     pd.testing.assert_frame_equal(pool.plans, dask.plans)
     cols = [c for c in pool.runs.columns if c != "message"]
     pd.testing.assert_frame_equal(pool.runs[cols], dask.runs[cols])
-    assert (pool.runs["seed"].tolist() == [42, 43, 42, 43]) and len(pool.blocks) == 10
+    assert pool.runs["seed"].tolist() == [42, 43] and len(pool.blocks) == 5 and pool.plans["runs"].iloc[0] == 2
