@@ -31,7 +31,6 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -64,7 +63,7 @@ def price(demand, settings, stop_points: dict, power_kw: float, battery_kwh: flo
 
 
 def one_network(net: str, out: Path, args) -> dict:
-    from ebussim.optimise.block_plan import BlockPlanSettings, candidate_table
+    from ebussim.optimise.block_plan import candidate_table
     from ebussim.optimise.closed_loop import ClosedLoopSettings, optimise_day
     from ebussim.optimise.day_input import DayDemand
     from ebussim.optimise.verify import verify_plans

@@ -33,6 +33,7 @@ from __future__ import annotations
 import json
 import math
 import time
+import warnings
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -186,8 +187,6 @@ def _loop(records, settings, out: Path, planner, on_round) -> ClosedLoopResult:
     if settings.seeds > 1:
         cfgs = seed_configs(base_config(base), settings.seeds)[1:]
         jobs = [Job(f"base_s{j + 1}", base_scenario(base), c) for j, c in enumerate(cfgs)]
-        import warnings
-
         with warnings.catch_warnings():
             warnings.filterwarnings("ignore", message=r"job .*: \d+ bus\(es\) reached the .* SOC reserve")
             batch = run_many(jobs, runs_root, workers=settings.workers, scheduler=settings.scheduler,
