@@ -86,6 +86,7 @@ def test_a_block_that_fails_without_a_charger_passes_with_one_at_its_terminal():
     best = result.best
     assert best is not None and best.feasible
     assert best.stations == ("B",)  # A's dwells (300 s before the first trip, 60 s) cannot carry the day alone
+    assert result.search["exact"]["status"] == "optimal" and result.search["exact"]["block_soc_feasible"] is True
     # By hand: at B the current flows from one step (1 s) after arrival for 599 s at min(300 kW, 2 C x 100 kWh)
     # = 200 kW: 33.28 kWh, SOC 0.65 -> 0.98 (the taper above 0.8 takes some: the walk's exponential bound);
     # the day's low is then after the last leg.
@@ -169,7 +170,7 @@ def test_no_plan_within_the_limits_names_the_block_the_stop_and_the_shortfall():
     demand = day(shuttle(charge_dwell_s=1.0) | {"bus2": [("drive", "C", 10.0, 600.0), ("dwell", "C", 900.0, "u1"),
                                                           ("drive", "A", 20.0, 900.0)]})
     result = plan_charging(demand, settings(candidates=("B",)), progress=False)
-    assert result.best is None
+    assert result.best is None and result.search["exact"]["status"] == "infeasible"
     f = result.failing
     assert list(f["bus"]) == ["bus1"]  # bus2 passes without any charger
     row = f.iloc[0]
@@ -315,3 +316,41 @@ def test_an_objective_that_disagrees_with_the_cost_model_is_reported_not_raised(
     assert ex.info["disagreements"] and ex.info["status"] == "disagreement"
     bat, p, d, points = ex.key  # the cost kept is the cost model's
     assert ex.cost_eur_per_year == pytest.approx(float(ctx.cost.total(np.array([bat]), [p], [d], np.array([points]))[0]))
+
+
+def test_the_vectorised_program_is_the_row_by_row_one():
+    from scipy.optimize import milp
+
+    demand = _two_bus_day()
+    ctx = _context(demand, settings(battery_kwh_options=(80.0, 100.0), power_kw_options=(150.0, 300.0),
+                                    dod_options=(0.6, 0.8), candidates=("A", "B", "C"), max_points=2))
+    solved = 0
+    for bat, p, d in block_milp.combinations(ctx):
+        fast, slow = block_milp._program(ctx, bat, p, d), block_milp._program_loop(ctx, bat, p, d)
+        assert (fast is None) == (slow is None)
+        if fast is None:
+            continue
+        assert fast[0].tolist() == slow[0].tolist() and fast[5] == slow[5]
+        assert fast[1].A.nnz == slow[1].A.nnz and fast[1].A.shape == slow[1].A.shape
+        for relax in (True, False):
+            got = [milp(pr[0], constraints=pr[1], bounds=pr[2], integrality=None if relax else pr[3]) for pr in (fast, slow)]
+            assert got[0].status == got[1].status
+            if got[0].status == 0:
+                assert got[0].fun == pytest.approx(got[1].fun, rel=1e-9, abs=1e-6)
+                solved += 1
+    assert solved > 0
+
+
+def test_every_run_of_several_days_must_pass():
+    # two traffic seeds of one day: 95 kWh and 113 kWh; DoD 0.6 (keep 0.4 SOC), no station pays off
+    one, other = day(shuttle()), day(shuttle(leg_kwh=36.0))
+    legs = pd.concat([one.legs, other.legs.assign(run=1)], ignore_index=True)
+    both = dataclasses.replace(one, runs=("seed1", "seed2"), legs=legs, segments=segment_table(legs),
+                               dwells=dwell_table(legs))
+    grid = dict(candidates=("B",), battery_kwh_options=(150.0, 175.0, 200.0), dod_options=(0.6,), quantile="observed")
+    alone = plan_charging(one, settings(**grid), progress=False).best
+    assert alone.battery_kwh["bus12"] == 175.0  # 1 - 95 / 175 = 0.457
+    best = plan_charging(both, settings(**grid), progress=False).best
+    assert best.battery_kwh["bus12"] == 200.0  # the second run: 1 - 113 / 175 = 0.354, 1 - 113 / 200 = 0.435
+    row = best.predicted.iloc[0]
+    assert row["runs"] == 2 and row["run"] == 1 and row["soc_min"] == pytest.approx(1 - 113 / 200)

@@ -416,8 +416,8 @@ def _monte_carlo(ctx: _Context, progress: bool):
 
 
 def _neighbours(ctx: _Context, key):
-    """Plans one step from ``key``: a station with one point fewer or more, or gone; another battery,
-    power or DoD (one step), alone or together with a station gone."""
+    """Plans one step from ``key``: a station with one point fewer or more, gone, or moved to another
+    candidate; another battery, power or DoD (one step), alone or together with a station gone."""
     bat, p, d, points = np.array(key[0]), key[1], key[2], np.array(key[3])
     k_max, i_n = ctx.tables.max_points, ctx.cost.battery_kwh.shape[1]
     base = [(bat, p, d)]
@@ -447,6 +447,11 @@ def _neighbours(ctx: _Context, key):
                 q = points.copy()
                 q[s] += step
                 out.append((bat, p, d, q))
+    for s in np.flatnonzero(points > 0):  # a station moved to another candidate stop (one point there)
+        for s2 in np.flatnonzero(points == 0):
+            q = points.copy()
+            q[s], q[s2] = 0, 1
+            out.append((bat, p, d, q))
     return out
 
 
@@ -564,8 +569,8 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     * ``monte_carlo``: ``variants``, ``feasible``, ``feasible_share``, ``best_cost_eur_per_year``,
       ``wall_s``, ``seed``, ``workers``;
     * ``descent`` (local descent from the Monte-Carlo's best five): ``best_cost_eur_per_year``, ``rounds``;
-    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"time limit"``, ``"disagreement"``,
-      ``"no solution"``), ``block_soc_feasible`` (block_soc's word on the exact answer),
+    * ``exact`` (with ``settings.exact``): ``status`` (``"optimal"``, ``"infeasible"`` (proven: no plan
+      within the limits), ``"time limit"``, ``"disagreement"``, ``"no solution"``), ``block_soc_feasible`` (block_soc's word on the exact answer),
       ``objective_eur_per_year``, ``bound_eur_per_year``, ``gap`` (a fraction), ``programs`` (count
       per status), ``disagreements`` (solver vs cost model, never raised), ``incumbent_optimal``
       (nothing solved beat the Monte-Carlo + descent best), ``wall_s``;
@@ -609,13 +614,14 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
                 search[f"{name}_vs_exact_gap_pct"] = (100.0 * (c - ex.cost_eur_per_year) / ex.cost_eur_per_year
                                                       if math.isfinite(c) and ex.cost_eur_per_year > 0 else math.nan)
     pool.sort(key=lambda p: (p[1], p[2] != "exact"))
-    plans, checked, disagree = [], 0, 0
+    plans, checked, disagree, by_key = [], 0, 0, {}
     t_check = time.perf_counter()
     limit = int(settings.keep) * CHECKS_PER_PLAN
     with Progress("block plan: block_soc check", total=min(limit, len(pool)), unit="plans", quiet=not progress) as bar:
         for key, c, source in pool[:limit]:
             bat, p, d, points = key
             plan = check_plan(ctx, np.array(bat), p, d, np.array(points), source)
+            by_key[key] = plan
             checked += 1
             disagree += not plan.feasible
             plans.append(plan)
@@ -628,8 +634,8 @@ def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, 
     search["check"] = {"plans_checked": checked, "walk_feasible_block_soc_infeasible": disagree,
                        "wall_s": time.perf_counter() - t_check}
     if "exact" in search:  # block_soc's word on the exact answer (a disagreement is reported, not raised)
-        exact_plans = [pl for pl in plans if pl.source == "exact"]
-        search["exact"]["block_soc_feasible"] = exact_plans[0].feasible if exact_plans else None
+        answer = by_key.get(ex.key) if ex.key is not None else None
+        search["exact"]["block_soc_feasible"] = None if answer is None else answer.feasible
     failing = None if best is not None else _failing(ctx)
     if failing is not None and failing.empty:  # the limits pass block_soc, yet no plan the search checked did
         search["note"] = (f"the largest battery with every candidate at the largest power and points passes block_soc, "
