@@ -25,7 +25,7 @@ and for the answer ``chargers.json`` (``simulate --chargers``), ``stations.csv``
 power, points, cost), ``battery.csv`` (per vehicle type) and ``cost_items.csv``; ``failing.csv`` when
 no plan passes (the blocks that fail, where and by how much: the model's table when the model finds
 nothing feasible, else the last round's cheapest plan in simulation). The simulated days are under
-``runs/`` (resumable: the same call again reuses complete days).
+``runs/`` (one :func:`~ebussim.day.batch.run_many` batch, ``runs/runs.csv``).
 """
 
 from __future__ import annotations
