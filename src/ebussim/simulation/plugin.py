@@ -406,16 +406,20 @@ class EnergyPlugin:
             b = int(self.road_bus[j])
             v = self.on_road[j]
             self.stranded_flag[b] = True
-            x, y = ls.vehicle.getPosition(v)
             try:
-                lon, lat = ls.simulation.convertGeo(x, y)
+                x, y = ls.vehicle.getPosition(v)
+                edge, lane_pos_m = ls.vehicle.getRoadID(v), ls.vehicle.getLanePosition(v)
+            except Exception:  # it left the network in the step that evaluates it (arrived): no position any more
+                x = y = lane_pos_m = np.nan
+                edge = ""
+            try:
+                lon, lat = ls.simulation.convertGeo(x, y) if np.isfinite(x) else (np.nan, np.nan)
             except Exception:  # a network without a projection
                 lon, lat = np.nan, np.nan
             last = next((e for e in reversed(self.events) if e["vehicle"] == v and e["arrive_s"] <= self.buf_time_s[k]), {})
             self.stranded.append({"bus": self.bus_names[b], "vehicle": v, "time_s": self.buf_time_s[k], "soc": float(soc[k, j]),
                                   "trip_id": last.get("trip_id", ""), "last_stop": last.get("bus_stop", ""),
-                                  "edge": ls.vehicle.getRoadID(v),
-                                  "lane_pos_m": ls.vehicle.getLanePosition(v), "x_m": x, "y_m": y, "lon": lon, "lat": lat,
+                                  "edge": edge, "lane_pos_m": lane_pos_m, "x_m": x, "y_m": y, "lon": lon, "lat": lat,
                                   "placed_s": self.buf_time_s[-1]})
 
     # -- output --
