@@ -35,6 +35,10 @@ SUMO_USES = {
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
+    "test_closed_loop.py": {"case_base", "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",
+                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",
+                            "test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traffic",
+                            "test_verification_on_dask_gives_the_pools_tables"},
     "test_compare.py": {"pair"},
     "test_coupled.py": {"test_coupled_run_on_the_israel_example"},
     "test_day.py": {"th_morning", "th_traffic", "test_reserve_reached_is_reported_and_the_run_goes_on",
@@ -72,6 +76,11 @@ SLOW = {
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
+    "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
+                            "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10-30 s (2 days)
+                            "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",  # ~30 s (2 rounds)
+                            "test_optimise_run_on_the_case_study_answers_with_a_plan_that_passes_in_traffic",  # ~20 s
+                            "test_verification_on_dask_gives_the_pools_tables"},  # ~60 s (4 days, a cluster)
     "test_cli.py": {"test_demo_runs"},  # 45 s (the cycles, the case study run, the second layout, the comparison)
     "test_run_spec.py": {"test_the_case_study_file_runs_and_an_unchanged_build_is_reused",  # 12 s
                          "test_two_files_that_differ_in_one_value_differ_in_exactly_that_input",  # 13 s
