@@ -88,7 +88,7 @@ SLOW = {
                          "test_a_sweep_of_eight_on_dask_gives_the_pool_s_table",  # 40-60 s
                          "test_a_script_without_a_main_guard_runs",  # 10 s
                          "test_cli_run_prints_the_day_refuses_an_earlier_run_and_overwrites_it",  # 8-16 s (two runs, their reports)
-                         "test_optimise_hands_the_day_to_the_optimiser_or_says_it_is_missing",
+                         "test_optimise_hands_the_day_to_the_optimiser",
                          "test_a_sweep_killed_by_a_signal_resumes_with_exactly_the_unfinished_runs"},  # 10 s  # 8 s; 29 s with the optimiser
     "test_compare.py": {"pair"},  # 6.2 s (two mornings of the case study)
     "test_day.py": {"th_traffic",  # 17.3 s

@@ -184,17 +184,9 @@ def test_cli_run_prints_the_day_refuses_an_earlier_run_and_overwrites_it(tmp_pat
     assert main(["run", str(toml), "--out", str(out), "--quiet", "--overwrite"]) == 0
 
 
-def test_optimise_hands_the_day_to_the_optimiser_or_says_it_is_missing(tmp_path):
-    """[optimise]: the day-based optimiser's closed loop into RUN/optimise/ where this version has
-    it (issue 13's ebussim.optimise.closed_loop), else a warning and nothing optimised."""
-    from ebussim.spec.file import settings_class
-
+def test_optimise_hands_the_day_to_the_optimiser(tmp_path):
+    """[optimise]: the day-based optimiser's closed loop (ebussim.optimise.closed_loop) into RUN/optimise/."""
     spec = RunSpec.from_toml(CASE / "optimise.toml")  # the shipped file
-    if settings_class() is None:
-        with pytest.warns(UserWarning, match="nothing was optimised"):
-            r = run(spec, tmp_path / "o", progress=False, figures=False, report=False)
-        assert r.optimised is None and "nothing was optimised" in r.notes[0]
-        return
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         r = run(spec, tmp_path / "o", progress=False, figures=False)

@@ -57,10 +57,7 @@ KEYS = {
 #: Keys of ``[optimise]``: the fields of the day-based optimiser's settings,
 #: ``ebussim.optimise.closed_loop.ClosedLoopSettings`` (the closed loop of issue 13: plan on the
 #: simulated day, verify the K cheapest layouts in traffic, feed back, R rounds, N traffic seeds),
-#: which also checks each value; where this version has no such class, these names are accepted
-#: and kept in ``run.toml``, and the run says nothing was optimised.
-OPTIMISE_KEYS_FALLBACK = ("verify", "rounds", "seeds", "battery_kwh_options", "power_kw_options", "prices", "variants",
-                          "seed", "exact", "exact_time_limit_s", "quantile", "max_battery_kwh", "workers", "scheduler")
+#: which also checks each value.
 #: Settings fields that are not the scenario's (how the command shows its progress).
 _NOT_OPTIMISE_KEYS = ("progress",)
 #: Keys whose values are paths (relative to the TOML file).
@@ -623,19 +620,14 @@ def _check_charger_records(items, where, problems, known, file) -> bool:
 
 
 def optimise_keys() -> tuple:
-    """The keys ``[optimise]`` takes (see :data:`OPTIMISE_KEYS_FALLBACK`)."""
-    cls = settings_class()
-    if cls is None:
-        return OPTIMISE_KEYS_FALLBACK
-    return tuple(f.name for f in dataclasses.fields(cls) if f.name not in _NOT_OPTIMISE_KEYS)
+    """The keys ``[optimise]`` takes: the fields of the optimiser's settings."""
+    return tuple(f.name for f in dataclasses.fields(settings_class()) if f.name not in _NOT_OPTIMISE_KEYS)
 
 
 def settings_class():
-    """The day-based optimiser's settings class, or None where this version has none."""
-    try:
-        from ebussim.optimise.closed_loop import ClosedLoopSettings
-    except ImportError:
-        return None
+    """The day-based optimiser's settings class (imported here: the optimiser is a big import)."""
+    from ebussim.optimise.closed_loop import ClosedLoopSettings
+
     return ClosedLoopSettings
 
 
@@ -656,15 +648,14 @@ def _optimise(s, base: Path, problems):
             v = _path(v, base, "optimise.prices", problems, folder=False)
             if v is None:
                 continue
-        if cls is not None:
-            try:
-                cls(**{k: tuple(v) if isinstance(v, list) else v})
-            except EbussimError as e:
-                problems.append((f"optimise.{k}", f"{v!r}: {_fix(e, k)}"))
-                continue
-            except (TypeError, ValueError) as e:
-                problems.append((f"optimise.{k}", f"{v!r}: {e}"))
-                continue
+        try:
+            cls(**{k: tuple(v) if isinstance(v, list) else v})
+        except EbussimError as e:
+            problems.append((f"optimise.{k}", f"{v!r}: {_fix(e, k)}"))
+            continue
+        except (TypeError, ValueError) as e:
+            problems.append((f"optimise.{k}", f"{v!r}: {e}"))
+            continue
         out[k] = tuple(v) if isinstance(v, list) else v
     return ReadOnlyDict(out)
 

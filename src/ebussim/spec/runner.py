@@ -17,7 +17,6 @@ simulates exactly the runs not complete), each run folder ``out/<name>/`` gets i
 from __future__ import annotations
 
 import json
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -177,15 +176,10 @@ def write_run_toml(spec: RunSpec, out: Path, info=None, *, name: str = RUN_TOML,
 def _optimise(spec: RunSpec, out: Path, progress: bool):
     """``[optimise]``: the day-based optimiser's closed loop on this run, into ``out/optimise/``
     (where the report finds it)."""
+    from ebussim.optimise.closed_loop import optimise_day
     from ebussim.spec.file import settings_class
 
     cls = settings_class()
-    if cls is None:
-        note = ("[optimise]: the day-based optimiser (ebussim.optimise.closed_loop) is not in this version; the "
-                "settings are kept in run.toml and nothing was optimised")
-        warnings.warn(note, stacklevel=3)
-        return None, note
-    from ebussim.optimise.closed_loop import optimise_day
 
     settings = cls(**dict(spec.optimise), progress=progress)
     result = optimise_day([out], settings, out / "optimise")
