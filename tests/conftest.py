@@ -154,6 +154,21 @@ def pytest_runtest_makereport(item, call):
 
 
 
+@pytest.fixture(scope="session", autouse=True)
+def build_cache_of_the_session(tmp_path_factory):
+    """Scenario-file builds (ebussim.spec.build_cache) go into this session's temporary folder, not the
+    user's ~/.cache: every test session starts with an empty cache, as a fresh CI machine does."""
+    import os
+
+    before = os.environ.get("EBUSSIM_BUILD_CACHE")
+    os.environ["EBUSSIM_BUILD_CACHE"] = str(tmp_path_factory.mktemp("build_cache"))
+    yield
+    if before is None:
+        os.environ.pop("EBUSSIM_BUILD_CACHE", None)
+    else:
+        os.environ["EBUSSIM_BUILD_CACHE"] = before
+
+
 @pytest.fixture(scope="session")
 def table2():
     """The reference document's Table 2 bus."""
