@@ -16,7 +16,7 @@ from ebussim.errors import ParameterError
 from ebussim.optimise import cost as C
 from ebussim.optimise import block_milp
 from ebussim.optimise.block_milp import brute_force, solve_exact
-from ebussim.optimise.block_plan import BlockPlanSettings, _context, check_plan, plan_charging
+from ebussim.optimise.block_plan import BlockPlanSettings, _context, check_plan, plan_charging, price_plan
 from ebussim.optimise.blocks import Layout, block_soc
 from ebussim.optimise.day_input import DEPOT, LEG_COLUMNS, DayDemand, dwell_table, segment_table
 from ebussim.optimise.prices import read_prices
@@ -354,3 +354,18 @@ def test_every_run_of_several_days_must_pass():
     assert best.battery_kwh["bus12"] == 200.0  # the second run: 1 - 113 / 175 = 0.354, 1 - 113 / 200 = 0.435
     row = best.predicted.iloc[0]
     assert row["runs"] == 2 and row["run"] == 1 and row["soc_min"] == pytest.approx(1 - 113 / 200)
+
+
+def test_a_plan_given_by_hand_is_priced_as_the_search_prices_it():
+    demand = day(shuttle())
+    s = settings(candidates=("A", "B"))
+    best = plan_charging(demand, s, progress=False).best
+    again = price_plan(demand, s, {"B": 1}, 300.0, 100.0)
+    assert again.stations == best.stations and again.feasible
+    assert again.cost_eur_per_year == pytest.approx(best.cost_eur_per_year, rel=1e-9)
+    assert again.investment_eur == pytest.approx(best.investment_eur, rel=1e-9)
+    assert not price_plan(demand, s, {"A": 1}, 300.0, 100.0).feasible  # A's dwells cannot carry the day
+    for bad, match in ((({"B": 1}, 150.0, 100.0), "power_kw = 150"), (({"B": 1}, 300.0, 120.0), "battery_kwh = 120"),
+                       (({"C": 1}, 300.0, 100.0), "not a candidate"), (({"B": 2}, 300.0, 100.0), "points")):
+        with pytest.raises(ParameterError, match=match):
+            price_plan(demand, s, *bad)

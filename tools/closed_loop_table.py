@@ -10,7 +10,7 @@ For each network (default: the shipped Terre Haute and Cairns examples) this
    there at once (at most the model's max_points), the largest pole power and the largest battery) and,
    unless the loop already simulated a cheaper plan that failed, a cheaper plan (the answer's stations
    with the next smaller battery, then the one below, until one fails), each priced by the same cost
-   model (:func:`ebussim.optimise.block_plan.check_plan`);
+   model (:func:`ebussim.optimise.block_plan.price_plan`);
 4. where no network needed a second round, runs the loop again on the first one with ``quantile="median"``
    (a model that plans with typical segment energies instead of their P95), to show rounds of feedback;
 5. runs the loop once more on the first network with ``scheduler=`` a Dask ``LocalCluster`` (2 workers)
@@ -30,7 +30,6 @@ import time
 import warnings
 from pathlib import Path
 
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -49,17 +48,9 @@ def base_run(net: str, out: Path, workers: int) -> Path:
 
 def price(demand, settings, stop_points: dict, power_kw: float, battery_kwh: float, source: str):
     """A hand-made plan priced and walked by the block model (its cheapest DoD option the walk passes)."""
-    from ebussim.optimise import block_plan as bp
+    from ebussim.optimise.block_plan import price_plan
 
-    ctx = bp._context(demand, settings)  # the model's own tables and prices (no public entry for a given plan)
-    points = np.zeros(ctx.tables.n_stations, np.intp)
-    for sid, k in stop_points.items():
-        points[list(ctx.tables.stations).index(sid)] = int(k)
-    p_idx = int(np.argmin(np.abs(ctx.cost.power_kw - power_kw)))
-    bat_idx = np.array([int(np.argmin(np.abs(ctx.cost.battery_kwh[i] - battery_kwh))) for i in range(len(ctx.tables.types))])
-    plans = [bp.check_plan(ctx, bat_idx, p_idx, d, points, source) for d in range(ctx.cost.dod.size)]
-    ok = [p for p in plans if p.feasible]
-    return min(ok or plans, key=lambda p: p.cost_eur_per_year)
+    return price_plan(demand, settings, stop_points, power_kw, battery_kwh, source)
 
 
 def one_network(net: str, out: Path, args) -> dict:

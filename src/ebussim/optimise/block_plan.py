@@ -556,6 +556,40 @@ def _failing(ctx: _Context) -> pd.DataFrame:
 # --------------------------------------------------------------------------------------------
 
 
+def price_plan(demand, settings: BlockPlanSettings, stop_points: dict, power_kw: float, battery_kwh: float,
+               source: str = "given") -> ChargingPlan:
+    """A plan given by hand (stop id -> charge points, one pole power, one battery for every vehicle
+    type) priced and walked by the model as its own plans are: of the settings' DoD options, the
+    cheapest that passes ``block_soc`` (or the cheapest, not feasible, when none does). The power and
+    the battery must be among the settings' options (``power_kw_options``, the battery grid), the stops
+    among the candidates; anything else is refused with the options it may be."""
+    ctx = _context(demand, settings)
+    stations = list(ctx.tables.stations)
+    points = np.zeros(ctx.tables.n_stations, np.intp)
+    for sid, k in stop_points.items():
+        if str(sid) not in stations:
+            raise ParameterError(f"price_plan: stop {sid!r} is not a candidate station (candidates: "
+                                 f"{', '.join(stations[:12])}{' ...' if len(stations) > 12 else ''})")
+        if not (isinstance(k, (int, np.integer)) and 1 <= k <= settings.max_points):
+            raise ParameterError(f"price_plan: stop {sid!r} has {k!r} points; give a whole number in 1..{settings.max_points}")
+        points[stations.index(str(sid))] = int(k)
+    powers = np.asarray(ctx.cost.power_kw, float)
+    if not np.isclose(powers, float(power_kw)).any():
+        raise ParameterError(f"price_plan: power_kw = {power_kw}; give one of the options {', '.join(f'{p:g}' for p in powers)}")
+    p_idx = int(np.flatnonzero(np.isclose(powers, float(power_kw)))[0])
+    bat_idx = []
+    for i, vid in enumerate(ctx.tables.types):
+        sizes = np.asarray(ctx.cost.battery_kwh[i], float)
+        hit = np.flatnonzero(np.isclose(sizes, float(battery_kwh)))
+        if not hit.size:
+            raise ParameterError(f"price_plan: battery_kwh = {battery_kwh} is not an option for {vid}; give one of "
+                                 f"{', '.join(f'{b:g}' for b in sizes)}")
+        bat_idx.append(int(hit[0]))
+    plans = [check_plan(ctx, np.array(bat_idx), p_idx, d, points, source) for d in range(ctx.cost.dod.size)]
+    ok = [p for p in plans if p.feasible]
+    return min(ok or plans, key=lambda p: p.cost_eur_per_year)
+
+
 def plan_charging(demand, settings: BlockPlanSettings = BlockPlanSettings(), *, progress: bool = True) -> BlockPlanResult:
     """The cheapest charging plans for the simulated days of ``demand`` (see the module docs).
 
