@@ -663,8 +663,11 @@ def cmd_optimise_day(args) -> int:
     if fr.get("cheapest") and fr["cheapest"] != a["plan"]:
         print(f"first-round model answer {fr['cheapest']}: {fr['cheapest_cost_eur_per_year']:,.0f} EUR/year, "
               f"{fr['cheapest_buses_below_reserve']} buses below the reserve in traffic")
-    print(r.stations[["stop_id", "name", "lat_deg", "lon_deg", "power_kw", "points", "investment_eur",
-                      "cost_eur_per_year"]].to_string(index=False, float_format=lambda x: f"{x:,.5g}"))
+    shown = r.stations[["stop_id", "name", "lat_deg", "lon_deg", "power_kw", "points", "investment_eur",
+                        "cost_eur_per_year"]]
+    money = {"investment_eur": lambda x: f"{x:,.0f}", "cost_eur_per_year": lambda x: f"{x:,.0f}",
+             "lat_deg": lambda x: f"{x:.5f}", "lon_deg": lambda x: f"{x:.5f}", "power_kw": lambda x: f"{x:g}"}
+    print(shown.to_string(index=False, formatters=money))
     print(f"loop: {s['wall_s']:.0f} s ({s['plan_wall_s']:.0f} s planning, {s['simulation_wall_s']:.0f} s simulating)")
     print(f"results -> {r.out}/ ({', '.join(RESULT_FILES)}; the days in runs/)")
     return 0
