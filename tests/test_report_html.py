@@ -193,7 +193,12 @@ def test_a_run_stopped_before_any_trip_set_off_still_reports(tmp_path):
     """--end-s before the first departure: no trip has times or energy, no bus charged; every section is there."""
     from ebussim.day import DayConfig, simulate_day
 
-    simulate_day(CASE, tmp_path / "run", DayConfig(end_s=19300.0))
+    r = simulate_day(CASE, tmp_path / "run", DayConfig(end_s=19300.0))
     out = write_run_report(tmp_path / "run")
     ids = set(lhtml.fromstring(out.read_bytes()).xpath("//@id"))
     assert set(RUN_SECTIONS) <= ids
+    # and the SOC figures too (they refused such a run's trips table, which has no times yet)
+    from ebussim.report.day_figure import write_day_figures
+
+    figs = write_day_figures(r, tmp_path / "figs")
+    assert figs and all(p.stat().st_size > 0 for p in figs)

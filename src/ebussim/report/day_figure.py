@@ -181,6 +181,8 @@ def _trips(df) -> dict[str, np.ndarray]:
     """``trips``: per bus an array (n, 2) of [depart_s, arrive_s]; trips without both times are left out."""
     if df is None:
         return {}
+    if isinstance(df, pd.DataFrame) and {"bus", "trip_id"} <= set(df.columns) and not {"depart_s", "arrive_s"} & set(df.columns):
+        return {}  # a run stopped before the first departure: its trips table has no times yet, no trip to mark
     _check_frame(df, TRIP_COLUMNS, "trips", "trips needs bus, trip_id, depart_s and arrive_s [s since midnight] (actual times)")
     if len(df) == 0:
         return {}
