@@ -114,9 +114,12 @@ def test_a_killed_sweep_rerun_simulates_exactly_the_remaining_runs(tmp_path):
     assert _starts(out, again.batch.reused) == before
     t = again.summary
     assert list(t["name"]) == [f"ambient_c={a}" for a in (-10, 0, 10, 20, 30)] and (t["status"] == "complete").all()
-    # every run folder has its own run.toml, which is that run's scenario
+    # every run folder has its own run.toml, which is that run's scenario, and its report; a reused run's
+    # report is the one it had
+    first_report = (out / "ambient_c=0" / "report.html").stat().st_mtime_ns
     for name, one in full.runs():
         assert RunSpec.from_toml(out / name / "run.toml").to_dict() == one.to_dict()
+        assert 'id="soc-fleet"' in (out / name / "report.html").read_text(encoding="utf-8")
     assert RunSpec.from_toml(out / "sweep.toml").to_dict() == full.to_dict()
     assert (out / "runs.parquet").is_file() and (out / "batch_ambient_c.png").is_file()
     assert set(again.trips["run"]) == set(t["name"])
@@ -125,6 +128,7 @@ def test_a_killed_sweep_rerun_simulates_exactly_the_remaining_runs(tmp_path):
     assert e[-10.0] > e[0.0] > e[10.0] > e[20.0] < e[30.0]
     third = run(full, out, workers=2, progress=False)
     assert third.batch.simulated == [] and len(third.batch.reused) == 5
+    assert (out / "ambient_c=0" / "report.html").stat().st_mtime_ns == first_report
 
 
 EIGHT = {"weather.ambient_c": [-10, 0, 20, 35], "fleet.soc_start": [1.0, 0.8]}

@@ -4,12 +4,12 @@ One run (no ``[sweep]``): the network is built (or a build reused, :mod:`ebussim
 or the scenario folder taken as it is; the day is simulated into ``out``
 (:func:`ebussim.day.simulate_day`: its tables, series and ``run.json``); the SOC figures are
 drawn; ``run.toml`` (the resolved scenario, every default) is written beside ``run.json``;
-``[optimise]`` hands the run to the day-based optimiser (into ``out/optimise/``) where this
-version has one; and the HTML report is written where this version has it.
+``[optimise]`` hands the run to the day-based optimiser's closed loop (into ``out/optimise/``);
+and the HTML report (``report.html``) is written.
 
 A sweep: every combination of the grid is a :class:`~ebussim.day.batch.Job` for
 :func:`ebussim.day.batch.run_many` (a process pool or a Dask cluster; a killed sweep rerun
-simulates exactly the runs not complete), each run folder ``out/<name>/`` gets its ``run.toml``,
+simulates exactly the runs not complete), each run folder ``out/<name>/`` gets its ``run.toml`` and ``report.html``,
 ``out/sweep.toml`` is the resolved sweep, ``out/runs.parquet`` and ``runs.csv`` the table, and
 ``out/batch_<key>.png`` its figures.
 """
@@ -37,7 +37,7 @@ class RunResult:
         :func:`~ebussim.day.batch.run_many`: the values that vary, the headline numbers, status).
     trips, blocks, chargers : the runs' tables (a sweep's with a ``run`` column naming the run).
     builds : the scenario builds used (:class:`~ebussim.spec.build_cache.BuildInfo`; empty when
-        the network is a scenario folder). report : the HTML report (None where this version has none).
+        the network is a scenario folder). report : the HTML report (None when not asked for; a sweep's are in its run folders).
     """
 
     folder: Path
@@ -106,7 +106,7 @@ def run(spec, out, *, overwrite: bool = False, workers: int | None = None, sched
     spec = _spec(spec)
     if spec.sweep:
         return _run_sweep(spec, Path(out), workers=workers, scheduler=scheduler, progress=progress,
-                          build_cache=build_cache, figures=figures, notify=notify)
+                          build_cache=build_cache, figures=figures, report=report, notify=notify)
     return _run_one(spec, Path(out), overwrite=overwrite, progress=progress, build_cache=build_cache,
                     figures=figures, report=report, notify=notify)
 
@@ -212,7 +212,7 @@ def _report(out: Path):
     return write_run_report(out), None
 
 
-def _run_sweep(spec, out, *, workers, scheduler, progress, build_cache, figures, notify) -> RunResult:
+def _run_sweep(spec, out, *, workers, scheduler, progress, build_cache, figures, report, notify) -> RunResult:
     from ebussim.day.batch import Job, run_many
     from ebussim.schedule.folder import read_scenario
 
@@ -229,6 +229,8 @@ def _run_sweep(spec, out, *, workers, scheduler, progress, build_cache, figures,
     frames = {"trips": [], "blocks": [], "chargers": []}
     for name in batch.table.loc[batch.table["status"] == "complete", "name"]:
         write_run_toml(by_name[name], out / name)
+        if report and not (out / name / "report.html").is_file():  # a reused run keeps the report it has
+            _report(out / name)
         for k in frames:
             f = out / name / f"{k}.csv"
             if f.is_file():
