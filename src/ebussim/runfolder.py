@@ -340,6 +340,36 @@ def die_with_parent(sig: int = signal.SIGTERM) -> None:
         pass
 
 
+def pool_worker_start() -> None:
+    """A pool worker's start (the ``initializer`` of :func:`on_pool`): SIGINT ignored (a Ctrl-C reaches
+    the whole process group; the parent stops the pool), SIGTERM ends it (during a simulated day,
+    ``simulate_day``'s own handler turns it into a ``stopped`` run), and so does its parent's death."""
+    child_signals()
+    die_with_parent()
+
+
+def on_pool(call, arg_list, collect, *, workers: int, mp_context, join_s: float, guard_main: bool = False):
+    """``collect(i, future)`` of every ``call(*arg_list[i])`` as it completes on a process pool of
+    ``workers`` started with :func:`pool_worker_start`. The submits run with the signals blocked
+    (the workers take them over themselves) and, with ``guard_main`` (spawned workers), under
+    :func:`main_not_rerun`. An interrupt or an error, in the pool or in ``collect``, stops the pool
+    (:func:`stop_pool` with ``join_s``) before it goes on: no worker outlives the call."""
+    import concurrent.futures as cf
+    from contextlib import nullcontext
+
+    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp_context, initializer=pool_worker_start)
+    try:
+        with signals_blocked(), (main_not_rerun() if guard_main else nullcontext()):
+            futs = {pool.submit(call, *args): i for i, args in enumerate(arg_list)}
+        for f in cf.as_completed(futs):
+            yield collect(futs[f], f)
+    except BaseException:
+        stop_pool(pool, join_s=join_s)
+        raise
+    else:
+        pool.shutdown(wait=True)
+
+
 def stop_pool(pool, *, join_s: float) -> None:
     """Stop a ``concurrent.futures.ProcessPoolExecutor`` at once (an interrupt, an error): cancel what
     is queued, SIGTERM the workers, give each ``join_s`` to end (a stopping day flushes its series),
@@ -357,5 +387,5 @@ def stop_pool(pool, *, join_s: float) -> None:
     pool.shutdown(wait=True)
 
 
-__all__ = ["stop_pool", "MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
+__all__ = ["stop_pool", "on_pool", "pool_worker_start", "MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",
            "signals_blocked", "child_signals", "die_with_parent", "main_not_rerun"]

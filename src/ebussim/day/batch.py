@@ -206,16 +206,6 @@ def _pool_job(job: Job, out: str) -> dict:
     return outcome
 
 
-def _worker_start():
-    """A pool worker: SIGINT ignored (the parent stops the pool), SIGTERM ends it between jobs
-    (during a job ``simulate_day``'s own handler turns it into a ``stopped`` run), and so does its
-    parent's death."""
-    from ebussim.runfolder import child_signals, die_with_parent
-
-    child_signals()
-    die_with_parent()
-
-
 def _job_process_main():
     """Entry of a job's own process (Dask): reads ``(job, out, result_path)`` pickled on stdin,
     runs the job, writes its outcome pickled to ``result_path``."""
@@ -284,24 +274,14 @@ def _pool(jobs, out_root: Path, workers: int):
     """Outcomes as the jobs finish on a local spawn pool. When the caller is interrupted the
     queued jobs are cancelled, the workers get SIGTERM (a running day stops and marks its
     folder ``stopped``) and are joined before the interrupt goes on."""
-    import concurrent.futures as cf
     import multiprocessing as mp
 
-    from ebussim.runfolder import main_not_rerun, signals_blocked, stop_pool
+    from ebussim.runfolder import on_pool
 
-    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_start)
-    try:
-        # workers start on the submits; they take over the signals themselves, and do not re-run a
-        # caller's script that lacks the __main__ guard
-        with signals_blocked(), main_not_rerun():
-            futs = {pool.submit(_pool_job, j, str(out_root / j.name)): j for j in jobs}
-        for f in cf.as_completed(futs):
-            yield _outcome(f, futs[f])
-    except BaseException:
-        stop_pool(pool, join_s=30.0)  # a stopping day gets the session's grace (20 s) to flush
-        raise
-    else:
-        pool.shutdown(wait=True)
+    # spawned workers take over the signals themselves and do not re-run a caller's script that lacks
+    # the __main__ guard; a stopping day gets the session's grace (20 s) to flush
+    yield from on_pool(_pool_job, [(j, str(out_root / j.name)) for j in jobs], lambda i, f: _outcome(f, jobs[i]),
+                       workers=workers, mp_context=mp.get_context("spawn"), join_s=30.0, guard_main=True)
 
 
 def _dask(jobs, out_root: Path, scheduler):

@@ -339,38 +339,22 @@ def _pool_chunk(seed, size, keep_n):
     return _chunk(_POOL_CTX, seed, size, keep_n)
 
 
-def _pool_start():
-    from ebussim.runfolder import child_signals, die_with_parent
-
-    child_signals()
-    die_with_parent()
-
-
 def _chunk_results(ctx: _Context, seeds, sizes, keep_n: int, workers: int):
     """(index, result) of every chunk: in this process, or on a forked pool of ``workers``."""
     if workers <= 1 or len(sizes) == 1:
         for i, (seed, size) in enumerate(zip(seeds, sizes)):
             yield i, _chunk(ctx, seed, size, keep_n)
         return
-    import concurrent.futures as cf
     import multiprocessing as mp
 
-    from ebussim.runfolder import signals_blocked, stop_pool
+    from ebussim.runfolder import on_pool
 
     global _POOL_CTX
-    _POOL_CTX = ctx
-    pool = cf.ProcessPoolExecutor(max_workers=min(workers, len(sizes)), mp_context=mp.get_context("fork"),
-                                  initializer=_pool_start)
+    _POOL_CTX = ctx  # the forked workers inherit it: the context is not pickled per chunk
     try:
-        with signals_blocked():
-            futs = {pool.submit(_pool_chunk, seed, size, keep_n): i for i, (seed, size) in enumerate(zip(seeds, sizes))}
-        for f in cf.as_completed(futs):
-            yield futs[f], f.result()
-    except BaseException:
-        stop_pool(pool, join_s=2.0)
-        raise
-    else:
-        pool.shutdown(wait=True)
+        yield from on_pool(_pool_chunk, [(seed, size, keep_n) for seed, size in zip(seeds, sizes)],
+                           lambda i, f: (i, f.result()), workers=min(workers, len(sizes)),
+                           mp_context=mp.get_context("fork"), join_s=2.0)
     finally:
         _POOL_CTX = None
 

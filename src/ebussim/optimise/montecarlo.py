@@ -175,36 +175,17 @@ def monte_carlo(
     return _merge(model, results, keep, seed, chunk, time.perf_counter() - t0)
 
 
-def _worker_start():
-    """A pool worker: SIGINT ignored (a Ctrl-C reaches the whole process group; the parent
-    stops the pool), SIGTERM ends it, and so does its parent's death."""
-    from ebussim.runfolder import child_signals, die_with_parent
-
-    child_signals()
-    die_with_parent()
-
-
 def _pool_chunks(model, seeds, sizes, keep, max_density, workers):
-    """(index, result) of every chunk as it completes on a local process pool. When the caller
-    is interrupted (KeyboardInterrupt) the queued chunks are cancelled and the workers are
-    terminated before the interrupt goes on: no worker outlives the search."""
-    import concurrent.futures as cf
+    """(index, result) of every chunk as it completes on a local process pool (forked where the
+    platform can); interrupted, the pool is stopped before the interrupt goes on
+    (:func:`ebussim.runfolder.on_pool`): no worker outlives the search."""
     import multiprocessing as mp
 
-    from ebussim.runfolder import signals_blocked, stop_pool
+    from ebussim.runfolder import on_pool
 
     ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
-    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_start)
-    try:
-        with signals_blocked():  # the workers start (fork) on the first submit; they take over the signals
-            futs = {pool.submit(_chunk, model, s, n, keep, max_density): i for i, (s, n) in enumerate(zip(seeds, sizes))}
-        for f in cf.as_completed(futs):
-            yield futs[f], f.result()
-    except BaseException:
-        stop_pool(pool, join_s=5.0)
-        raise
-    else:
-        pool.shutdown(wait=True)
+    args = [(model, s, n, keep, max_density) for s, n in zip(seeds, sizes)]
+    yield from on_pool(_chunk, args, lambda i, f: (i, f.result()), workers=workers, mp_context=ctx, join_s=5.0)
 
 
 def _merge(model, results, keep, seed, chunk, wall_s) -> MonteCarloResult:
