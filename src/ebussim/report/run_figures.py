@@ -162,13 +162,20 @@ def _steps(ax, t_s, y, **style):
     ax.step(np.append(t, t[-1]), np.append(y, y[-1] if len(y) else 0), where="post", **style)
 
 
+def _site_panels(frame: pd.DataFrame, sites: pd.DataFrame, panel_h: float):
+    """A figure with one panel per site (sharing the time axis) and the time span of ``frame``'s
+    ``time_s`` (the whole day where it is empty)."""
+    n = len(sites)
+    fig = figure((11, 1.2 + panel_h * n))
+    axes = fig.subplots(n, 1, squeeze=False, sharex=True)[:, 0]
+    lo = frame["time_s"].min() if len(frame) else 0.0
+    hi = frame["time_s"].max() if len(frame) else 86400.0
+    return fig, axes, lo, hi
+
+
 def plot_occupancy(occupancy: pd.DataFrame, sites: pd.DataFrame):
     """Per charger (one panel each), the buses plugged in and the buses waiting for a point over the day."""
-    names = list(sites["site"])
-    fig = figure((11, 1.2 + 1.9 * len(names)))
-    axes = fig.subplots(len(names), 1, squeeze=False, sharex=True)[:, 0]
-    lo = occupancy["time_s"].min() if len(occupancy) else 0.0
-    hi = occupancy["time_s"].max() if len(occupancy) else 86400.0
+    fig, axes, lo, hi = _site_panels(occupancy, sites, 1.9)
     for ax, row in zip(axes, sites.itertuples(index=False)):
         o = occupancy[occupancy["charger"] == row.site]
         if len(o):
@@ -189,11 +196,7 @@ def plot_occupancy(occupancy: pd.DataFrame, sites: pd.DataFrame):
 
 def plot_site_power(power: pd.DataFrame, sites: pd.DataFrame):
     """Per charging site (one panel each, the depot included), the grid power [kW] over the day, its peak marked."""
-    names = list(sites["site"])
-    fig = figure((11, 1.2 + 2.0 * len(names)))
-    axes = fig.subplots(len(names), 1, squeeze=False, sharex=True)[:, 0]
-    lo = power["time_s"].min() if len(power) else 0.0
-    hi = power["time_s"].max() if len(power) else 86400.0
+    fig, axes, lo, hi = _site_panels(power, sites, 2.0)
     for ax, row in zip(axes, sites.itertuples(index=False)):
         p = power[power["site"] == row.site]
         if len(p):
