@@ -208,7 +208,7 @@ def test_run_toml_writes_every_default_and_reads_back_equal(tmp_path):
 
 
 def test_the_toml_writer_round_trips_its_types():
-    doc = {"a": "quote \" backslash \\ newline \n tab \t unicode é ☃", "b": 1, "c": -2.5e-9, "d": True,
+    doc = {"a": "quote \" backslash \\ newline \n tab \t unicode é ☃ control \x01 delete \x7f", "b": 1, "c": -2.5e-9, "d": True,
            "e": [1, 2.0, "x"], "f": math.inf, "g": [{"k": 1, "l": [1, 2]}],
            "tbl": {"key with space": 1, "nested": {"x": [[1.5, 2.5], [3.0, 4.0]]}, "none": None}}
     back = tomllib.loads(dumps(doc))

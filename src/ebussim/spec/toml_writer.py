@@ -34,8 +34,9 @@ def _value(v) -> str:
             return "inf" if v > 0 else "-inf"
         return repr(v)
     if isinstance(v, str):
-        # JSON's escapes (\" \\ \n \t \uXXXX) are all valid in a TOML basic string
-        return json.dumps(v, ensure_ascii=False)
+        # JSON's escapes (\" \\ \n \t \uXXXX) are all valid in a TOML basic string; JSON leaves DEL
+        # raw, which TOML forbids there
+        return json.dumps(v, ensure_ascii=False).replace("\x7f", "\\u007f")
     if isinstance(v, dict):
         return "{" + ", ".join(f"{_key(k)} = {_value(x)}" for k, x in v.items() if x is not None) + "}"
     if isinstance(v, (list, tuple)):
