@@ -23,8 +23,9 @@ from setuptools.command.build_py import build_py
 EXAMPLES = Path(__file__).resolve().parent / "sumo_networks"
 #: Where the examples go inside the package (ebussim.examples.INSTALLED reads them there).
 PACKAGE_DIR = ("ebussim", "data", "sumo_networks")
-#: Never shipped: SUMO's outputs of local runs (gitignored) and editor or Python litter.
-EXCLUDE = ("*.out.xml", ".*", "__pycache__", "*.pyc")
+#: Never shipped: SUMO's outputs of local runs (gitignored; Bologna's own run.sumocfg writes tripinfos.xml and
+#: sumo_log.txt) and editor or Python litter.
+EXCLUDE = ("*.out.xml", "tripinfos.xml", "sumo_log.txt", ".*", "__pycache__", "*.pyc")
 
 
 def example_files() -> list[Path]:

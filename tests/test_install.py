@@ -46,7 +46,8 @@ def _fake_examples(root: Path, names=("alpha", "beta")) -> Path:
         (root / n).mkdir()
         (root / n / "scenario.sumocfg").write_text("<configuration/>\n", encoding="utf-8")
         (root / n / "README.md").write_text(f"# {n}\n\nThe {n} network (a source, MIT); built by hand.\n", encoding="utf-8")
-    (root / "not_a_scenario").mkdir()  # no scenario.sumocfg: not an example
+    (root / "not_a_scenario").mkdir()  # no sumocfg: not an example
+    (root / "not_a_scenario" / "README.md").write_text("# notes\n", encoding="utf-8")
     return root
 
 
@@ -65,8 +66,9 @@ def test_the_checkout_examples_are_found_from_a_checkout():
     # From the source tree (PYTHONPATH=src or an editable install) there is no second copy: the checkout's folder.
     assert not examples.INSTALLED.exists()
     assert examples.examples_root() == SOURCE
-    expected = sorted(p.parent.name for p in SOURCE.glob("*/scenario.sumocfg"))
+    expected = sorted({p.parent.name for p in SOURCE.glob("*/*.sumocfg")})
     assert examples.example_names() == expected and "platon_case_study" in expected
+    assert "bologna" in expected  # published with its own run.sumocfg
     assert reference.case_study_folder() == SOURCE / "platon_case_study"
     assert reference.CASE_STUDY == SOURCE / "platon_case_study"
 
@@ -84,6 +86,10 @@ def test_the_installed_copy_comes_first_then_the_checkout_then_a_clear_error(loc
     _fake_examples(installed)
     assert examples.examples_root() == installed
     assert examples.example_names() == ["alpha", "beta"]
+    (installed / "published").mkdir()  # a published scenario keeps its own config's name
+    (installed / "published" / "run.sumocfg").write_text("<configuration/>\n", encoding="utf-8")
+    assert examples.example_names() == ["alpha", "beta", "published"]
+    shutil.rmtree(installed / "published")
     assert examples.example_path("beta") == installed / "beta"
     with pytest.raises(ParameterError, match="'gamma'.*shipped: alpha, beta"):
         examples.example_path("gamma")

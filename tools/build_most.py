@@ -13,7 +13,8 @@ lacks the built ``most.net.xml``. This tool rebuilds it so that the published ro
    ones still broken dropped; every repair and drop listed in ``repairs.csv``;
 4. every busStop, train stop and parkingArea checked on the lanes of the new net;
 5. the net gzipped (and route files above 2 MB), written with the vTypes, stops, parking areas,
-   licence, citation and a ``scenario.sumocfg`` (1 s steps, 04:00-15:00);
+   licence, citation and a ``scenario.sumocfg`` (0.5 s steps, 04:00-15:00); MoST's trains are left out
+   (see ``ROUTES``);
 6. with ``--run``: the sumocfg run in ``sumo`` on a scratch copy (tripinfo, summary, statistics)
    and the numbers put in the README.
 
@@ -51,9 +52,15 @@ GZIP_ABOVE_BYTES = 2_000_000
 #: The scenario's period: 04:00 is MoST's begin (its bus flows start at 14,405 s); 15:00 is chosen so
 #: that the last buses of the flows (depart up to 50,600 s) finish their lines.
 BEGIN_S, END_S = 14400, 54000
-ADDITIONALS = ("basic.vType.xml", "most.busstops.add.xml", "most.trainstops.add.xml", "most.parking.allvisible.add.xml")
-ROUTES = ("most.buses.flows.xml", "most.trains.flows.xml", "most.commercial.rou.xml", "most.special.rou.xml",
-          "most.highway.flows.xml")
+#: MoST's vTypes drive with tau = 0.5 s, which SUMO needs at least one step long: with 1 s steps the hour
+#: 18000-21600 s had 109 collisions (each a teleport), with 0.5 s none (measured, sumo 1.28, same files;
+#: 55 vs 67 s wall). MoST itself runs 0.25 s.
+STEP_LENGTH_S = 0.5
+#: Not taken: MoST's trains (most.trains.flows.xml, most.trainstops.add.xml). They share no road with the
+#: buses, and on the one rail edge of the rebuilt net 14 of their 60 vehicles got in over the day, 45
+#: still waiting at 15:00 (measured on the build with them).
+ADDITIONALS = ("basic.vType.xml", "most.busstops.add.xml", "most.parking.allvisible.add.xml")
+ROUTES = ("most.buses.flows.xml", "most.commercial.rou.xml", "most.special.rou.xml", "most.highway.flows.xml")
 STOP_TAGS = ("busStop", "trainStop", "parkingArea", "containerStop", "chargingStation")
 KEEP_MARK = "## Measured with ebussim"
 
@@ -197,6 +204,7 @@ def write_sumocfg(path: Path, net: str, routes, additionals):
     t = etree.SubElement(cfg, "time")
     etree.SubElement(t, "begin", value=str(BEGIN_S))
     etree.SubElement(t, "end", value=str(END_S))
+    etree.SubElement(t, "step-length", value=str(STEP_LENGTH_S))
     proc = etree.SubElement(cfg, "processing")
     etree.SubElement(proc, "time-to-teleport", value="300")
     etree.SubElement(proc, "ignore-route-errors", value="true")
@@ -259,6 +267,7 @@ def run_day(folder: Path, scratch: Path) -> dict:
     stats = etree.parse(str(copy / "statistics.out.xml")).getroot()
     veh = stats.find("vehicles")
     tele = stats.find("teleports")
+    safety = stats.find("safety")
     # bus vehicles due: each flow's vehicles departing before the end
     inserted_bus = 0
     for f in flows.iter("flow"):
@@ -275,15 +284,17 @@ def run_day(folder: Path, scratch: Path) -> dict:
     return dict(wall_s=wall_s, loaded=int(veh.get("loaded")), inserted=int(veh.get("inserted")),
                 running_max=max(running), bus_running_max=max_overlap(bus_times), bus_planned=inserted_bus, bus_arrived=arrived["bus"],
                 arrived=arrived["all"], bus_stops_reached=stops["bus"], bus_stops_planned=planned,
-                teleports=int(tele.get("total")), jam=int(tele.get("jam")), log_tail=proc.stdout[-400:])
+                teleports=int(tele.get("total")), jam=int(tele.get("jam")), collisions=int(safety.get("collisions")),
+                waiting=int(veh.get("waiting")))
 
 
 README = """# MoST, Monaco: the Monaco SUMO Traffic scenario with its network rebuilt (SUMO 1.28)
 
-MoST's 24 bus lines as flows (one vehicle every 900 s on each line, 04:00-14:00), its train
-lines, commercial, special (emergency, authority) and highway demand, bus and train stops, parking
-areas and vTypes, on its road network rebuilt by netconvert from MoST's OSM extract and options.
-Not included: MoST's persons' demand (most of its cars), which the stored copy of the repository lacks.
+MoST's 24 bus lines as flows (one vehicle every 900 s on each line, 04:00-14:00), its commercial,
+special (emergency, authority) and highway demand, bus stops, parking areas and vTypes, on its road
+network rebuilt by netconvert from MoST's OSM extract and options. Not included: MoST's persons'
+demand (most of its cars), which the stored copy of the repository lacks, and its two train lines
+(no shared road with the buses; on the rebuilt net's one rail edge 14 of their 60 trains got in).
 
 - Source: repository lcodeca/MoSTScenario, commit b29b2f65f1096a9c69a601ec62a724815cb4a43f
   (2022-09-24), via `shared/data/sumo_scenarios/most_monaco/`. Licence: GPL-3.0 (`LICENSE.md`); cite as in
@@ -315,8 +326,9 @@ Not included: MoST's persons' demand (most of its cars), which the stored copy o
 ## The files
 {files}
 
-`scenario.sumocfg`: 04:00-15:00 ({begin}-{end} s), SUMO's default 1 s steps (MoST runs 0.25 s),
-`time-to-teleport` 300 s, route errors ignored (none occur, see the run).
+`scenario.sumocfg`: 04:00-15:00 ({begin}-{end} s), {step} s steps (MoST's vTypes drive with tau = 0.5 s,
+which SUMO needs at least a step long: 1 s steps gave 109 collisions in the hour 18000-21600 s, 0.5 s none;
+MoST runs 0.25 s), `time-to-teleport` 300 s, route errors ignored.
 
 ## A run in `sumo`
 {run}
@@ -418,7 +430,8 @@ def main(argv=None) -> int:
                     f"{run['wall_s']:.0f} s wall, {run['loaded']:,} vehicles loaded, {run['inserted']:,} inserted, "
                     f"{run['arrived']:,} arrived, at most {run['running_max']:,} vehicles and {run['bus_running_max']} buses "
                     f"on the road at once; "
-                    f"{run['teleports']} teleports ({run['jam']} of them jams).\n"
+                    f"{run['teleports']} teleports ({run['jam']} jams), {run['collisions']} collisions, {run['waiting']} vehicles "
+                    f"still waiting to get in at the end.\n"
                     f"Bus trips (one flow vehicle = one trip of its line): {run['bus_arrived']} of {run['bus_planned']} "
                     f"completed; bus stops reached {run['bus_stops_reached']:,} of {run['bus_stops_planned']:,} planned.")
     else:
@@ -427,7 +440,7 @@ def main(argv=None) -> int:
         version=ebussim.__version__, sumo=version("eclipse-sumo"), osm=osm, net_s=net_s, net=net,
         three_d="3-D" if net["three_d"] else "flat", net_gz_mb=(a.out / "most.net.xml.gz").stat().st_size / 1e6,
         net_mb=net_mb, route_rows="\n".join(route_rows),
-        stop_rows="\n".join(stop_rows), bus_stops_used=bus_stops_used, files=files, begin=BEGIN_S, end=END_S, run=run_text,
+        stop_rows="\n".join(stop_rows), bus_stops_used=bus_stops_used, files=files, begin=BEGIN_S, end=END_S, step=STEP_LENGTH_S, run=run_text,
     )
     (a.out / "README.md").write_text(text + ("\n" + kept if kept else ""), encoding="utf-8")
     print(text)

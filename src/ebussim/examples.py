@@ -19,13 +19,14 @@ _PACKAGE = Path(__file__).resolve().parent
 INSTALLED = _PACKAGE / "data" / "sumo_networks"
 #: The repository's folder, seen from ``src/ebussim/`` of a checkout.
 CHECKOUT = _PACKAGE.parents[1] / "sumo_networks"
-#: Never copied out: SUMO's outputs of local runs and litter (setup.py ships the same selection).
-EXCLUDE = ("*.out.xml", ".*", "__pycache__", "*.pyc")
+#: Never copied out: SUMO's outputs of local runs (Bologna's published run.sumocfg writes tripinfos.xml
+#: and sumo_log.txt) and litter (setup.py ships the same selection).
+EXCLUDE = ("*.out.xml", "tripinfos.xml", "sumo_log.txt", ".*", "__pycache__", "*.pyc")
 
 
 @dataclass(frozen=True)
 class Example:
-    """One shipped scenario folder (``scenario.sumocfg`` plus its files and README)."""
+    """One shipped scenario folder (its sumocfg plus its files and README)."""
 
     name: str
     path: Path
@@ -45,9 +46,11 @@ def examples_root() -> Path:
 
 
 def example_names() -> list[str]:
-    """Names of the shipped scenarios (the folders with a ``scenario.sumocfg``), sorted."""
+    """Names of the shipped scenarios, sorted: the folders with a ``.sumocfg`` (``scenario.sumocfg``
+    for those ebussim built; a published scenario keeps its own name, Bologna's ``run.sumocfg``,
+    which :func:`ebussim.schedule.folder.find_sumocfg` takes as a folder's only sumocfg)."""
     root = examples_root()
-    return sorted(p.name for p in root.iterdir() if (p / "scenario.sumocfg").is_file())
+    return sorted(p.name for p in root.iterdir() if p.is_dir() and any(p.glob("*.sumocfg")))
 
 
 def example_path(name: str) -> Path:
