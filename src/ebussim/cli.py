@@ -774,6 +774,22 @@ def cmd_gtfs_build(args) -> int:
     return 0
 
 
+def _import_arguments(p, prefix: str) -> None:
+    """The import options (ebussim.schedule.foreign.ImportConfig); unset ones take its defaults."""
+    p.add_argument("--buses", metavar="SELECT", help=prefix + "which vehicles are buses: vclass=CLASS, vtype=ID[,ID] "
+                   "or line=REGEX (the line attribute or flow id, matched whole) (default vclass=bus)")
+    p.add_argument("--line-pattern", metavar="REGEX", help=prefix + "each bus's line from its vehicle id: the regex's "
+                   "first group (e.g. 'bus_(\\d+)_'); default: the line attribute, else the flow id, else its stops")
+    p.add_argument("--blocks", metavar="CSV", help=prefix + "blocks from a CSV vehicle,block (default: trips chained "
+                   "by line and terminal)")
+    p.add_argument("--min-layover-min", type=_number(0, 1440, unit=" min"), default=None,
+                   help=prefix + "shortest layover between chained trips [min] (default 0)")
+    p.add_argument("--max-layover-min", type=_number(0, 1440, unit=" min"), default=None,
+                   help=prefix + "longest layover between chained trips [min] (default 30)")
+    p.add_argument("--terminal-m", type=_number(0, 10000, unit=" m"), default=None,
+                   help=prefix + "a trip chains to one that ended within this distance [m] (default 300)")
+
+
 def _day_config(args):
     """``ebussim simulate``'s options as :class:`~ebussim.day.config.DayConfig`."""
     from ebussim.day.config import DayConfig
@@ -782,7 +798,34 @@ def _day_config(args):
                      vehicle_id=args.vehicle, soc_start=args.soc_start, reserve_soc=args.reserve_soc, seed=args.seed,
                      ambient_c=args.ambient_c, end_s=args.end_s, battery_kwh=args.battery_kwh,
                      vehicle_files=tuple(args.vehicle_file or ()), passengers=args.passengers,
-                     passenger_counts=args.passenger_counts, occupancy_by_hour=args.occupancy_by_hour, driver=args.driver)
+                     passenger_counts=args.passenger_counts, occupancy_by_hour=args.occupancy_by_hour, driver=args.driver,
+                     **_import_options(args))
+
+
+def _import_options(args) -> dict:
+    """The import options of ``simulate`` / ``import-sumo`` that were given (DayConfig / ImportConfig fields)."""
+    given = {"buses": args.buses, "line_pattern": args.line_pattern, "blocks_file": args.blocks,
+             "min_layover_s": None if args.min_layover_min is None else 60.0 * args.min_layover_min,
+             "max_layover_s": None if args.max_layover_min is None else 60.0 * args.max_layover_min,
+             "terminal_m": args.terminal_m}
+    return {k: v for k, v in given.items() if v is not None}
+
+
+def cmd_import_sumo(args) -> int:
+    """A SUMO scenario ebussim did not build, as a scenario folder (ebussim.schedule.foreign.import_scenario)."""
+    from ebussim.schedule.foreign import import_scenario
+
+    _check_out_folder("--out", args.out)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        scen = import_scenario(args.sumocfg, args.out, **_import_options(args))
+    for w in caught:
+        print(f"warning: {w.message}", file=sys.stderr)
+    print(scen.notes[0])
+    print(scen.fleet.rename(columns={"route_id": "line", "blocks": "buses"}).to_string(index=False))
+    print(f"\nscenario -> {scen.folder}/  (import.json says what was done; "
+          f"`ebussim simulate {scen.folder} --vehicle ID --out RUN` runs it)")
+    return 0
 
 
 def cmd_simulate(args) -> int:
@@ -833,6 +876,8 @@ def _run_day(run, no_figures: bool) -> int:
         except KeyboardInterrupt:
             raise RunStopped(f"stopped while writing the SOC figures and the report: the run in {r.folder} is complete, "
                              "its figures/ and report.html are not") from None
+    if "import" in s:
+        print(s["import"]["described"])
     print(f"{s['buses']} buses, {s['trips_complete']} of {s['trips']} trips complete, {s['steps']:,} steps "
           f"in {s['wall_s']:.1f} s (energy plugin {s['plugin_s']:.1f} s); traffic: {s['traffic']}; {s['teleports']} teleports")
     print(f"revenue trips: {s['revenue_km']:.1f} km, {s['revenue_needed_kwh']:.1f} kWh needed, "
@@ -1188,7 +1233,8 @@ def build_parser() -> argparse.ArgumentParser:
     gb.set_defaults(func=cmd_gtfs_build)
 
     sm = sub.add_parser("simulate", help="a whole day in SUMO traffic: energy every step, charging, stranded buses, tables")
-    sm.add_argument("scenario", help="scenario folder of `ebussim gtfs build` (or its .sumocfg)")
+    sm.add_argument("scenario", help="scenario folder of `ebussim gtfs build` (or its .sumocfg), or any SUMO "
+                    "scenario's .sumocfg with buses (imported first, see --buses; the import is cached)")
     sm.add_argument("--out", required=True, help="folder for the series (Parquet), tables, summary.json and figures "
                     "(new or empty)")
     sm.add_argument("--overwrite", action="store_true", help="--out may hold an earlier run (run_status.json): clear it first")
@@ -1226,7 +1272,15 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("--end-s", type=_number(0, 7 * 86400, lo_open=True, unit=" s"), default=None, help="stop at this simulation time [s] (default: all buses home)")
     sm.add_argument("--no-figures", action="store_true", help="skip the SOC-over-the-day PNGs and report.html")
     sm.add_argument("--quiet", action="store_true", help="no progress bar")
+    _import_arguments(sm, "a SUMO scenario without ebussim's tables: ")
     sm.set_defaults(func=cmd_simulate)
+
+    im = sub.add_parser("import-sumo", help="a SUMO scenario ebussim did not build (its net, routes, busStops) as a "
+                        "scenario folder: buses, trips chained into blocks, stops")
+    im.add_argument("sumocfg", help="the scenario's .sumocfg (or a folder holding one)")
+    im.add_argument("--out", required=True, help="folder for the scenario (new or empty)")
+    _import_arguments(im, "")
+    im.set_defaults(func=cmd_import_sumo)
 
     rr = sub.add_parser("rerun", help="run a run folder of `simulate` again from its record alone (run.json, inputs/)")
     rr.add_argument("run", help="run folder of `ebussim simulate` (it holds run.json and inputs/)")

@@ -131,6 +131,12 @@ class DayConfig:
     driver : how SUMO's buses drive (:mod:`ebussim.simulation.pacing`): ``"schedule"`` (the
         default) paces every leg to the timetable with measured bus accelerations; ``"limit"``
         drives every leg at the speed limit and waits at the stop (SUMO as built).
+    buses, line_pattern, blocks_file, min_layover_s, max_layover_s, terminal_m : how a SUMO
+        scenario that ebussim did not build (no ``trips.csv``) is imported
+        (:class:`~ebussim.schedule.foreign.ImportConfig`; None: its defaults): which vehicles are
+        buses (``vclass=bus``, ``vtype=ID[,ID]``, ``line=REGEX``), their line from the vehicle id,
+        a CSV ``vehicle,block``, and the bounds of chaining trips into blocks. A folder with its
+        tables refuses them (its buses are already known).
     """
 
     chargers: str | tuple | None = None
@@ -155,9 +161,18 @@ class DayConfig:
     passenger_counts: str | None = None
     occupancy_by_hour: tuple | None = None
     driver: str = DEFAULT_DRIVER
+    buses: str | None = None
+    line_pattern: str | None = None
+    blocks_file: str | None = None
+    min_layover_s: float | None = None
+    max_layover_s: float | None = None
+    terminal_m: float | None = None
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen: normalise once here)
+        if isinstance(self.blocks_file, Path):
+            set_("blocks_file", str(self.blocks_file))
+        self.import_config()  # the import options checked here, before any work
         set_("ambient_c", ambient_value(self.ambient_c))
         set_("driver", check_driver(self.driver))
         if isinstance(self.chargers, Path):
@@ -221,6 +236,19 @@ class DayConfig:
                                  "load; give either params or the catalogue options, not both")
         if not isinstance(self.jam_watch, (bool, dict)):
             raise ParameterError(f"jam_watch = {self.jam_watch!r}: give True, False or a dict of its bounds")
+
+    #: The fields that say how a foreign SUMO scenario is imported (:meth:`import_config`).
+    IMPORT_FIELDS = ("buses", "line_pattern", "blocks_file", "min_layover_s", "max_layover_s", "terminal_m")
+
+    def import_config(self):
+        """The :class:`~ebussim.schedule.foreign.ImportConfig` of the import fields (None: its defaults)."""
+        from ebussim.schedule.foreign import ImportConfig
+
+        return ImportConfig(**{k: getattr(self, k) for k in self.IMPORT_FIELDS if getattr(self, k) is not None})
+
+    def imports(self) -> bool:
+        """Whether any import option is set."""
+        return any(getattr(self, k) is not None for k in self.IMPORT_FIELDS)
 
     def replace(self, **changes) -> "DayConfig":
         return dataclasses.replace(self, **changes)

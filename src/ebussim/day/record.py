@@ -53,7 +53,8 @@ def copy_inputs(scen, out: Path, chargers) -> tuple:
             moved[p] = rel
         (dest / rel).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(p, dest / rel)
-    for name in (file for file, *_ in TABLES.values()):  # the reader's tables, as it names them
+    # the reader's tables, as it names them, and an imported folder's record (ebussim.schedule.foreign)
+    for name in (*(file for file, *_ in TABLES.values()), "import.json"):
         if (folder / name).is_file():
             shutil.copyfile(folder / name, dest / name)
     if moved:  # the copy's sumocfg names the files where they now are

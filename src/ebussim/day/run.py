@@ -37,6 +37,8 @@ from ebussim.errors import ParameterError, SumoError
 from ebussim.simulation.chargers import SESSION_COLUMNS, Charger, default_depot, read_chargers
 from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled
 
+IMPORT_RECORD = "import.json"  # ebussim.schedule.foreign.IMPORT_RECORD: an imported folder's record
+
 
 @dataclass
 class DayResult:
@@ -161,13 +163,24 @@ def simulate_day(scenario, out_dir, config: DayConfig | None = None, *, overwrit
     elif not isinstance(config, DayConfig):
         raise ParameterError(f"config: give a DayConfig, not {type(config).__name__}")
     scen = read_scenario(scenario)
+    source, imported = scen.folder, None
+    if "trips" in scen.absent_tables:  # a SUMO scenario ebussim did not build: import it (cached)
+        from ebussim.schedule.foreign import cached_import
+
+        imported = cached_import(scen.sumocfg, config.import_config())
+        source = scen.sumocfg
+        scen = read_scenario(imported.folder)
+    elif config.imports() and not (scen.folder / IMPORT_RECORD).is_file():
+        given = ", ".join(k for k in DayConfig.IMPORT_FIELDS if getattr(config, k) is not None)
+        raise ParameterError(f"{scen.folder}: has its tables (trips.csv), so its buses are known; {given} are for "
+                             "importing a SUMO scenario without them: leave them out")
     scen.require("trips", "blocks", "stops", purpose="simulating a day")
-    rf = RunFolder.claim(out_dir, "simulate", overwrite=overwrite, protect=(scen.folder,))
+    rf = RunFolder.claim(out_dir, "simulate", overwrite=overwrite, protect=(scen.folder, Path(source).parent))
     with rf.running():
-        return _simulate_day(scen, rf, config, progress)
+        return _simulate_day(scen, rf, config, progress, source=source, imported=imported)
 
 
-def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
+def _simulate_day(scen, rf, c: DayConfig, progress: bool, *, source=None, imported=None) -> DayResult:
     from ebussim.day.fleet import fleet_params, trip_loads, trip_masses
     from ebussim.day.record import copy_counts_file, copy_inputs, copy_vehicle_files, write_record
 
@@ -182,7 +195,7 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     local, _, chargers_content = copy_inputs(scen, out, c.chargers)
     c, vehicle_sources = copy_vehicle_files(out, c)
     c = copy_counts_file(out, c)
-    write_record(rf, folder, local, c, c.chargers, chargers_content, vehicle_sources)
+    write_record(rf, folder if source is None else source, local, c, c.chargers, chargers_content, vehicle_sources)
     run_cfg, traffic_info = write_run_config(local, out, traffic=c.traffic,
                                              traffic_seed=c.seed if c.traffic_seed is None else c.traffic_seed)
     # The chargers as given: a list as it is, a file from where the user has it (its errors name
@@ -226,7 +239,10 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     done = tt[tt["complete"]] if "complete" in tt else tt.iloc[0:0]
     km = float(done["distance_km"].sum()) if len(done) else 0.0
     summary = {
-        "scenario": str(folder), "sumo_seed": seed, "driver": c.driver, **traffic_info, "buses": len(names), "trips": len(tt),
+        "scenario": str(folder if source is None else source), "sumo_seed": seed,
+        **({"import": {"folder": str(imported.folder), "reused": imported.reused, "key": imported.key,
+                       "imported_s": round(imported.built_s, 2), "described": imported.describe()}}
+           if imported is not None else {}), "driver": c.driver, **traffic_info, "buses": len(names), "trips": len(tt),
         "trips_complete": int(len(done)), "steps": run.steps, "simulated_s": run.end_s - run.begin_s,
         "wall_s": round(run.wall_s, 2), "plugin_s": round(run.kernel_s, 2),
         # Energy of the complete revenue trips (tables.energy_split): what they needed, whatever the

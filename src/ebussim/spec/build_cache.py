@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ebussim.errors import ParameterError
+from ebussim.schedule.cache import cache_root  # noqa: F401  (one cache for builds and imports; re-exported)
 
 BUILD_RECORD = "build.json"
 
@@ -44,17 +45,6 @@ class BuildInfo:
     def describe(self) -> str:
         what = "build reused" if self.reused else "built"
         return f"{what} (hash {self.key[:12]}…, built in {self.built_s:.1f} s) -> {self.folder}"
-
-
-def cache_root(root=None) -> Path:
-    """Where builds are kept (see the module docs); ``root`` overrides."""
-    if root is not None:
-        return Path(root)
-    env = os.environ.get("EBUSSIM_BUILD_CACHE")
-    if env:
-        return Path(env)
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    return (Path(xdg) if xdg else Path.home() / ".cache") / "ebussim" / "builds"
 
 
 def _sha(path: Path) -> str:
