@@ -71,6 +71,8 @@ SUMO_USES = {
     "test_passenger_load.py": {"counted"},
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early", "test_the_limit_driver_is_todays_sumo"},
+    "test_foreign_scenario.py": {"test_sumo_runs_the_imported_folder_as_it_runs_the_source",
+                                 "test_a_battery_carries_across_two_chained_trips"},
 }
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
