@@ -234,3 +234,54 @@ def test_a_battery_carries_across_two_chained_trips(tmp_path, monkeypatch):
     assert (tmp_path / "run" / "inputs" / "scenario" / "import.json").is_file()
     blocks = r.blocks.set_index("bus")
     assert blocks.loc[one["bus"], "unroaded_deadheads"] == 2 and np.isfinite(blocks.loc[one["bus"], "soc_end"])
+
+
+def test_a_scenario_file_names_a_sumocfg_and_the_import_keys(tmp_path):
+    from ebussim.spec import RunSpec
+    from ebussim.spec.file import SpecError
+
+    toml = tmp_path / "city.toml"
+    toml.write_text(f'[network]\nscenario = "{DATA / "pertrip.sumocfg"}"\nline_pattern = "bus_(\\\\d+)_"\n'
+                    'max_layover_s = 900\n[fleet]\nvehicle = "solaris_urbino12_platon"\n')
+    spec = RunSpec.from_toml(toml)
+    c = spec.day_config()
+    assert c.line_pattern == r"bus_(\d+)_" and c.max_layover_s == 900.0 and c.import_config().max_layover_s == 900.0
+    again = tmp_path / "again.toml"
+    again.write_text(spec.to_toml())
+    assert RunSpec.from_toml(again).network == spec.network
+    swept = spec.with_values({"network.max_layover_s": 600})
+    assert swept.day_config().max_layover_s == 600.0 and swept.network.scenario == spec.network.scenario
+    bad = tmp_path / "bad.toml"
+    bad.write_text(f'[network]\nscenario = "{DATA / "pertrip.sumocfg"}"\nbuses = "bus"\nterminal_m = -1\n')
+    with pytest.raises(SpecError) as e:
+        RunSpec.from_toml(bad)
+    assert [p for p, _ in e.value.problems] == ["network.buses", "network.terminal_m"]
+    gtfs = tmp_path / "gtfs.toml"
+    gtfs.write_text('[network]\nfeed = "x.zip"\ndate = "2020-01-01"\nbuses = "vclass=bus"\n')
+    with pytest.raises(SpecError, match=r"network.buses: only for a SUMO scenario to import"):
+        RunSpec.from_toml(gtfs)
+
+
+def test_the_runner_imports_a_foreign_scenario_once(tmp_path):
+    from ebussim.spec import RunSpec
+    from ebussim.spec.runner import scenario_folder
+
+    spec = RunSpec.from_dict({"network": {"scenario": str(DATA / "pertrip.sumocfg"), "line_pattern": r"bus_(\d+)_"}})
+    said = []
+    folder, _ = scenario_folder(spec, build_cache=tmp_path / "cache", notify=said.append)
+    again, _ = scenario_folder(spec, build_cache=tmp_path / "cache", notify=said.append)
+    assert folder == again and read_scenario(folder).trips["bus"].nunique() == 2
+    assert "imported" in said[0] and "import reused" in said[1]
+
+
+def test_cli_import_sumo_prints_the_counts(tmp_path, capsys):
+    from ebussim.cli import main
+
+    rc = main(["import-sumo", str(DATA / "flows.sumocfg"), "--out", str(tmp_path / "imp"), "--line-pattern", r"bus_(L\d+)",
+               "--max-layover-min", "20"])
+    out = capsys.readouterr().out
+    assert rc == 0 and out.splitlines()[0] == "8 vehicles (8 from 3 flows) -> 4 buses (blocks), 8 trips, 2 lines, 6 busStops (5 served)"
+    assert json.loads((tmp_path / "imp" / "import.json").read_text())["options"]["max_layover_s"] == 1200.0
+    rc = main(["import-sumo", str(DATA / "flows.sumocfg"), "--out", str(tmp_path / "imp2"), "--buses", "vtype=coach"])
+    err = capsys.readouterr().err
+    assert rc != 0 and "no vType 'coach'" in err and "Traceback" not in err

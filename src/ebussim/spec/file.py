@@ -5,6 +5,9 @@ A scenario file says everything a run depends on, in sections::
     title = "..."                      # optional, shown in reports
     [network]    scenario = "folder"   # an existing scenario folder, OR a GTFS build:
                  feed = "feed.zip", date = "2017-06-07", ...   (the BuildConfig fields)
+                 # OR any SUMO scenario with buses: scenario = "city/run.sumocfg" and the import keys
+                 # buses, line_pattern, blocks_file, min_layover_s, max_layover_s, terminal_m
+                 # (ebussim.schedule.foreign.ImportConfig; imported once, cached like a build)
     [fleet]      vehicle, vehicle_file(s), battery_kwh, passengers (a number or "full"; unset: the average
                  occupancy), passenger_counts (CSV trip_id,passengers), occupancy_by_hour (24 shares),
                  soc_start, reserve_soc
@@ -49,8 +52,11 @@ SECTIONS = ("network", "fleet", "weather", "traffic", "simulation", "chargers", 
 TOP_KEYS = ("title",)
 #: The BuildConfig fields a GTFS ``[network]`` may give (besides ``feed``).
 BUILD_KEYS = tuple(f.name for f in dataclasses.fields(BuildConfig))
+#: How a SUMO scenario ebussim did not build is imported (``network.scenario`` a sumocfg without
+#: ebussim's tables): the :class:`~ebussim.day.config.DayConfig` import fields.
+IMPORT_KEYS = ("buses", "line_pattern", "blocks_file", "min_layover_s", "max_layover_s", "terminal_m")
 KEYS = {
-    "network": ("scenario", "feed", *BUILD_KEYS),
+    "network": ("scenario", "feed", *BUILD_KEYS, *IMPORT_KEYS),
     "fleet": ("vehicle", "vehicle_file", "vehicle_files", "battery_kwh", "passengers", "passenger_counts",
               "occupancy_by_hour", "soc_start", "reserve_soc"),
     "weather": ("ambient_c",),
@@ -65,7 +71,7 @@ KEYS = {
 #: Settings fields that are not the scenario's (how the command shows its progress).
 _NOT_OPTIMISE_KEYS = ("progress",)
 #: Keys whose values are paths (relative to the TOML file).
-PATH_KEYS = {("network", "scenario"), ("network", "feed"), ("network", "osm"), ("network", "dem"),
+PATH_KEYS = {("network", "scenario"), ("network", "feed"), ("network", "osm"), ("network", "dem"), ("network", "blocks_file"),
              ("fleet", "vehicle_files"), ("fleet", "passenger_counts"), ("chargers", "file"), ("optimise", "prices")}
 #: What an unset key (None) means; ``run.toml`` writes it as a comment.
 UNSET = {
@@ -135,16 +141,24 @@ def _is_number(v) -> bool:
 
 @dataclass(frozen=True)
 class NetworkSpec:
-    """``[network]``: an existing scenario folder, or a GTFS feed and its :class:`BuildConfig`."""
+    """``[network]``: an existing scenario folder (or any SUMO scenario's sumocfg, imported with
+    ``imports``: ``((key, value), ...)`` of :data:`IMPORT_KEYS`), or a GTFS feed and its :class:`BuildConfig`."""
 
     scenario: str | None = None
     feed: str | None = None
     build: object = None  # BuildConfig
+    imports: tuple = ()
 
     def to_dict(self) -> dict:
         if self.scenario is not None:
-            return {"scenario": self.scenario}
+            return {"scenario": self.scenario, **dict(self.imports)}
         return {"feed": self.feed, **self.build.to_dict()}
+
+    def import_config(self):
+        """The :class:`~ebussim.schedule.foreign.ImportConfig` of :attr:`imports` (unset: its defaults)."""
+        from ebussim.schedule.foreign import ImportConfig
+
+        return ImportConfig(**dict(self.imports))
 
 
 @dataclass(frozen=True)
@@ -280,8 +294,10 @@ class RunSpec:
                 key = "vehicle_files"
             if sec == "network" and key in ("scenario", "feed"):  # switching the network's kind
                 other = "feed" if key == "scenario" else "scenario"
-                if key == "scenario":
-                    doc[sec] = {}
+                if key == "scenario":  # another scenario: its import keys stay
+                    doc[sec] = {k: x for k, x in doc[sec].items() if k in IMPORT_KEYS}
+                else:
+                    doc[sec] = {k: x for k, x in doc[sec].items() if k not in IMPORT_KEYS}
                 doc[sec].pop(other, None)
             if sec == "chargers":
                 doc[sec] = {}
@@ -323,7 +339,7 @@ class RunSpec:
                          seed=self.simulation.seed, ambient_c=self.weather.ambient_c, end_s=self.simulation.end_s,
                          battery_kwh=f.battery_kwh, vehicle_files=f.vehicle_files, passengers=f.passengers,
                          passenger_counts=f.passenger_counts, occupancy_by_hour=f.occupancy_by_hour,
-                         driver=self.simulation.driver)
+                         driver=self.simulation.driver, **dict(self.network.imports))
 
 
 def _label(v) -> str:
@@ -434,18 +450,38 @@ def _network(s: dict, given: bool, base: Path, problems) -> NetworkSpec:
         return NetworkSpec()
     if "scenario" in s:
         for k in s:
-            if k != "scenario":
+            if k != "scenario" and k not in IMPORT_KEYS:
                 problems.append((f"network.{k}", "only for a network built from a GTFS feed (network.feed); with "
                                                  "network.scenario the folder is used as it is: remove it"))
-        folder = _path(s["scenario"], base, "network.scenario", problems, folder=True)
+        folder = _path(s["scenario"], base, "network.scenario", problems)
         if folder is not None:
             from ebussim.schedule.folder import find_sumocfg
 
-            try:
-                find_sumocfg(folder)
-            except EbussimError as e:
-                problems.append(("network.scenario", f"{s['scenario']!r}: {e}"))
-        return NetworkSpec(scenario=folder)
+            if Path(folder).is_file() and Path(folder).suffix != ".sumocfg":
+                problems.append(("network.scenario", f"{s['scenario']!r} is a file but not a .sumocfg; give a scenario "
+                                                     "folder or a SUMO configuration (.sumocfg)"))
+            else:
+                try:
+                    find_sumocfg(folder)
+                except EbussimError as e:
+                    problems.append(("network.scenario", f"{s['scenario']!r}: {e}"))
+        imports = []
+        for k in IMPORT_KEYS:
+            if k not in s:
+                continue
+            v = s[k]
+            if k == "blocks_file":
+                v = _path(v, base, "network.blocks_file", problems, folder=False)
+                if v is None:
+                    continue
+            v = _day_value(k, v, f"network.{k}", problems, expect="a text" if k in ("buses", "line_pattern") else "a number")
+            if v is not None:
+                imports.append((k, v))
+        return NetworkSpec(scenario=folder, imports=tuple(imports))
+    for k in IMPORT_KEYS:
+        if k in s:
+            problems.append((f"network.{k}", "only for a SUMO scenario to import (network.scenario = \"....sumocfg\"); "
+                                             "a GTFS build makes its own buses: remove it"))
     if "feed" not in s:
         problems.append(("network", "neither scenario nor feed; give scenario = \"<scenario folder>\", or feed = "
                                     "\"<GTFS feed>\" and date = \"YYYY-MM-DD\""))
@@ -723,7 +759,8 @@ def _sweep(s, doc, base: Path, problems) -> tuple:
             if sec == "chargers":
                 sub = {}
             if sec == "network" and key in ("scenario", "feed"):
-                sub = {} if key == "scenario" else {k: x for k, x in sub.items() if k != "scenario"}
+                sub = ({k: x for k, x in sub.items() if k in IMPORT_KEYS} if key == "scenario"
+                       else {k: x for k, x in sub.items() if k != "scenario" and k not in IMPORT_KEYS})
             if sec == "fleet" and key in ("vehicle_file", "vehicle_files"):
                 sub.pop("vehicle_file", None)
                 sub.pop("vehicle_files", None)

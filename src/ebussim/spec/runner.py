@@ -79,7 +79,18 @@ def scenario_folder(spec: RunSpec, *, build_cache=None, builds: dict | None = No
     from ebussim.spec.build_cache import build_key, cached_build
 
     if spec.network.scenario is not None:
-        return Path(spec.network.scenario), None
+        from ebussim.schedule.folder import read_scenario
+
+        scen = read_scenario(spec.network.scenario)
+        if "trips" not in scen.absent_tables:
+            return Path(spec.network.scenario), None
+        # a SUMO scenario ebussim did not build: imported once (cached like a build), then run as a scenario folder
+        from ebussim.schedule.foreign import cached_import
+
+        info = cached_import(scen.sumocfg, spec.network.import_config(), root=build_cache)
+        if notify is not None:
+            notify(f"{spec.source or 'scenario'}: {info.describe()}")
+        return info.folder, None
     key = build_key(spec.network.feed, spec.network.build)
     if builds is not None and key in builds:
         return builds[key].folder, builds[key]
