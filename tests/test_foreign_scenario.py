@@ -136,7 +136,8 @@ def test_chaining_takes_the_bus_that_waited_longest_within_the_bounds():
 def test_a_blocks_file_gives_the_blocks(tmp_path):
     f = tmp_path / "blocks.csv"
     f.write_text("vehicle,block\nbus_1_0,A\nbus_2_0,A\nbus_1_1,B\n")
-    scen = _import(tmp_path, "pertrip", blocks_file=f)
+    with pytest.warns(UserWarning, match=r"1 trip\(s\) of the blocks file start more than terminal_m = 300 m"):
+        scen = _import(tmp_path, "pertrip", blocks_file=f)  # bus_2_0 starts at A, 1.8 km from bus_1_0's end
     b = scen.buses.set_index("vehicle")["bus"]
     assert b["bus_1_0"] == b["bus_2_0"] == "A" and b["bus_1_1"] == "B"
     assert b["bus_1_2"] not in ("A", "B")  # not in the file: chained on its own
@@ -218,8 +219,10 @@ def test_a_battery_carries_across_two_chained_trips(tmp_path, monkeypatch):
     from ebussim.day import simulate_day
 
     monkeypatch.setenv("EBUSSIM_BUILD_CACHE", str(tmp_path / "cache"))
+    chargers = tmp_path / "chargers.json"  # at the first stop of the outbound trips (trip 2, inbound, passes none)
+    chargers.write_text(json.dumps({"chargers": [{"id": "west", "bus_stops": ["s1"], "power_kw": 300, "points": 2}]}))
     r = simulate_day(DATA / "pertrip.sumocfg", tmp_path / "run", line_pattern=r"bus_(\d+)_",
-                     vehicle_id="solaris_urbino12_platon", driver="limit")
+                     vehicle_id="solaris_urbino12_platon", driver="limit", chargers=str(chargers))
     t = r.trips.set_index("trip_id")
     assert t["complete"].all() and len(t) == 4
     one, two = t.loc["bus_1_0"], t.loc["bus_1_1"]
@@ -234,6 +237,21 @@ def test_a_battery_carries_across_two_chained_trips(tmp_path, monkeypatch):
     assert (tmp_path / "run" / "inputs" / "scenario" / "import.json").is_file()
     blocks = r.blocks.set_index("bus")
     assert blocks.loc[one["bus"], "unroaded_deadheads"] == 2 and np.isfinite(blocks.loc[one["bus"], "soc_end"])
+    # the charger at an imported busStop charged the buses that stopped there (the 20 s dwells of trips 1 and 3, bus 2)
+    west = r.chargers.set_index("charger").loc["west"]
+    assert west["sessions"] == 3 and west["energy_dc_kwh"] > 0 and t.loc["bus_1_1", "charged_kwh"] == 0.0
+
+
+def test_a_chargers_file_finds_an_imported_scenario_s_bus_stops(tmp_path):
+    from ebussim.simulation.chargers import read_chargers
+
+    scen = _import(tmp_path, "pertrip")
+    f = tmp_path / "chargers.json"
+    f.write_text(json.dumps({"chargers": [{"id": "east", "stop_ids": ["s3", "s4"], "power_kw": 150}]}))
+    assert read_chargers(f, scen.stops)[0].bus_stops == ("s3", "s4")
+    f.write_text(json.dumps({"chargers": [{"id": "x", "bus_stops": ["s9"], "power_kw": 150}]}))
+    with pytest.raises(ParameterError, match=r"busStop 's9' is not in the scenario's stops.csv"):
+        read_chargers(f, scen.stops)
 
 
 def test_a_scenario_file_names_a_sumocfg_and_the_import_keys(tmp_path):
