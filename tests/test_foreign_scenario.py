@@ -136,8 +136,11 @@ def test_chaining_takes_the_bus_that_waited_longest_within_the_bounds():
 def test_a_blocks_file_gives_the_blocks(tmp_path):
     f = tmp_path / "blocks.csv"
     f.write_text("vehicle,block\nbus_1_0,A\nbus_2_0,A\nbus_1_1,B\n")
-    with pytest.warns(UserWarning, match=r"1 trip\(s\) of the blocks file start more than terminal_m = 300 m"):
-        scen = _import(tmp_path, "pertrip", blocks_file=f)  # bus_2_0 starts at A, 1.8 km from bus_1_0's end
+    with pytest.warns(UserWarning) as caught:
+        scen = _import(tmp_path, "pertrip", blocks_file=f)
+    said = [str(w.message) for w in caught]
+    assert "1 bus vehicle(s) not in the blocks file were chained by line and terminal" in said
+    assert any(m.startswith("1 trip(s) of the blocks file start more than terminal_m = 300 m") for m in said)  # bus_2_0
     b = scen.buses.set_index("vehicle")["bus"]
     assert b["bus_1_0"] == b["bus_2_0"] == "A" and b["bus_1_1"] == "B"
     assert b["bus_1_2"] not in ("A", "B")  # not in the file: chained on its own
