@@ -55,8 +55,10 @@ BUILD_KEYS = tuple(f.name for f in dataclasses.fields(BuildConfig))
 #: How a SUMO scenario ebussim did not build is imported (``network.scenario`` a sumocfg without
 #: ebussim's tables): the :class:`~ebussim.day.config.DayConfig` import fields.
 IMPORT_KEYS = ("buses", "line_pattern", "blocks_file", "min_layover_s", "max_layover_s", "terminal_m")
+#: The import keys that a GTFS build does not also have (``min_layover_s`` is both: the build's chaining bound).
+IMPORT_ONLY_KEYS = tuple(k for k in IMPORT_KEYS if k not in BUILD_KEYS)
 KEYS = {
-    "network": ("scenario", "feed", *BUILD_KEYS, *IMPORT_KEYS),
+    "network": ("scenario", "feed", *BUILD_KEYS, *IMPORT_ONLY_KEYS),
     "fleet": ("vehicle", "vehicle_file", "vehicle_files", "battery_kwh", "passengers", "passenger_counts",
               "occupancy_by_hour", "soc_start", "reserve_soc"),
     "weather": ("ambient_c",),
@@ -294,10 +296,11 @@ class RunSpec:
                 key = "vehicle_files"
             if sec == "network" and key in ("scenario", "feed"):  # switching the network's kind
                 other = "feed" if key == "scenario" else "scenario"
-                if key == "scenario":  # another scenario: its import keys stay
-                    doc[sec] = {k: x for k, x in doc[sec].items() if k in IMPORT_KEYS}
+                if key == "scenario":  # another scenario keeps the import keys; a build's keys go
+                    had_scenario = "scenario" in doc[sec]
+                    doc[sec] = {k: x for k, x in doc[sec].items() if had_scenario and k in IMPORT_KEYS}
                 else:
-                    doc[sec] = {k: x for k, x in doc[sec].items() if k not in IMPORT_KEYS}
+                    doc[sec] = {k: x for k, x in doc[sec].items() if k not in IMPORT_ONLY_KEYS}
                 doc[sec].pop(other, None)
             if sec == "chargers":
                 doc[sec] = {}
@@ -478,7 +481,7 @@ def _network(s: dict, given: bool, base: Path, problems) -> NetworkSpec:
             if v is not None:
                 imports.append((k, v))
         return NetworkSpec(scenario=folder, imports=tuple(imports))
-    for k in IMPORT_KEYS:
+    for k in IMPORT_ONLY_KEYS:
         if k in s:
             problems.append((f"network.{k}", "only for a SUMO scenario to import (network.scenario = \"....sumocfg\"); "
                                              "a GTFS build makes its own buses: remove it"))
@@ -759,8 +762,8 @@ def _sweep(s, doc, base: Path, problems) -> tuple:
             if sec == "chargers":
                 sub = {}
             if sec == "network" and key in ("scenario", "feed"):
-                sub = ({k: x for k, x in sub.items() if k in IMPORT_KEYS} if key == "scenario"
-                       else {k: x for k, x in sub.items() if k != "scenario" and k not in IMPORT_KEYS})
+                sub = ({k: x for k, x in sub.items() if "scenario" in sub and k in IMPORT_KEYS} if key == "scenario"
+                       else {k: x for k, x in sub.items() if k != "scenario" and k not in IMPORT_ONLY_KEYS})
             if sec == "fleet" and key in ("vehicle_file", "vehicle_files"):
                 sub.pop("vehicle_file", None)
                 sub.pop("vehicle_files", None)
