@@ -73,6 +73,8 @@ SUMO_USES = {
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early", "test_the_limit_driver_is_todays_sumo"},
     "test_foreign_scenario.py": {"test_sumo_runs_the_imported_folder_as_it_runs_the_source",
                                  "test_a_battery_carries_across_two_chained_trips"},
+    "test_city_examples.py": {"test_a_broken_route_is_reconnected_through_its_known_edges",  # duarouter
+                              "test_a_short_libsumo_run_completes_bus_trips"},
 }
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
@@ -126,6 +128,9 @@ SLOW = {
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},  # 7 s (two builds, two one-bus days)
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
+    "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # TIME_B
+                              "test_most_imports_960_trips_into_80_buses",  # TIME_M
+                              "test_a_short_libsumo_run_completes_bus_trips"},  # TIME_R
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.
