@@ -115,7 +115,7 @@ def test_most_readme_counts_are_the_repairs_file_and_the_folder():
     buses = [r for r in rows if r["file"] == "most.buses.flows.xml"]
     assert len(buses) == 13 and all(r["status"] == "repaired" for r in buses)
     listed = set(re.findall(r"^- `([^`]+)`: [\d.]+ MB$", readme, flags=re.M))
-    on_disk = {p.name for p in MOST.iterdir() if p.is_file()} - {"README.md", "most.toml"}
+    on_disk = {p.name for p in MOST.iterdir() if p.is_file()} - {"README.md"}
     assert listed == {n for n in on_disk if not n.endswith(".out.xml")}
     assert (MOST / "most.net.xml.gz").stat().st_size < 3_000_000  # ships in the wheel
 

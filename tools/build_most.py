@@ -12,7 +12,7 @@ lacks the built ``most.net.xml``. This tool rebuilds it so that the published ro
    duarouter through all their known edges (``ebussim.network.rebuild``), checked again, and the
    ones still broken dropped; every repair and drop listed in ``repairs.csv``;
 4. every busStop, train stop and parkingArea checked on the lanes of the new net;
-5. the net gzipped (and route files above 2 MB), written with the vTypes, stops, parking areas,
+5. the net gzipped, written with the vTypes, stops, parking areas,
    licence, citation and a ``scenario.sumocfg`` (0.5 s steps, 04:00-15:00); MoST's trains are left out
    (see ``ROUTES``);
 6. with ``--run``: the sumocfg run in ``sumo`` on a scratch copy (tripinfo, summary, statistics)
@@ -47,8 +47,10 @@ SOURCE = Path("data/sumo_scenarios/most_monaco")
 #: MoST's merge tool numbered every way with one counter starting here (found from the route files:
 #: their 839 distinct way ids are exactly 152132..153656, the 1,525 ways of network.osm in file order).
 FIRST_WAY_ID = 152132
-#: Files above this size are stored gzipped (SUMO 1.28 reads .xml.gz).
-GZIP_ABOVE_BYTES = 2_000_000
+#: The net is stored gzipped (SUMO 1.28 reads .net.xml.gz; 14.4 MB -> 2.6 MB). Route files are not:
+#: ebussim's importer (schedule/foreign.py) reads them as plain XML (a .rou.xml.gz failed: "Start tag
+#: expected"), and the largest, most.commercial.rou.xml, is 2.0 MB.
+GZIP_ROUTES = False
 #: The scenario's period: 04:00 is MoST's begin (its bus flows start at 14,405 s); 15:00 is chosen so
 #: that the last buses of the flows (depart up to 50,600 s) finish their lines.
 BEGIN_S, END_S = 14400, 54000
@@ -186,7 +188,7 @@ def check_stops(check: RouteCheck, additionals: dict) -> dict:
 def write_xml(tree, path: Path, note: str) -> Path:
     tree.getroot().insert(0, etree.Comment(f" {note} "))
     data = etree.tostring(tree, xml_declaration=True, encoding="UTF-8")
-    if len(data) > GZIP_ABOVE_BYTES:
+    if GZIP_ROUTES:
         path = path.with_name(path.name + ".gz")
         with gzip.GzipFile(path, "wb", compresslevel=9, mtime=0) as fh:
             fh.write(data)
@@ -322,6 +324,8 @@ demand (most of its cars), which the stored copy of the repository lacks, and it
 {stop_rows}
 
   The 24 bus lines stop at {bus_stops_used} distinct bus stops, all of them among these.
+  (`shared/data/sumo_scenarios/README.md` and issue 16 say "127 bus stops and 181 parking areas": the
+  files hold it the other way round, 181 busStops and 127 parkingAreas, and all of both lie on lanes.)
 
 ## The files
 {files}
