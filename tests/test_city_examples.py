@@ -170,7 +170,9 @@ def test_a_short_libsumo_run_completes_bus_trips(tmp_path, monkeypatch, spec_fil
     r = simulate_day(cfg, tmp_path / "run", vehicle_id="solaris_urbino12_platon", end_s=end_s, **opts)
     done = r.trips[r.trips["complete"]]
     assert len(done) >= 5, f"{len(done)} bus trips completed by {end_s:.0f} s"
-    assert (done["soc_end"] < done["soc_start"]).all()  # every completed trip drew on its battery
+    # every completed trip moved its battery, and together they drew on it (MoST's downhill trips regenerate
+    # more than they use: Monaco's lines run down from La Turbie to the sea)
+    assert (done["soc_end"] != done["soc_start"]).all() and (done["soc_start"] - done["soc_end"]).sum() > 0
 
 
 # -- the rebuild's parts (ebussim.network.rebuild) -----------------------------------------
