@@ -30,6 +30,7 @@ from __future__ import annotations
 import argparse
 import csv
 import gzip
+import math
 import shutil
 import sys
 import tempfile
@@ -245,9 +246,9 @@ def run_day(folder: Path, scratch: Path) -> dict:
     """Run the scenario's sumocfg in ``sumo`` on a copy; bus trips, vehicles and teleports from its outputs."""
     copy = Path(shutil.copytree(folder, scratch / "run"))
     t0 = time.perf_counter()
-    proc = run_tool("sumo", ["-c", "scenario.sumocfg", "--summary-output", "summary.out.xml",
-                             "--statistic-output", "statistics.out.xml", "--stop-output", "stops.out.xml",
-                             "--duration-log.statistics", "true"], cwd=copy, timeout_s=3600, what="MoST day")
+    run_tool("sumo", ["-c", "scenario.sumocfg", "--summary-output", "summary.out.xml",
+                      "--statistic-output", "statistics.out.xml", "--stop-output", "stops.out.xml",
+                      "--duration-log.statistics", "true"], cwd=copy, timeout_s=3600, what="MoST day")
     wall_s = time.perf_counter() - t0
     bus_times = []
     flows = etree.parse(str(copy / "most.buses.flows.xml")).getroot()
@@ -270,19 +271,15 @@ def run_day(folder: Path, scratch: Path) -> dict:
     veh = stats.find("vehicles")
     tele = stats.find("teleports")
     safety = stats.find("safety")
-    # bus vehicles due: each flow's vehicles departing before the end
-    inserted_bus = 0
-    for f in flows.iter("flow"):
-        if f.get("id") in bus_flows:
-            b, e, p = float(f.get("begin")), min(float(f.get("end")), END_S), float(f.get("period"))
-            inserted_bus += sum(1 for k in range(100000) if b + k * p < e)
-    # planned stops of the bus vehicles that departed
+    # bus vehicles due (a flow's vehicles at begin + k period, before its end: exclusive) and their stops
     route_stops = {r.get("id"): len(r.findall("stop")) for r in flows.iter("route")}
-    planned = 0
+    inserted_bus = planned = 0
     for f in flows.iter("flow"):
         if f.get("id") in bus_flows:
             b, e, p = float(f.get("begin")), min(float(f.get("end")), END_S), float(f.get("period"))
-            planned += route_stops[f.get("route")] * sum(1 for k in range(100000) if b + k * p < e)
+            n = max(0, math.ceil((e - b) / p))
+            inserted_bus += n
+            planned += route_stops[f.get("route")] * n
     return dict(wall_s=wall_s, loaded=int(veh.get("loaded")), inserted=int(veh.get("inserted")),
                 running_max=max(running), bus_running_max=max_overlap(bus_times), bus_planned=inserted_bus, bus_arrived=arrived["bus"],
                 arrived=arrived["all"], bus_stops_reached=stops["bus"], bus_stops_planned=planned,
