@@ -71,7 +71,7 @@ def test_the_examples_list_bologna_by_its_own_run_sumocfg():
         pytest.skip("ebussim is imported from an install, not from this checkout")
     assert {"bologna", "most_monaco"} <= set(examples.example_names())
     assert find_sumocfg(BOLOGNA) == BOLOGNA / "run.sumocfg"
-    assert find_sumocfg(MOST) == MOST / "scenario.sumocfg"
+    assert find_sumocfg(MOST) == MOST / "most.sumocfg"
 
 
 # -- MoST ---------------------------------------------------------------------------------
@@ -87,7 +87,7 @@ def test_most_stops_and_parking_areas_lie_on_lanes_of_the_shipped_net(most_lanes
 
 def test_most_routes_use_only_edges_of_the_shipped_net(most_lanes):
     edges = {lane.rsplit("_", 1)[0] for lane in most_lanes}
-    cfg = etree.parse(str(MOST / "scenario.sumocfg")).getroot()
+    cfg = etree.parse(str(MOST / "most.sumocfg")).getroot()
     files = cfg.find("input/route-files").get("value").split(",")
     assert "most.buses.flows.xml" in files and "most.commercial.rou.xml" in files
     used = Counter()
@@ -126,7 +126,7 @@ def test_the_city_scenario_files_parse():
     b = RunSpec.from_toml(BOLOGNA / "bologna.toml")
     m = RunSpec.from_toml(MOST / "most.toml")
     assert Path(b.network.scenario) == BOLOGNA / "run.sumocfg" and dict(b.network.imports)["line_pattern"] == r"bus_(\d+)_"
-    assert Path(m.network.scenario) == MOST / "scenario.sumocfg" and dict(m.network.imports)["buses"] == "vclass=bus"
+    assert Path(m.network.scenario) == MOST / "most.sumocfg" and dict(m.network.imports)["buses"] == "vclass=bus"
 
 
 # -- through the importer -----------------------------------------------------------------

@@ -350,8 +350,9 @@ SCENARIO_MODULES = {"schedule/folder.py", "schedule/scenario.py"}
 #: switches day/ and simulation/ after the branches merge, the CLI's glob goes with it). Remove an
 #: entry when its module is switched.
 NOT_YET_ON_THE_READER = set()  # every module reads scenario files through the reader
-#: Modules that only look whether a folder is a scenario (to refuse writing a run into one) and read nothing of it.
-PRESENCE_ONLY = {"runfolder.py"}
+#: Modules that only look whether a folder is a scenario (to refuse writing a run into one, to list the shipped
+#: examples: examples.py, a core module, cannot import the reader) and read nothing of it.
+PRESENCE_ONLY = {"runfolder.py", "examples.py"}
 _TABLE_FILES = {"trips.csv", "blocks.csv", "stops.csv", "fleet.csv"}
 _SCENARIO_SUFFIXES = (".sumocfg", ".rou.xml", ".add.xml", ".net.xml", ".net.xml.gz")
 _CFG_KEYS = {"input/net-file", "input/route-files", "input/additional-files", "time/begin", "time/end"}

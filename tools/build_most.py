@@ -13,7 +13,7 @@ lacks the built ``most.net.xml``. This tool rebuilds it so that the published ro
    ones still broken dropped; every repair and drop listed in ``repairs.csv``;
 4. every busStop, train stop and parkingArea checked on the lanes of the new net;
 5. the net gzipped, written with the vTypes, stops, parking areas,
-   licence, citation and a ``scenario.sumocfg`` (0.5 s steps, 04:00-15:00); MoST's trains are left out
+   licence, citation and ``most.sumocfg`` (MoST's own name for it; 0.5 s steps, 04:00-15:00); MoST's trains are left out
    (see ``ROUTES``);
 6. with ``--run``: the sumocfg run in ``sumo`` on a scratch copy (tripinfo, summary, statistics)
    and the numbers put in the README.
@@ -59,6 +59,9 @@ BEGIN_S, END_S = 14400, 54000
 #: 18000-21600 s had 109 collisions (each a teleport), with 0.5 s none (measured, sumo 1.28, same files;
 #: 55 vs 67 s wall). MoST itself runs 0.25 s.
 STEP_LENGTH_S = 0.5
+#: The configuration keeps MoST's own name (scenario/most.sumocfg there); ``scenario.sumocfg`` is the name
+#: of the scenarios ebussim builds, with their tables (tests/test_scenario_folder.py reads those).
+SUMOCFG = "most.sumocfg"
 #: Not taken: MoST's trains (most.trains.flows.xml, most.trainstops.add.xml). They share no road with the
 #: buses, and on the one rail edge of the rebuilt net 14 of their 60 vehicles got in over the day, 45
 #: still waiting at 15:00 (measured on the build with them).
@@ -246,7 +249,7 @@ def run_day(folder: Path, scratch: Path) -> dict:
     """Run the scenario's sumocfg in ``sumo`` on a copy; bus trips, vehicles and teleports from its outputs."""
     copy = Path(shutil.copytree(folder, scratch / "run"))
     t0 = time.perf_counter()
-    run_tool("sumo", ["-c", "scenario.sumocfg", "--summary-output", "summary.out.xml",
+    run_tool("sumo", ["-c", SUMOCFG, "--summary-output", "summary.out.xml",
                       "--statistic-output", "statistics.out.xml", "--stop-output", "stops.out.xml",
                       "--duration-log.statistics", "true"], cwd=copy, timeout_s=3600, what="MoST day")
     wall_s = time.perf_counter() - t0
@@ -327,7 +330,7 @@ demand (most of its cars), which the stored copy of the repository lacks, and it
 ## The files
 {files}
 
-`scenario.sumocfg`: 04:00-15:00 ({begin}-{end} s), {step} s steps (MoST's vTypes drive with tau = 0.5 s,
+`{sumocfg}`: 04:00-15:00 ({begin}-{end} s), {step} s steps (MoST's vTypes drive with tau = 0.5 s,
 which SUMO needs at least a step long: 1 s steps gave 109 collisions in the hour 18000-21600 s, 0.5 s none;
 MoST runs 0.25 s), `time-to-teleport` 300 s, route errors ignored.
 
@@ -405,7 +408,7 @@ def main(argv=None) -> int:
                                     "length_after_m"])
             w.writeheader()
             w.writerows(log)
-        write_sumocfg(a.out / "scenario.sumocfg", "most.net.xml.gz", route_names, ADDITIONALS)
+        write_sumocfg(a.out / SUMOCFG, "most.net.xml.gz", route_names, ADDITIONALS)
         run = None
         if a.run:
             run = run_day(a.out, tmp)
@@ -427,7 +430,7 @@ def main(argv=None) -> int:
     files = "\n".join(f"- `{p.name}`: {p.stat().st_size / 1e6:.2f} MB" for p in sorted(a.out.iterdir())
                       if p.is_file() and p.name != "README.md")
     if run:
-        run_text = (f"`python tools/build_most.py --run` ran `sumo -c scenario.sumocfg` on a scratch copy: "
+        run_text = (f"`python tools/build_most.py --run` ran `sumo -c {SUMOCFG}` on a scratch copy: "
                     f"{run['wall_s']:.0f} s wall, {run['loaded']:,} vehicles loaded, {run['inserted']:,} inserted, "
                     f"{run['arrived']:,} arrived, at most {run['running_max']:,} vehicles and {run['bus_running_max']} buses "
                     f"on the road at once; "
@@ -441,7 +444,8 @@ def main(argv=None) -> int:
         version=ebussim.__version__, sumo=version("eclipse-sumo"), osm=osm, net_s=net_s, net=net,
         three_d="3-D" if net["three_d"] else "flat", net_gz_mb=(a.out / "most.net.xml.gz").stat().st_size / 1e6,
         net_mb=net_mb, route_rows="\n".join(route_rows),
-        stop_rows="\n".join(stop_rows), bus_stops_used=bus_stops_used, files=files, begin=BEGIN_S, end=END_S, step=STEP_LENGTH_S, run=run_text,
+        stop_rows="\n".join(stop_rows), bus_stops_used=bus_stops_used, files=files, begin=BEGIN_S, end=END_S,
+        step=STEP_LENGTH_S, sumocfg=SUMOCFG, run=run_text,
     )
     (a.out / "README.md").write_text(text + ("\n" + kept if kept else ""), encoding="utf-8")
     print(text)

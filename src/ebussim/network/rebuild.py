@@ -114,8 +114,8 @@ def netconvert_config(netcfg, *, args=(), what: str = "") -> float:
 
 class RouteCheck:
     """Whether routes are drivable on a net: every edge known, open to the vehicle classes, and each
-    edge connected to the next by a lane-to-lane connection those classes may use (what SUMO checks
-    when it inserts a vehicle)."""
+    edge connected to the next by a lane-to-lane connection those classes may use (what a route needs
+    for SUMO to drive it; on MoST, routes passing this check ran without a route error)."""
 
     def __init__(self, net_file):
         import sumolib
