@@ -205,8 +205,8 @@ def test_ways_are_renumbered_in_file_order_and_equal_nodes_merged(tmp_path):
     # -2 is -1 (same lat, lon, ele): the first way's repeat collapses; -3 differs in elevation and stays
     assert [nd.get("ref") for nd in ways[0].findall("nd")] == ["-1", "-4"]
     assert [nd.get("ref") for nd in ways[1].findall("nd")] == ["-4", "-3"]
-    assert [(m.get("type"), m.get("ref")) for m in root.find("relation").findall("member")] == [("way", "152133"), ("node", "-1"),
-                                                                             ("way", "152132")]
+    members = [(m.get("type"), m.get("ref")) for m in root.find("relation").findall("member")]
+    assert members == [("way", "152133"), ("node", "-1"), ("way", "152132")]
 
 
 def test_a_relation_naming_a_missing_way_is_an_error(tmp_path):

@@ -130,7 +130,8 @@ def repair_file(path: Path, check: RouteCheck, types: dict, where: dict, additio
             owners = [parent]
             key, stops = parent.get("id"), stops_of(route, parent)
         vtype = owners[0].get("type", "DEFAULT_VEHTYPE") if owners else "DEFAULT_VEHTYPE"
-        classes = set().union(*(types.get(o.get("type", "DEFAULT_VEHTYPE"), {"passenger"}) for o in owners)) or {"passenger"}
+        classes = set().union(*(types.get(o.get("type", "DEFAULT_VEHTYPE"), {"passenger"}) for o in owners))
+        classes = classes or {"passenger"}
         edges = route.get("edges").split()
         problems = check.problems(edges, classes)
         if problems:
@@ -284,7 +285,8 @@ def run_day(folder: Path, scratch: Path) -> dict:
             inserted_bus += n
             planned += route_stops[f.get("route")] * n
     return dict(wall_s=wall_s, loaded=int(veh.get("loaded")), inserted=int(veh.get("inserted")),
-                running_max=max(running), bus_running_max=max_overlap(bus_times), bus_planned=inserted_bus, bus_arrived=arrived["bus"],
+                running_max=max(running), bus_running_max=max_overlap(bus_times), bus_planned=inserted_bus,
+                bus_arrived=arrived["bus"],
                 arrived=arrived["all"], bus_stops_reached=stops["bus"], bus_stops_planned=planned,
                 teleports=int(tele.get("total")), jam=int(tele.get("jam")), collisions=int(safety.get("collisions")),
                 waiting=int(veh.get("waiting")))
@@ -364,7 +366,8 @@ def main(argv=None) -> int:
         build.mkdir()
         shutil.copy(src / "tools" / "most.netcfg", build / "most.netcfg")
         shutil.copytree(src / "tools" / "typemap", build / "typemap")
-        osm = renumber_osm_ways(src / "tools" / "data" / "network.osm.gz", build / "most.raw.osm", first_way_id=FIRST_WAY_ID)
+        osm = renumber_osm_ways(src / "tools" / "data" / "network.osm.gz", build / "most.raw.osm",
+                                first_way_id=FIRST_WAY_ID)
         net_s = netconvert_config(build / "most.netcfg", what="MoST from most.netcfg")
         net_file = build / "most.net.xml"
         net = net_facts(net_file)

@@ -139,7 +139,9 @@ class RouteCheck:
         return sum(self.net.getEdge(e).getLength() for e in self.known(edges))
 
     def problems(self, edges, vclasses) -> list[str]:
-        """What keeps a vehicle of any of ``vclasses`` from driving ``edges`` (empty: drivable)."""
+        """What keeps a vehicle of any of ``vclasses`` from driving ``edges`` (empty: drivable), in route
+        order and, per edge, by class name."""
+        vclasses = sorted(vclasses)
         out = [f"edge {e} is not in the net" for e in edges if not self.net.hasEdge(e)]
         route = [self.net.getEdge(e) for e in self.known(edges)]
         for edge in route:
