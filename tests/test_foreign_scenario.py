@@ -306,3 +306,18 @@ def test_cli_import_sumo_prints_the_counts(tmp_path, capsys):
     rc = main(["import-sumo", str(DATA / "flows.sumocfg"), "--out", str(tmp_path / "imp2"), "--buses", "vtype=coach"])
     err = capsys.readouterr().err
     assert rc != 0 and "no vType 'coach'" in err and "Traceback" not in err
+
+
+def test_a_bus_off_the_network_is_dropped_with_a_note(tmp_path):
+    src = tmp_path / "src"
+    shutil.copytree(DATA, src)
+    rou = src / "pertrip.rou.xml"
+    rou.write_text(rou.read_text().replace('<route edges="AB BC"/>\n        <stop busStop="s1" duration="20"/>\n'
+                                           '        <stop busStop="s2" duration="20"/>',
+                                           '<route edges="AB XY"/>\n        <stop busStop="s1" duration="20"/>'))
+    with pytest.warns(UserWarning, match=r"1 bus vehicle\(s\) drive edges .* dropped .*'bus_2_0': edge 'XY'"):
+        scen = import_scenario(src / "pertrip.sumocfg", tmp_path / "out", line_pattern=r"bus_(\d+)_")
+    assert "bus_2_0" not in set(scen.buses["vehicle"]) and len(scen.trips) == 3
+    assert "bus_2_0" not in (scen.folder / "pertrip.rou.xml").read_text()
+    rec = json.loads((scen.folder / "import.json").read_text())
+    assert any("dropped" in n for n in rec["notes"])

@@ -270,9 +270,25 @@ def _fmt(t: float) -> str:
     return f"{t:.3f}".rstrip("0").rstrip(".")
 
 
-def _read_buses(route_files, kind: str, value: str, vclass: dict, dists: dict):
-    """The selected buses of the route files (flows expanded), the parsed trees of the files that have one, notes."""
+def _named_routes(files) -> dict:
+    """Top-level ``<route id=...>`` of additional files (SUMO loads them before the route files)."""
+    out = {}
+    for path in files:
+        try:
+            for _, el in etree.iterparse(str(path), events=("end",), tag="route"):
+                parent = el.getparent()
+                if el.get("id") and parent is not None and parent.getparent() is None:
+                    out[el.get("id")] = copy.deepcopy(el)
+        except (etree.XMLSyntaxError, OSError) as e:
+            raise ScenarioError(f"{path}: not a readable SUMO file ({e}); fix it") from None
+    return out
+
+
+def _read_buses(route_files, kind: str, value: str, vclass: dict, dists: dict, named: dict | None = None):
+    """The selected buses of the route files (flows expanded), the parsed trees of the files that have one, notes.
+    ``named``: routes defined before the route files (the additional files'); each route file adds its own."""
     notes, buses, trees, seen_types, seen_lines = [], [], {}, set(), set()
+    named = dict(named or {})
     if kind == "vtype":
         wanted = {v.strip() for v in value.split(",") if v.strip()}
         unknown = sorted(wanted - set(vclass) - set(dists))
@@ -302,7 +318,7 @@ def _read_buses(route_files, kind: str, value: str, vclass: dict, dists: dict):
         except (etree.XMLSyntaxError, OSError) as e:
             raise ScenarioError(f"{path}: not a readable SUMO route file ({e}); fix it") from None
         root = tree.getroot()
-        named = {el.get("id"): el for el in root.iterfind("route") if el.get("id")}
+        named.update({el.get("id"): el for el in root.iterfind("route") if el.get("id")})
         mine = False
         for el in root:
             if not isinstance(el.tag, str) or el.tag not in _DEPARTING:
@@ -325,8 +341,9 @@ def _read_buses(route_files, kind: str, value: str, vclass: dict, dists: dict):
             else:
                 ref = named.get(el.get("route"))
                 if ref is None:
-                    raise ScenarioError(f"{path}: bus {el.get('id')!r} names route {el.get('route')!r}, which this file "
-                                        "does not define before it; define the route in the same route file")
+                    raise ScenarioError(f"{path}: bus {el.get('id')!r} names route {el.get('route')!r}, which no route "
+                                        "or additional file of the scenario defines (a routeDistribution cannot be "
+                                        "imported); give the bus its route")
                 edges = (ref.get("edges") or "").split()
                 route_stops = list(ref.iterfind("stop"))
             own_stops = list(el.iterfind("stop"))
@@ -525,7 +542,7 @@ def import_scenario(sumocfg, out_dir, *, buses: str = "vclass=bus", line_pattern
         raise ParameterError(f"{out}: is the source scenario's folder; give another folder")
     kind, value = _selector(config.buses)
     vclass, dists = _vtypes([*src.route_files, *src.additional_files])
-    found, trees, notes = _read_buses(src.route_files, kind, value, vclass, dists)
+    found, trees, notes = _read_buses(src.route_files, kind, value, vclass, dists, _named_routes(src.additional_files))
 
     # line of each bus vehicle
     pat = _compile(config.line_pattern, "line_pattern") if config.line_pattern else None
@@ -554,10 +571,20 @@ def import_scenario(sumocfg, out_dir, *, buses: str = "vclass=bus", line_pattern
         raise ScenarioError(f"{src.sumocfg}: bus stops at busStop(s) {', '.join(unknown_stops[:5])}, which no additional "
                             "file defines; add the file with the busStops to the sumocfg's additional-files")
     geo = _net_geometry(src.net_file, {e for b in found for e in b.edges})
-    no_route = [b.vid for b in found if not b.edges or any(e not in geo for e in b.edges)]
+    no_route = [b for b in found if not b.edges or any(e not in geo for e in b.edges)]
     if no_route:
-        raise ScenarioError(f"{src.sumocfg}: bus {no_route[0]!r} (and {len(no_route) - 1} more) drives edges the network "
-                            f"{src.net_file.name} does not have; repair its route (e.g. duarouter --repair)")
+        if len(no_route) == len(found):
+            raise ScenarioError(f"{src.sumocfg}: every bus drives edges the network {src.net_file.name} does not have "
+                                f"(e.g. {no_route[0].vid!r}); repair the routes (e.g. duarouter --repair) or give the net "
+                                "they were made for")
+        missing = next(e for e in no_route[0].edges if e not in geo) if no_route[0].edges else "(no edges)"
+        notes.append(f"{len(no_route)} bus vehicle(s) drive edges the network {src.net_file.name} does not have and are "
+                     f"dropped from the scenario, as SUMO would refuse them (e.g. {no_route[0].vid!r}: edge {missing!r}); "
+                     "repair their routes (e.g. duarouter --repair) to keep them")
+        off = {id(b) for b in no_route}
+        keep = [i for i, b in enumerate(found) if id(b) not in off]
+        found, lines = [found[i] for i in keep], [lines[i] for i in keep]
+    dropped_elements = {id(b.element) for b in no_route}
     rows = []
     timing = {}
     for b, line in zip(found, lines):
@@ -635,7 +662,7 @@ def import_scenario(sumocfg, out_dir, *, buses: str = "vclass=bus", line_pattern
     out_tmp = out.parent / f".import-{out.name}-{uuid.uuid4().hex[:8]}"
     out_tmp.mkdir(parents=True)
     try:
-        _write(src, out_tmp, found, trees, bus_of, unroaded_of, trip_of_stop)
+        _write(src, out_tmp, found, trees, bus_of, unroaded_of, trip_of_stop, dropped_elements)
         trips = pd.DataFrame(trip_rows, columns=["trip_id", "block", "bus", "route_id", "start_s", "end_s", "stops"])
         trips = trips.sort_values(["bus", "start_s"], kind="stable").reset_index(drop=True)
         blocks = vt.assign(block=vt["vehicle"], trips=vt["vehicle"].map(trips.groupby("block").size()).fillna(0).astype(int),
@@ -683,7 +710,7 @@ def _safe(line: str) -> str:
     return re.sub(r"\s+", "_", str(line))[:40] or "line"
 
 
-def _write(src: Scenario, out: Path, found, trees, bus_of, unroaded_of, trip_of_stop) -> None:
+def _write(src: Scenario, out: Path, found, trees, bus_of, unroaded_of, trip_of_stop, dropped=frozenset()) -> None:
     """Copy the source's files into ``out`` and rewrite the route files that hold buses."""
     folder = src.folder.resolve()
     names = {}
@@ -709,7 +736,7 @@ def _write(src: Scenario, out: Path, found, trees, bus_of, unroaded_of, trip_of_
         if fi not in trees:
             shutil.copyfile(p, dest)
             continue
-        _rewrite(trees[fi], by_file[fi], bus_of, unroaded_of, trip_of_stop).write(
+        _rewrite(trees[fi], by_file.get(fi, []), bus_of, unroaded_of, trip_of_stop, dropped).write(
             str(dest), xml_declaration=True, encoding="UTF-8")
     root = src.config()
     for tag, paths in (("net-file", [src.net_file]), ("route-files", src.route_files),
@@ -720,7 +747,7 @@ def _write(src: Scenario, out: Path, found, trees, bus_of, unroaded_of, trip_of_
     etree.ElementTree(root).write(str(out / SUMOCFG_NAME), pretty_print=True, xml_declaration=True, encoding="UTF-8")
 
 
-def _rewrite(tree, buses, bus_of, unroaded_of, trip_of_stop):
+def _rewrite(tree, buses, bus_of, unroaded_of, trip_of_stop, dropped=frozenset()):
     """The route file with its buses made ebussim's (module docs); other elements as they were,
     departures in order (SUMO reads a route file in order of departure)."""
     root = tree.getroot()
@@ -732,7 +759,8 @@ def _rewrite(tree, buses, bus_of, unroaded_of, trip_of_stop):
     for el in children:
         group = by_element.get(id(el))
         if group is None:
-            new_children.append(el)
+            if id(el) not in dropped:  # a dropped bus (no route on the net) goes
+                new_children.append(el)
             continue
         for b in group:
             new_children.append(_bus_element(b, bus_of[b.vid], unroaded_of[b.vid], trip_of_stop))
