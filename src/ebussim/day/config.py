@@ -172,7 +172,8 @@ class DayConfig:
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen: normalise once here)
         if isinstance(self.blocks_file, Path):
             set_("blocks_file", str(self.blocks_file))
-        self.import_config()  # the import options checked here, before any work
+        if self.imports():
+            self.import_config()  # the import options checked here, before any work
         set_("ambient_c", ambient_value(self.ambient_c))
         set_("driver", check_driver(self.driver))
         if isinstance(self.chargers, Path):

@@ -870,6 +870,12 @@ def cached_import(sumocfg, config: ImportConfig, *, root=None) -> ImportInfo:
     except (OSError, ValueError):
         rec = None
     if rec is not None and rec.get("key") == key:
+        try:  # the import's notes again (dropped buses, unmatched ids, ...): they hold for every run of it
+            notes = json.loads((entry / IMPORT_RECORD).read_text()).get("notes", [])[1:]
+        except (OSError, ValueError):
+            notes = []
+        for n in notes:
+            warnings.warn(f"{n} (import {key[:12]}…)", stacklevel=2)
         return ImportInfo(entry, key, True, float(rec.get("built_s", math.nan)), str(cfg_path))
     try:
         base.mkdir(parents=True, exist_ok=True)
