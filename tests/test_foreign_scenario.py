@@ -312,9 +312,9 @@ def test_a_bus_off_the_network_is_dropped_with_a_note(tmp_path):
     src = tmp_path / "src"
     shutil.copytree(DATA, src)
     rou = src / "pertrip.rou.xml"
-    rou.write_text(rou.read_text().replace('<route edges="AB BC"/>\n        <stop busStop="s1" duration="20"/>\n'
-                                           '        <stop busStop="s2" duration="20"/>',
-                                           '<route edges="AB XY"/>\n        <stop busStop="s1" duration="20"/>'))
+    text = rou.read_text()
+    assert text.count('<route edges="AB BC">') == 1  # bus_2_0's
+    rou.write_text(text.replace('<route edges="AB BC">', '<route edges="AB XY">'))
     with pytest.warns(UserWarning, match=r"1 bus vehicle\(s\) drive edges .* dropped .*'bus_2_0': edge 'XY'"):
         scen = import_scenario(src / "pertrip.sumocfg", tmp_path / "out", line_pattern=r"bus_(\d+)_")
     assert "bus_2_0" not in set(scen.buses["vehicle"]) and len(scen.trips) == 3

@@ -19,7 +19,8 @@ vehicle belongs to, and its trips, stops and timetable (the tables of
   with SUMO 1.28's own ``sumo`` on the test fixture ``tests/data/foreign/flows``). A bus whose
   stops come from a shared ``<route id=...>`` gets its own copy of the route's edges and stops,
   with the stops' ``until``/``arrival`` made absolute as SUMO does (``MSBaseVehicle::addStops``:
-  a route's stops are offset by the vehicle's depart, a flow's own stops by ``N x period``);
+  a named route's stops are offset by the vehicle's depart, a flow's own stops, also those inside
+  its embedded ``<route>``, by ``N x period``, a vehicle's own not at all; measured with ``sumo``);
 * ``trips.csv``, ``blocks.csv`` (one row per SUMO vehicle of a bus, as the reader defines it),
   ``stops.csv`` (every busStop of the additional files), ``fleet.csv`` and ``import.json`` (what
   was selected, made into buses, dropped and why, and the options).
@@ -335,9 +336,11 @@ def _read_buses(route_files, kind: str, value: str, vclass: dict, dists: dict, n
             mine = True
             params = {p.get("key"): p.get("value") for p in el.iterfind("param")}
             child_route = el.find("route")
-            if child_route is not None:
+            embedded_stops = []
+            route_stops = []  # a named route's: offset by each vehicle's depart
+            if child_route is not None:  # an embedded route's stops count as the vehicle's own
                 edges = (child_route.get("edges") or "").split()
-                route_stops = list(child_route.iterfind("stop"))
+                embedded_stops = list(child_route.iterfind("stop"))
             else:
                 ref = named.get(el.get("route"))
                 if ref is None:
@@ -346,7 +349,7 @@ def _read_buses(route_files, kind: str, value: str, vclass: dict, dists: dict, n
                                         "imported); give the bus its route")
                 edges = (ref.get("edges") or "").split()
                 route_stops = list(ref.iterfind("stop"))
-            own_stops = list(el.iterfind("stop"))
+            own_stops = embedded_stops + list(el.iterfind("stop"))
             if el.tag == "flow":
                 departs = _flow_departs(el, path)
                 period = departs[1] - departs[0] if len(departs) > 1 else 0.0
