@@ -321,3 +321,15 @@ def test_a_bus_off_the_network_is_dropped_with_a_note(tmp_path):
     assert "bus_2_0" not in (scen.folder / "pertrip.rou.xml").read_text()
     rec = json.loads((scen.folder / "import.json").read_text())
     assert any("dropped" in n for n in rec["notes"])
+
+
+def test_the_import_options_are_recorded_and_read_back(tmp_path):
+    from ebussim.day.config import DayConfig
+
+    c = DayConfig(buses="vtype=bus", line_pattern=r"bus_(\d+)_", blocks_file=tmp_path / "b.csv", max_layover_s=600)
+    d = c.to_dict()
+    assert d["blocks_file"] == str(tmp_path / "b.csv") and d["max_layover_s"] == 600
+    assert DayConfig.from_dict(json.loads(json.dumps(d))) == c
+    assert DayConfig().imports() is False and c.imports()
+    with pytest.raises(ParameterError, match=r"buses = 'tram'"):
+        DayConfig(buses="tram")

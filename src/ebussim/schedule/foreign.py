@@ -830,9 +830,18 @@ class ImportInfo:
     built_s: float
     source: str
 
+    @property
+    def summary(self) -> str:
+        """What the import made ("176 vehicles -> 134 buses (blocks), ..."), from its ``import.json``."""
+        try:
+            return json.loads((self.folder / IMPORT_RECORD).read_text())["notes"][0]
+        except (OSError, ValueError, KeyError, IndexError):
+            return ""
+
     def describe(self) -> str:
         what = "import reused" if self.reused else "imported"
-        return f"{what} (hash {self.key[:12]}…, imported in {self.built_s:.1f} s) -> {self.folder}"
+        made = f"{self.summary}; " if self.summary else ""
+        return f"{what} ({made}hash {self.key[:12]}…, imported in {self.built_s:.1f} s) -> {self.folder}"
 
 
 def import_inputs(sumocfg, config: ImportConfig) -> dict:
@@ -893,7 +902,14 @@ def cached_import(sumocfg, config: ImportConfig, *, root=None) -> ImportInfo:
         (tmp / "cache.json").write_text(json.dumps({"key": key, "inputs": inputs, "source": str(Path(cfg_path).resolve()),
                                                     "built_s": round(built_s, 3),
                                                     "built_utc": datetime.now(timezone.utc).isoformat(timespec="seconds")}, indent=1))
-        if entry.exists():
+        if entry.exists():  # an incomplete leftover, or another process's import of the same key (keep that one)
+            try:
+                done = json.loads(rec_path.read_text()).get("key") == key
+            except (OSError, ValueError):
+                done = False
+            if done:
+                shutil.rmtree(tmp)
+                return ImportInfo(entry, key, False, built_s, str(cfg_path))
             shutil.rmtree(entry)
         os.replace(tmp, entry)
     finally:
