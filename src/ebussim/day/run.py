@@ -1,7 +1,8 @@
 """A whole service day, depot to depot, in traffic: the coupled run, overnight charging, the tables.
 
 :func:`simulate_day` takes a scenario folder of ``ebussim gtfs build`` (read by
-:func:`ebussim.schedule.folder.read_scenario`) and a :class:`~ebussim.day.config.DayConfig`, and
+:func:`ebussim.schedule.folder.read_scenario`; any other SUMO scenario is imported first,
+:mod:`ebussim.schedule.foreign`) and a :class:`~ebussim.day.config.DayConfig`, and
 
 1. keeps the run's record (:mod:`ebussim.day.record`): the inputs copied into ``inputs/``,
    ``run.json`` with the config, vehicles, versions and input hashes;
@@ -137,7 +138,11 @@ def simulate_day(scenario, out_dir, config: DayConfig | None = None, *, overwrit
     """Run a scenario's day in traffic with charging; write and return the tables.
 
     scenario : a scenario folder (or its sumocfg, or a read
-        :class:`~ebussim.schedule.folder.Scenario`) with the tables of ``ebussim gtfs build``.
+        :class:`~ebussim.schedule.folder.Scenario`) with the tables of ``ebussim gtfs build``; or
+        any SUMO scenario with buses (a sumocfg without those tables), imported first with the
+        config's import fields (:func:`ebussim.schedule.foreign.cached_import`: once, in the build
+        cache; ``summary["import"]`` says which and whether it was reused; ``run.json`` names the
+        sumocfg as the source).
     config : a :class:`~ebussim.day.config.DayConfig` (chargers, traffic, vehicle, SOC, seeds,
         ambient, ...); instead, its fields may be given as keywords (``simulate_day(s, out,
         ambient_c=10)``), not both. Without chargers no stop charges; a depot charger with one
