@@ -112,7 +112,8 @@ class Scenario:
         missing = [TABLES[t][0] for t in tables if t in self.absent_tables]
         if missing:
             raise ScenarioError(f"{self.folder}: {', '.join(missing)} {'is' if len(missing) == 1 else 'are'} missing, "
-                                f"which {purpose} needs; a scenario folder of `ebussim gtfs build` has them ({BUILD_HINT})")
+                                f"which {purpose} needs; a scenario folder of `ebussim gtfs build` has them ({BUILD_HINT}), "
+                                "and so has a SUMO scenario imported with `ebussim import-sumo SUMOCFG --out DIR`")
 
     def _table(self, name: str) -> pd.DataFrame:
         if name not in self._tables:  # each table read once, on first use; a bad one spoils only itself
