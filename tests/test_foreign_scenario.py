@@ -306,3 +306,30 @@ def test_cli_import_sumo_prints_the_counts(tmp_path, capsys):
     rc = main(["import-sumo", str(DATA / "flows.sumocfg"), "--out", str(tmp_path / "imp2"), "--buses", "vtype=coach"])
     err = capsys.readouterr().err
     assert rc != 0 and "no vType 'coach'" in err and "Traceback" not in err
+
+
+def test_a_bus_off_the_network_is_dropped_with_a_note(tmp_path):
+    src = tmp_path / "src"
+    shutil.copytree(DATA, src)
+    rou = src / "pertrip.rou.xml"
+    text = rou.read_text()
+    assert text.count('<route edges="AB BC">') == 1  # bus_2_0's
+    rou.write_text(text.replace('<route edges="AB BC">', '<route edges="AB XY">'))
+    with pytest.warns(UserWarning, match=r"1 bus vehicle\(s\) drive edges .* dropped .*'bus_2_0': edge 'XY'"):
+        scen = import_scenario(src / "pertrip.sumocfg", tmp_path / "out", line_pattern=r"bus_(\d+)_")
+    assert "bus_2_0" not in set(scen.buses["vehicle"]) and len(scen.trips) == 3
+    assert "bus_2_0" not in (scen.folder / "pertrip.rou.xml").read_text()
+    rec = json.loads((scen.folder / "import.json").read_text())
+    assert any("dropped" in n for n in rec["notes"])
+
+
+def test_the_import_options_are_recorded_and_read_back(tmp_path):
+    from ebussim.day.config import DayConfig
+
+    c = DayConfig(buses="vtype=bus", line_pattern=r"bus_(\d+)_", blocks_file=tmp_path / "b.csv", max_layover_s=600)
+    d = c.to_dict()
+    assert d["blocks_file"] == str(tmp_path / "b.csv") and d["max_layover_s"] == 600
+    assert DayConfig.from_dict(json.loads(json.dumps(d))) == c
+    assert DayConfig().imports() is False and c.imports()
+    with pytest.raises(ParameterError, match=r"buses = 'tram'"):
+        DayConfig(buses="tram")
