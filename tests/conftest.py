@@ -129,7 +129,7 @@ SLOW = {
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
     "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 2.1 s (the import)
-                              "test_most_imports_960_trips_into_80_buses",  # 3.7 s (the import)
+                              "test_most_imports_960_trips_into_42_buses",  # 3.7 s (the import)
                               "test_a_short_libsumo_run_completes_bus_trips"},  # 12-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)
 }
 

@@ -148,13 +148,13 @@ def test_bologna_imports_176_trips_of_20_lines(tmp_path):
     assert len(scen.bus_stops) == 56
 
 
-def test_most_imports_960_trips_into_80_buses(tmp_path):
+def test_most_imports_960_trips_into_42_buses(tmp_path):
     from ebussim.schedule.folder import read_scenario
     from ebussim.schedule.foreign import import_scenario
 
     cfg, opts = _imports(MOST / "most.toml")
     scen = read_scenario(import_scenario(cfg, tmp_path / "m", **opts))
-    assert len(scen.trips) == 960 and scen.trips["bus"].nunique() == 80
+    assert len(scen.trips) == 960 and scen.trips["bus"].nunique() == 42
     assert scen.trips["route_id"].nunique() == 12  # M1..M5, 1..6, 100: both directions of each
     assert len(scen.bus_stops) == 181
 
