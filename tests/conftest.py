@@ -128,9 +128,9 @@ SLOW = {
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},  # 7 s (two builds, two one-bus days)
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
-    "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 2.1 s (the import)
-                              "test_most_imports_960_trips_into_42_buses",  # 3.7 s (the import)
-                              "test_a_short_libsumo_run_completes_bus_trips"},  # 12-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)
+    "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 0.4-2.1 s (the import)
+                              "test_most_imports_960_trips_into_42_buses",  # 1.4-3.7 s (the import)
+                              "test_a_short_libsumo_run_completes_bus_trips"},  # 5-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.
