@@ -75,6 +75,8 @@ SUMO_USES = {
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
 SLOW = {
+    # 10 s with numba's cache cold (the machine code of the SOC recursion compiled on first use), 0.1 s warm
+    "test_kernel_parity.py": {"test_efficiency_map_runs_the_compiled_soc_recursion"},
     "test_batch.py": {"dask_client",  # 3 s (a two-worker LocalCluster)
                       "test_pool_and_dask_give_the_same_table",  # 24-42 s (8 days on the pool, 8 on Dask)
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)

@@ -20,6 +20,8 @@ or, with ``resistance_speed="end"``, at ``v1`` as SUMO's Energy model does (Eule
 
 from __future__ import annotations
 
+import os
+import warnings
 from dataclasses import dataclass, field, fields
 from typing import Literal
 
@@ -271,7 +273,7 @@ class _Derived:
     products (and the argument handling around them) for every bus on every step.
     """
 
-    __slots__ = ("road", "drive", "battery", "aux_last", "r_factor_last", "r_follows_t")
+    __slots__ = ("road", "drive", "battery", "aux_last", "r_factor_last", "r_follows_t", "block")
 
     def __init__(self, params: "BusParameters", options: "KernelOptions"):
         p = params
@@ -309,6 +311,7 @@ class _Derived:
         self.aux_last = None  # (ambient_c, auxiliary power) of the last scalar ambient temperature
         self.r_factor_last = None  # (ambient_c, resistance factor or None) of the last scalar ambient temperature
         self.r_follows_t = bool(np.any(p.battery_resistance_activation_j_per_mol > 0))
+        self.block = None  # the compiled kernel's (rows, N) array of these constants, built on its first use
 
 
 def _derived(params: BusParameters, options: KernelOptions) -> _Derived:
@@ -492,6 +495,8 @@ def run_trace(
     dt = np.asarray(dt_s, dtype=float)
     if dt.ndim == 1:
         dt = dt[:, None]
+    if params.efficiency_map is None and _compiled_soc_path() is not None:
+        return _run_trace_compiled(params, v, dt, slope_rad, headwind_mps, ambient_c, charger_power_w, soc_start, options)
     dem = demand(params, v[:-1], v[1:], dt, slope_rad, headwind_mps, ambient_c, options)
     shape = (n_steps, n)
     # Own, writeable (T, N) arrays; broadcast (and copy) only what is not one already
@@ -507,10 +512,79 @@ def run_trace(
     regen = dem["regen_electric_w"]
     soc0 = np.broadcast_to(np.asarray(soc_start, dtype=float), (n,))
     # Only the SOC recursion needs the time loop; the rest follows from the SOC path at once.
-    soc_path, _ = battery_soc_path(soc0, load - regen - charger_dc, dt, battery, r_factor)
+    request = load - regen - charger_dc
+    compiled = _compiled_soc_path()
+    if compiled is None:
+        soc_path, _ = battery_soc_path(soc0, request, dt, battery, r_factor)
+    else:
+        # the same recursion compiled (ebussim.energy.compiled); the divisions as battery_soc_path does them
+        capacity = np.broadcast_to(battery.capacity_as, shape)
+        soc_path, _ = compiled(soc0, request, capacity / dt, dt / capacity, battery, r_factor)
     out = battery_advance(soc_path, load, regen, charger_dc, dt, battery, r_factor)._asdict()
     dem.update(out)
     return dem
+
+
+def _run_trace_compiled(params, v, dt, slope_rad, headwind_mps, ambient_c, charger_power_w, soc_start, options):
+    """:func:`run_trace` through the fused compiled kernel (:mod:`ebussim.energy.compiled`): the
+    same operations per step and bus as the numpy path, in one pass (no efficiency map)."""
+    from ebussim.energy import compiled
+
+    n = params.n_buses
+    if v.shape[1] != n:
+        raise ParameterError(f"run_trace: speed_mps has {v.shape[1]} column(s) for {n} bus(es); give one column per bus")
+    d = _derived(params, options)
+    if d.block is None:
+        d.block = compiled.bus_block(d.road, d.drive, d.battery, params.charge_efficiency)
+    return compiled.run_trace(
+        v, dt, slope_rad, headwind_mps, _auxiliary(params, d, ambient_c), charger_power_w,
+        _resistance_factor(params, d, ambient_c), soc_start, d.block, d.battery.ocv,
+        resistance_at_end=options.resistance_speed == "end", speed_dependent_rolling=options.speed_dependent_rolling,
+        unlimited=options.unlimited_powertrain, shared_limits=d.drive.shared_limits,
+    )
+
+
+#: Implementations of the SOC recursion :func:`run_trace` can run (``EBUSSIM_KERNEL``).
+KERNELS = ("compiled", "numpy")
+_COMPILED = {}  # "module": ebussim.energy.compiled's soc_path, or None when numba does not import; "warned"
+
+
+def kernel_name() -> str:
+    """The SOC recursion :func:`run_trace` runs: ``EBUSSIM_KERNEL`` = ``compiled`` or ``numpy``.
+
+    Unset, it is ``compiled`` when numba imports and ``numpy`` otherwise, silently; asked for
+    ``compiled`` without numba, it is ``numpy`` with a warning (once a process). Both give the
+    same numbers (a test compares them to 1e-9); ``numpy`` is the reference,
+    :func:`ebussim.energy.battery.battery_soc_path`.
+
+    Raises
+    ------
+    ParameterError
+        for any other value of ``EBUSSIM_KERNEL``.
+    """
+    return "numpy" if _compiled_soc_path() is None else "compiled"
+
+
+def _compiled_soc_path():
+    asked = os.environ.get("EBUSSIM_KERNEL", "").strip().lower()
+    if asked not in ("", *KERNELS):
+        raise ParameterError(f"EBUSSIM_KERNEL = {os.environ['EBUSSIM_KERNEL']!r}: use one of {', '.join(KERNELS)} "
+                             "(or leave it unset: compiled when numba is installed)")
+    if asked == "numpy":
+        return None
+    if "module" not in _COMPILED:
+        try:
+            from ebussim.energy.compiled import soc_path
+        except ImportError as e:  # numba missing or broken: the numpy twin gives the same numbers
+            soc_path = None
+            _COMPILED["reason"] = f"{type(e).__name__}: {e}"
+        _COMPILED["module"] = soc_path
+    if _COMPILED["module"] is None and asked == "compiled" and not _COMPILED.get("warned"):
+        _COMPILED["warned"] = True
+        warnings.warn(f"EBUSSIM_KERNEL=compiled: numba does not import ({_COMPILED['reason']}); running the numpy "
+                      "kernel (the same numbers, slower). Install numba (pip install numba) or set EBUSSIM_KERNEL=numpy",
+                      stacklevel=3)
+    return _COMPILED["module"]
 
 
 def refused_regen_to_friction(out: dict) -> dict:
