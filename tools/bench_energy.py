@@ -9,24 +9,30 @@ points of the cycle in every step.
 Measured, for each fleet size N in ``--buses``:
 
 * per-step path: a Python loop calling :func:`ebussim.energy.step` once per time step for
-  all N buses at once (what a traffic simulation calls);
-* whole-trace path: :func:`ebussim.energy.run_trace` (demand for the whole trace at once,
-  only the SOC recursion looped in time), run in time chunks of about 1e5 bus-steps that
-  chain the SOC, so the arrays stay in cache; chunking does not change the numbers;
-* baseline: the same per-step model run for one bus at a time (N separate single-bus runs),
-  extrapolated from ``--baseline-buses`` single-bus days; its ratio to the per-step path is
-  the speedup of vectorisation.
+  all N buses at once (numpy; skipped with ``--no-per-step``);
+* whole-trace path: :func:`ebussim.energy.run_trace`, run in time chunks of about 1e5 bus-steps
+  that chain the SOC (chunking does not change the numbers), once with each kernel
+  (``EBUSSIM_KERNEL=numpy``: demand for the whole trace at once, only the SOC recursion looped
+  in Python; ``compiled``: numba's fused kernel, :mod:`ebussim.energy.compiled`), alternated
+  ``--repeats`` times, medians; the ratio numpy / compiled is measured in the same run, and
+  every output array of the two is compared on the whole day (parity to 1e-9);
+* baseline: the per-step model run for one bus at a time, extrapolated from
+  ``--baseline-buses`` single-bus days (its ratio to the per-step path is the gain of
+  vectorisation).
 
-Figures are per bus-day: wall time of the whole fleet's day divided by N. The reference
-document's Octave model needs 45 s of CPU per bus-day; the target is a full bus-day in under
-20 ms per bus with 100 buses together (2 s for the fleet's 65,149 steps), shown for both paths.
+Figures are per bus-day: wall time of the whole fleet's day divided by N. Targets (issue 17):
+one bus-day's compute <= 0.1 s, 100 buses <= 5 ms per bus-day, for the compiled kernel. The
+compiled kernel's start cost is measured in child processes: importing ebussim.energy and the
+first one-bus run_trace with numba's cache cold (a new NUMBA_CACHE_DIR: the compile a new
+machine pays once) and warm (every later run).
 
-Run: ``python tools/bench_energy.py [--steps 65149] [--buses 1,100,1000] [--quick]``
+Run: ``python tools/bench_energy.py [--steps 65149] [--buses 1,100] [--quick] [--no-per-step]``
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import platform
 import statistics
@@ -41,7 +47,8 @@ from ebussim.trace import load_cycle
 from ebussim.vehicle import bus_parameters, get_vehicle, load_catalogue
 
 REFERENCE_S_PER_BUS_DAY = 45.0  # reference document, Octave model, CPU per bus-day
-TARGET_MS_PER_BUS_DAY = 20.0  # per-step path, 100 buses together
+TARGET_MS_PER_BUS_DAY = 5.0  # issue 17: 100 buses together, per bus-day
+TARGET_ONE_BUS_S = 0.1  # issue 17: one bus-day's compute
 TARGET_BUSES = 100
 DT_S = 1.0
 
@@ -123,7 +130,7 @@ def row(label, n, timed_steps, n_steps, seconds, runs, baseline_ms=None, note=""
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=65149, help="one-second steps in a bus-day (default 65149)")
-    ap.add_argument("--buses", default="1,100,1000", help="comma-separated fleet sizes (default 1,100,1000)")
+    ap.add_argument("--buses", default="1,100", help="comma-separated fleet sizes (default 1,100)")
     ap.add_argument("--quick", action="store_true", help="time 1/10 of the day, one repeat, one baseline bus (smoke test)")
     ap.add_argument("--repeats", type=int, default=3, help="repeats for the median where a run is short (default 3)")
     ap.add_argument("--long", type=float, default=8.0, help="runs longer than this [s] are not repeated (default 8)")
@@ -135,6 +142,8 @@ def main(argv=None):
     ap.add_argument("--charger-kw", type=float, default=50.0, help="charger power offered during layovers [kW] (default 50)")
     ap.add_argument("--vehicle", default="solaris_urbino12_platon", help="catalogue vehicle of every bus")
     ap.add_argument("--no-mixed", action="store_true", help="skip the extra mixed-catalogue fleet row")
+    ap.add_argument("--no-per-step", action="store_true", help="skip the per-step path (numpy step() once per step)")
+    ap.add_argument("--no-start-cost", action="store_true", help="skip the start-cost child processes")
     args = ap.parse_args(argv)
 
     n_steps = args.steps
@@ -154,28 +163,31 @@ def main(argv=None):
           f"{info['laps']:.1f} laps, {info['km']:.0f} km; charger {args.charger_kw:g} kW at layovers; vehicle {args.vehicle}; "
           f"each bus shifted along the lap")
     print(f"reference: {REFERENCE_S_PER_BUS_DAY:g} s CPU per bus-day (Octave model); "
-          f"target: < {TARGET_MS_PER_BUS_DAY:g} ms per bus-day, {TARGET_BUSES} buses together")
+          f"targets: one bus-day <= {TARGET_ONE_BUS_S:g} s, <= {TARGET_MS_PER_BUS_DAY:g} ms per bus-day with {TARGET_BUSES} buses together")
     if args.quick:
         print("--quick: per-step and baseline runs time a fraction of the day and extrapolate; one repeat")
     print()
 
-    # Baseline: one bus at a time, the same per-step model. Buses spread over the largest fleet.
-    picks = np.unique(np.linspace(0, n_max - 1, n_baseline).astype(int))
-    base_times = []
-    for i in picks:
-        p1 = veh.bus_parameters()
-        sp = np.ascontiguousarray(speed_all[:, i:i + 1])
-        ch = np.ascontiguousarray(charger_all[:, i:i + 1])
-        per_step_run(p1, sp, ch, min(200, n_steps), np.ones(1))  # warm-up
-        sec, _, _ = timed(lambda: per_step_run(p1, sp, ch, quick_steps, np.ones(1)), 1, 0.0)
-        base_times.append(sec * n_steps / quick_steps)
-    baseline_ms = statistics.median(base_times) * 1000.0  # per bus-day, one bus at a time
-    print(f"baseline (one bus at a time, per-step path): {baseline_ms:.1f} ms per bus-day, median of "
-          f"{len(picks)} single-bus day(s) (bus {', '.join(str(int(i)) for i in picks)})"
-          + (f", each timed over {quick_steps:,} steps and extrapolated" if quick_steps < n_steps else ""))
-    print("  speedup = this / ms per bus-day of the vectorised run (N buses in one call per step)")
-    print()
+    baseline_ms = None
+    if not args.no_per_step:
+        # Baseline: one bus at a time, the same per-step model. Buses spread over the largest fleet.
+        picks = np.unique(np.linspace(0, n_max - 1, n_baseline).astype(int))
+        base_times = []
+        for i in picks:
+            p1 = veh.bus_parameters()
+            sp = np.ascontiguousarray(speed_all[:, i:i + 1])
+            ch = np.ascontiguousarray(charger_all[:, i:i + 1])
+            per_step_run(p1, sp, ch, min(200, n_steps), np.ones(1))  # warm-up
+            sec, _, _ = timed(lambda: per_step_run(p1, sp, ch, quick_steps, np.ones(1)), 1, 0.0)
+            base_times.append(sec * n_steps / quick_steps)
+        baseline_ms = statistics.median(base_times) * 1000.0  # per bus-day, one bus at a time
+        print(f"baseline (one bus at a time, per-step path): {baseline_ms:.1f} ms per bus-day, median of "
+              f"{len(picks)} single-bus day(s) (bus {', '.join(str(int(i)) for i in picks)})"
+              + (f", each timed over {quick_steps:,} steps and extrapolated" if quick_steps < n_steps else ""))
+        print("  speedup = this / ms per bus-day of the vectorised run (N buses in one call per step)")
+        print()
 
+    print("path: per-step = step() once per step (numpy); numpy / compiled = run_trace with EBUSSIM_KERNEL=numpy / compiled")
     header = ["path      ", "    N", "  steps", " R", "  wall s", " bus-steps/s", " ms/bus-day", "  vs 45 s", "baseline ms", " speedup"]
     print("  ".join(header))
     print("  ".join("-" * len(h) for h in header))
@@ -197,44 +209,136 @@ def main(argv=None):
         speed = np.ascontiguousarray(speed_all[:, :n])
         charger = np.ascontiguousarray(charger_all[:, :n])
         soc0 = np.ones(n)
+        star = "*" if mixed else ""
 
         timed_steps = int(min(quick_steps, max(1000, args.per_step_budget // n)))
-        per_step_run(params, speed, charger, min(200, n_steps), soc0)  # warm-up
-        sec, runs, (_, soc_ps, ) = timed(lambda: per_step_run(params, speed, charger, timed_steps, soc0), repeats, args.long)
-        note = f"timed {timed_steps:,} of {n_steps:,} steps, extrapolated" if timed_steps < n_steps else ""
-        if mixed:
-            note = f"* mixed fleet of the {len(ids)} catalogue vehicles" + ("; " + note if note else "")
-        label = "per-step" + ("*" if mixed else "")
-        ms = row(label, n, timed_steps, n_steps, sec, runs, None if mixed else baseline_ms, note)
-        results[("per-step", n, tag)] = ms
+        if not args.no_per_step:
+            per_step_run(params, speed, charger, min(200, n_steps), soc0)  # warm-up
+            sec, runs, _ = timed(lambda: per_step_run(params, speed, charger, timed_steps, soc0), repeats, args.long)
+            note = f"timed {timed_steps:,} of {n_steps:,} steps, extrapolated" if timed_steps < n_steps else ""
+            if mixed:
+                note = f"* mixed fleet of the {len(ids)} catalogue vehicles" + ("; " + note if note else "")
+            results[("per-step", n, tag)] = row("per-step" + star, n, timed_steps, n_steps, sec, runs,
+                                                None if mixed else baseline_ms, note)
 
         # Chunks of about 1e5 bus-steps keep each (T, N) array in cache (800 kB).
         chunk = max(100, 100_000 // n)
-        whole_trace_run(params, speed, charger, min(2 * chunk, n_steps), soc0, chunk)  # warm-up
-        sec, runs, (_, soc_tr, probe) = timed(
-            lambda: whole_trace_run(params, speed, charger, quick_steps, soc0, chunk, probe_step=timed_steps), repeats, args.long
-        )
+        times = {k: [] for k in KERNELS}
+        for k in KERNELS:  # warm-up (and, for compiled, the cache load)
+            with kernel(k):
+                whole_trace_run(params, speed, charger, min(2 * chunk, n_steps), soc0, chunk)
+        for _ in range(repeats):  # alternated: numpy, compiled, numpy, compiled, ...
+            for k in KERNELS:
+                with kernel(k):
+                    times[k].append(whole_trace_run(params, speed, charger, quick_steps, soc0, chunk)[0])
         note = f"in chunks of {chunk:,} steps" if chunk < quick_steps else ""
         if quick_steps < n_steps:
             note = f"timed {quick_steps:,} of {n_steps:,} steps, extrapolated" + ("; " + note if note else "")
-        ms = row("run_trace" + ("*" if mixed else ""), n, quick_steps, n_steps, sec, runs, None if mixed else baseline_ms, note)
-        results[("run_trace", n, tag)] = ms
-        checks.append((n, tag, timed_steps, float(np.max(np.abs(probe - soc_ps))), float(np.mean(soc_tr))))
+        for k in KERNELS:
+            ms = row(f"{k}{star}", n, quick_steps, n_steps, statistics.median(times[k]), repeats,
+                     None if mixed else baseline_ms, note)
+            results[(k, n, tag)] = ms
+        ratios = [a / b for a, b in zip(times["numpy"], times["compiled"])]
+        print(f"{'':<10}  numpy / compiled, same run: median {statistics.median(ratios):.1f}x "
+              f"(runs {', '.join(f'{r:.1f}' for r in ratios)})", flush=True)
+        checks.append((n, tag, parity(params, speed[:quick_steps + 1], charger[:quick_steps], soc0, chunk)))
 
     print()
-    for n, tag, ts, dsoc, soc_end in checks:
-        print(f"check N={n}{' ' + tag if tag else ''}: max |SOC per-step - SOC run_trace| after {ts:,} steps = {dsoc:.1e}; "
-              f"mean SOC at the end {soc_end:.3f}")
-    target = [(path, results.get((path, TARGET_BUSES, ""))) for path in ("per-step", "run_trace")]
-    target = [(path, ms) for path, ms in target if ms is not None]
-    if target:
-        for path, ms in target:
-            verdict = "PASS" if ms < TARGET_MS_PER_BUS_DAY else "MISS"
-            print(f"target: {path} path, {TARGET_BUSES} buses: {ms:.2f} ms per bus-day "
-                  f"({ms * TARGET_BUSES / 1000:.2f} s for the fleet's day) vs < {TARGET_MS_PER_BUS_DAY:g} ms: {verdict}")
-    else:
-        print(f"target: not measured (needs N={TARGET_BUSES} in --buses)")
+    for n, tag, (worst_key, worst) in checks:
+        print(f"parity N={n}{' ' + tag if tag else ''}: every run_trace output, compiled vs numpy, over the day: "
+              f"max |diff| / max(1, |numpy|) = {worst:.1e} ({worst_key}) -> {'PASS' if worst <= 1e-9 else 'FAIL'} (<= 1e-9)")
+    one = results.get(("compiled", 1, ""))
+    if one is not None:
+        print(f"target: one bus-day's compute, compiled: {one / 1000:.4f} s vs <= {TARGET_ONE_BUS_S:g} s: "
+              f"{'PASS' if one / 1000 <= TARGET_ONE_BUS_S else 'MISS'} (numpy: {results[('numpy', 1, '')] / 1000:.3f} s)")
+    fleet_ms = results.get(("compiled", TARGET_BUSES, ""))
+    if fleet_ms is not None:
+        print(f"target: {TARGET_BUSES} buses, compiled: {fleet_ms:.2f} ms per bus-day vs <= {TARGET_MS_PER_BUS_DAY:g} ms: "
+              f"{'PASS' if fleet_ms <= TARGET_MS_PER_BUS_DAY else 'MISS'} (numpy: {results[('numpy', TARGET_BUSES, '')]:.2f} ms)")
+    if not args.no_start_cost:
+        print()
+        start_cost(args.vehicle)
     return 0
+
+
+KERNELS = ("numpy", "compiled")
+
+
+@contextlib.contextmanager
+def kernel(name):
+    """EBUSSIM_KERNEL=name for the block (run_trace reads it on every call)."""
+    old = os.environ.get("EBUSSIM_KERNEL")
+    os.environ["EBUSSIM_KERNEL"] = name
+    try:
+        yield
+    finally:
+        if old is None:
+            del os.environ["EBUSSIM_KERNEL"]
+        else:
+            os.environ["EBUSSIM_KERNEL"] = old
+
+
+def parity(params, speed, charger, soc0, chunk):
+    """Worst (key, max |compiled - numpy| / max(1, |numpy|)) over every output of the chunked day."""
+    worst = ("", 0.0)
+    soc = {k: soc0.copy() for k in KERNELS}
+    n_steps = len(speed) - 1
+    for a in range(0, n_steps, chunk):
+        b = min(a + chunk, n_steps)
+        out = {}
+        for k in KERNELS:
+            with kernel(k):
+                out[k] = run_trace(params, speed[a:b + 1], DT_S, charger_power_w=charger[a:b], soc_start=soc[k])
+            soc[k] = out[k]["soc"][-1]
+        if set(out["numpy"]) != set(out["compiled"]):
+            return ("keys differ", float("inf"))
+        for key, ref in out["numpy"].items():
+            d = float(np.max(np.abs(out["compiled"][key] - ref) / np.maximum(1.0, np.abs(ref))))
+            if d > worst[1] or not worst[0]:
+                worst = (key, max(d, worst[1]))
+    return worst
+
+
+_START_CODE = """
+import time
+t0 = time.perf_counter()
+import numpy as np
+from ebussim.energy import run_trace
+from ebussim.energy.kernel import kernel_name
+from ebussim.vehicle import get_vehicle
+p = get_vehicle({vehicle!r}).bus_parameters()
+t1 = time.perf_counter()
+run_trace(p, np.linspace(0.0, 10.0, 101), 1.0)
+t2 = time.perf_counter()
+print(kernel_name(), t1 - t0, t2 - t1)
+"""
+
+
+def start_cost(vehicle, repeats=3):
+    """The compiled kernel's start in child processes: cold cache (compile), warm cache, numpy."""
+    import subprocess
+    import tempfile
+
+    code = _START_CODE.format(vehicle=vehicle)
+
+    def child(env_extra):
+        env = {**os.environ, **env_extra}
+        r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+        name, imp, first = r.stdout.split()
+        return name, float(imp), float(first)
+
+    with tempfile.TemporaryDirectory() as cold_dir:
+        cold = child({"EBUSSIM_KERNEL": "compiled", "NUMBA_CACHE_DIR": cold_dir})
+        warm, plain = [], []
+        for _ in range(repeats):  # alternated
+            warm.append(child({"EBUSSIM_KERNEL": "compiled", "NUMBA_CACHE_DIR": cold_dir}))
+            plain.append(child({"EBUSSIM_KERNEL": "numpy"}))
+    med = lambda rows, i: statistics.median(r[i] for r in rows)  # noqa: E731
+    print("start cost in a child process (import ebussim.energy + a catalogue bus, then the first 100-step run_trace):")
+    print(f"  compiled, numba cache cold (the one-time compile): import {cold[1]:.3f} s, first run_trace {cold[2]:.3f} s")
+    print(f"  compiled, cache warm (median of {repeats}): import {med(warm, 1):.3f} s, first run_trace {med(warm, 2):.3f} s "
+          "(numba's import and the cache load)")
+    print(f"  numpy (median of {repeats}): import {med(plain, 1):.3f} s, first run_trace {med(plain, 2):.3f} s")
 
 
 if __name__ == "__main__":

@@ -575,7 +575,8 @@ def _compiled_soc_path():
     if "module" not in _COMPILED:
         try:
             from ebussim.energy.compiled import soc_path
-        except ImportError as e:  # numba missing or broken: the numpy twin gives the same numbers
+        except Exception as e:  # numba missing or broken (ImportError; RuntimeError when it has nowhere to cache):
+            # the numpy twin gives the same numbers
             soc_path = None
             _COMPILED["reason"] = f"{type(e).__name__}: {e}"
         _COMPILED["module"] = soc_path
