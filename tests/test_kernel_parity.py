@@ -153,3 +153,31 @@ def test_kernel_choice(monkeypatch):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert kernel_module.kernel_name() == "numpy"  # once a process
+
+
+def test_one_bus_numpy_loop_equals_the_fleet_loop(monkeypatch):
+    """The numpy twin's one-bus SOC loop (Python floats) gives the fleet loop's numbers."""
+    monkeypatch.setenv("EBUSSIM_KERNEL", "numpy")
+    rng = np.random.default_rng(3)
+    p2 = random_fleet(rng, 2)
+    v, slope, charger = random_day(rng, 1200, 2)
+    for amb, soc0 in ((20.0, 0.5), (-15.0, 0.02), (30.0, 0.995)):
+        fleet = run_trace(p2, v, 1.0, slope_rad=slope, ambient_c=amb, charger_power_w=charger, soc_start=soc0)
+        for b in range(2):
+            one = run_trace(p2.select([b]), v[:, b], 1.0, slope_rad=slope[:, b:b + 1], ambient_c=amb,
+                            charger_power_w=charger[:, b:b + 1], soc_start=soc0)
+            for key in one:
+                np.testing.assert_allclose(one[key][:, 0], fleet[key][:, b], rtol=1e-12, atol=1e-12, err_msg=f"{key} bus {b}")
+
+
+def test_unset_kernel_runs_short_one_bus_traces_on_numpy(monkeypatch):
+    monkeypatch.delenv("EBUSSIM_KERNEL", raising=False)
+    monkeypatch.setattr(kernel_module, "_COMPILED", {})  # the compiled module not loaded yet in this process
+    assert kernel_module.kernel_name(1000, 1) == "numpy"
+    assert kernel_module.kernel_name(kernel_module.ONE_BUS_NUMPY_STEPS, 1) == "compiled"
+    assert kernel_module.kernel_name(1000, 1) == "compiled"  # once loaded, it serves every call
+    monkeypatch.setattr(kernel_module, "_COMPILED", {})
+    assert kernel_module.kernel_name(1000, 2) == "compiled"
+    monkeypatch.setattr(kernel_module, "_COMPILED", {})
+    monkeypatch.setenv("EBUSSIM_KERNEL", "compiled")
+    assert kernel_module.kernel_name(1000, 1) == "compiled"  # asked for: always

@@ -304,7 +304,7 @@ def cmd_cycle(args) -> int:
             trace, vehicle, passengers=args.passengers, ambient_c=args.ambient_c,
             headwind_mps=args.headwind_mps, soc_start=args.soc_start, speed_dependent_rolling=args.speed_dependent_rolling,
         )
-    print(_fmt_summary(result.summary))
+    print(_fmt_summary(result.summary_values))  # the totals as a dict: no pandas unless a table is written
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
     if out:

@@ -15,10 +15,8 @@ from __future__ import annotations
 import dataclasses
 import numbers
 import warnings
-from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 
 from ebussim.constants import J_PER_KWH
 from ebussim.dutycycle import duty_cycle_metrics
@@ -39,13 +37,38 @@ _STEP_COLUMNS = [
 ]
 
 
-@dataclass
 class CycleResult:
-    """``steps``: one row per time step; ``summary``: the cycle's totals (a pandas Series)."""
+    """One cycle's result. ``steps``: one row per time step (a pandas DataFrame); ``summary``: the
+    cycle's totals (a pandas Series); ``warnings``: the notes :func:`run_cycle` warned.
 
-    steps: pd.DataFrame
-    summary: pd.Series
-    warnings: list = field(default_factory=list)
+    The same numbers without pandas: ``columns`` (the per-step arrays, the columns of ``steps``)
+    and ``summary_values`` (a dict). ``steps`` and ``summary`` are built from them on first use,
+    so a caller that only prints the totals (``ebussim cycle``) never imports pandas (its import
+    costs more than a bus-day's energy).
+    """
+
+    def __init__(self, columns: dict, summary_values: dict, warnings=()):
+        self.columns = columns
+        self.summary_values = summary_values
+        self.warnings = list(warnings)
+        self._steps = None
+        self._summary = None
+
+    @property
+    def steps(self):
+        if self._steps is None:
+            import pandas as pd
+
+            self._steps = pd.DataFrame(self.columns)
+        return self._steps
+
+    @property
+    def summary(self):
+        if self._summary is None:
+            import pandas as pd
+
+            self._summary = pd.Series(self.summary_values)
+        return self._summary
 
 
 #: Largest headwind taken [m/s]. Chosen: hurricane force starts at 32.7 m/s (Beaufort 12).
@@ -107,27 +130,27 @@ def run_cycle(
     cols["dt_s"] = dt
     cols["slope_rad"] = slope
     cols["distance_m"] = np.cumsum(r["speed_mps"][:, 0] * dt)
-    steps = pd.DataFrame({k: cols[k] for k in _STEP_COLUMNS})
     # Regeneration the battery refused is dissipated by the friction brakes (as in the day's series).
-    for k, v in refused_regen_to_friction(steps).items():
-        steps[k] = v
-    steps = steps.drop(columns="regen_curtailed_w")
+    cols.update(refused_regen_to_friction(cols))
+    columns = {k: cols[k] for k in _STEP_COLUMNS if k != "regen_curtailed_w"}
 
-    summary, notes = summarise(steps, trace, vehicle, soc_start=soc_start, mass_kg=float(params.mass_kg[0]))
+    summary, notes = summary_values(columns, trace, vehicle, soc_start=soc_start, mass_kg=float(params.mass_kg[0]))
     notes = hvac_notices(ambient_c, [vehicle.vehicle_id], **hvac_keywords(params)) + notes
     for n in notes:
         warnings.warn(n)
-    return CycleResult(steps, summary, notes)
+    return CycleResult(columns, summary, notes)
 
 
 #: The standard bus cycles of ``ebussim demo``.
 DEMO_CYCLES = ("SORT1", "SORT2", "SORT3", "MANHATTAN", "OCC", "VECTO_URBAN_13M")
 
 
-def cycle_table(vehicle: Vehicle, cycles=DEMO_CYCLES, **kw) -> pd.DataFrame:
+def cycle_table(vehicle: Vehicle, cycles=DEMO_CYCLES, **kw) -> "pd.DataFrame":
     """One row per shipped cycle (by name) that ``vehicle`` drives with :func:`run_cycle` (``kw``
     passed on): distance, battery energy, consumption, regeneration share of braking [%], minimum
     SOC [%] and kinetic intensity."""
+    import pandas as pd
+
     from ebussim.trace import load_cycle
 
     rows = []
@@ -142,17 +165,28 @@ def cycle_table(vehicle: Vehicle, cycles=DEMO_CYCLES, **kw) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def summarise(steps: pd.DataFrame, trace: Trace, vehicle: Vehicle, soc_start: float = 1.0, mass_kg: float = np.nan):
-    """Totals of a per-step table; returns the summary Series and warning texts."""
-    dt = steps["dt_s"].to_numpy()
+def summarise(steps, trace: Trace, vehicle: Vehicle, soc_start: float = 1.0, mass_kg: float = np.nan):
+    """Totals of a per-step table (a DataFrame or a dict of arrays); returns the summary Series and warning texts."""
+    import pandas as pd
 
-    def kwh(col):
-        return float(np.sum(steps[col].to_numpy() * dt) / J_PER_KWH)
+    s, notes = summary_values(steps, trace, vehicle, soc_start=soc_start, mass_kg=mass_kg)
+    return s, notes
 
-    distance_km = float(steps["distance_m"].iloc[-1] / 1000.0) if len(steps) else 0.0
-    chemical_kwh = float(np.sum(steps["ocv_v"] * steps["current_a"] * dt) / J_PER_KWH)
+
+def summary_values(steps, trace: Trace, vehicle: Vehicle, soc_start: float = 1.0, mass_kg: float = np.nan):
+    """:func:`summarise` as a dict (no pandas): (totals, warning texts)."""
+    col = {k: np.asarray(steps[k], dtype=float) for k in ("dt_s", "distance_m", "ocv_v", "current_a", "wheel_power_w",
+                                                         "soc", "traction_shortfall_w")}
+    dt = col["dt_s"]
+
+    def kwh(name):
+        return float(np.sum(np.asarray(steps[name], dtype=float) * dt) / J_PER_KWH)
+
+    n_steps = len(dt)
+    distance_km = float(col["distance_m"][-1] / 1000.0) if n_steps else 0.0
+    chemical_kwh = float(np.sum(col["ocv_v"] * col["current_a"] * dt) / J_PER_KWH)
     terminal_kwh = kwh("terminal_power_w")
-    braking_kwh = float(np.sum(np.maximum(-steps["wheel_power_w"].to_numpy(), 0.0) * dt) / J_PER_KWH)
+    braking_kwh = float(np.sum(np.maximum(-col["wheel_power_w"], 0.0) * dt) / J_PER_KWH)
     regen_kwh = kwh("regen_electric_w")
     regen_mech_kwh = kwh("regen_mech_power_w")
     metrics = duty_cycle_metrics(trace.time_s, trace.speed_mps, trace.elevation_m, trace.grade)
@@ -176,13 +210,13 @@ def summarise(steps: pd.DataFrame, trace: Trace, vehicle: Vehicle, soc_start: fl
         "regen_share_of_braking": regen_kwh / braking_kwh if braking_kwh > 0 else 0.0,
         "regen_mech_share_of_braking": regen_mech_kwh / braking_kwh if braking_kwh > 0 else 0.0,
         "soc_start": soc_start,
-        "soc_end": float(steps["soc"].iloc[-1]),
-        "min_soc": float(min(soc_start, steps["soc"].min())),
-        "max_current_a": float(steps["current_a"].max()),
-        "min_current_a": float(steps["current_a"].min()),
+        "soc_end": float(col["soc"][-1]),
+        "min_soc": float(min(soc_start, col["soc"].min())),
+        "max_current_a": float(col["current_a"].max()),
+        "min_current_a": float(col["current_a"].min()),
         "traction_shortfall_kwh": kwh("traction_shortfall_w"),
         "unmet_kwh": kwh("unmet_power_w"),
-        "limited_steps": int(np.sum(steps["traction_shortfall_w"].to_numpy() > 1e-6)),
+        "limited_steps": int(np.sum(col["traction_shortfall_w"] > 1e-6)),
         **metrics,
     }
     notes = []
@@ -196,4 +230,4 @@ def summarise(steps: pd.DataFrame, trace: Trace, vehicle: Vehicle, soc_start: fl
             f"{trace.name}: the battery could not deliver {s['unmet_kwh']:.3f} kWh (empty or over its C-rate); "
             f"SOC held at {s['min_soc']:.3f}"
         )
-    return pd.Series(s), notes
+    return s, notes

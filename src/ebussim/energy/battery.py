@@ -17,6 +17,7 @@ band (:func:`battery_temperature_c`); the kernel passes the factor as ``resistan
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -372,9 +373,76 @@ def battery_soc_path(soc_start, request_w, dt_s, c: BatteryConstants, resistance
     charge_per_dt = capacity / dt
     dt_per_charge = dt / capacity
     factor = None if resistance_factor is None else np.broadcast_to(np.asarray(resistance_factor, dtype=float), request_w.shape)
+    if request_w.ndim == 2 and request_w.shape[1] == 1:
+        return _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c, factor)
     path = np.empty_like(request_w)
     soc = np.array(soc_start, dtype=float, copy=True)
     for t in range(n_steps):
         path[t] = soc
         soc = _limited_step(soc, request_w[t], c, charge_per_dt[t], dt_per_charge[t], None if factor is None else factor[t])[3]
     return path, soc
+
+
+def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: BatteryConstants, factor):
+    """:func:`battery_soc_path` for one bus (shape (T, 1)): :func:`_limited_step`'s operations on
+    Python floats, in its order (so the same bits: IEEE doubles either way, ``math.sqrt`` is
+    correctly rounded as ``np.sqrt`` is). A numpy call on a one-element array costs about 1 us
+    whatever it does, a float operation about 30 ns: a one-bus day of 65,149 steps takes about
+    0.1 s here against 1.1 s stepping numpy (measured, tools/bench_energy.py)."""
+    n_steps = request_w.shape[0]
+    table = c.ocv
+    off = int(np.broadcast_to(np.asarray(table.row_offset), (1,))[0])
+    lower = table.lower_v.tolist()
+    rise = table.step_v.tolist()
+    intervals = float(table.intervals)
+    last = int(table.last_interval)
+    one = lambda a: float(np.broadcast_to(np.asarray(a, dtype=float), (1,))[0])  # noqa: E731  (per-bus constant)
+    r0, inv_r0 = one(c.internal_resistance_ohm), one(c.inverse_r)
+    soc_min, soc_max = one(c.soc_min), one(c.soc_max)
+    max_dis, max_chg, per_soc = one(c.max_discharge_power_w), one(c.max_charge_power_w), one(c.charge_limit_per_soc)
+    req = request_w[:, 0].tolist()
+    cpd = charge_per_dt[:, 0].tolist()
+    dpc = dt_per_charge[:, 0].tolist()
+    fac = None if factor is None else factor[:, 0].tolist()
+    sqrt = math.sqrt
+    path = [0.0] * n_steps
+    soc = float(np.asarray(soc_start, dtype=float).reshape(-1)[0])
+    # min(a, b) and max(a, b) written out as Python evaluates them (min: b if b < a else a; max:
+    # b if b > a else a), a third of the time of the builtin calls.
+    for t in range(n_steps):
+        path[t] = soc
+        x = soc if soc > 0.0 else 0.0
+        x = (1.0 if 1.0 < x else x) * intervals
+        i = int(x)
+        i = last if last < i else i
+        j = i + off
+        ocv = lower[j] + rise[j] * (x - i)
+        half_ocv = ocv * 0.5
+        if fac is None:
+            r, inverse_r = r0, inv_r0
+        else:
+            r, inverse_r = r0 * fac[t], inv_r0 / fac[t]
+        k = cpd[t]
+        a = soc - soc_min
+        a = (a if a > 0.0 else 0.0) * k
+        b = half_ocv * inverse_r
+        i_avail = b if b < a else a
+        b = i_avail * (ocv - r * i_avail)
+        d_limit = b if b < max_dis else max_dis
+        room = soc_max - soc
+        room = room if room > 0.0 else 0.0
+        i_room = room * k
+        a = room * per_soc
+        a = max_chg if max_chg < a else a
+        b = i_room * (ocv + r * i_room)
+        c_limit = b if b < a else a
+        a = req[t]
+        b = -c_limit
+        a = b if b > a else a
+        power = d_limit if d_limit < a else a
+        a = half_ocv * half_ocv - r * power
+        current = power / (half_ocv + sqrt(a if a > 0.0 else 0.0))
+        a = soc - current * dpc[t]
+        a = a if a > 0.0 else 0.0
+        soc = 1.0 if 1.0 < a else a
+    return np.array(path).reshape(n_steps, 1), np.array([soc])

@@ -495,7 +495,8 @@ def run_trace(
     dt = np.asarray(dt_s, dtype=float)
     if dt.ndim == 1:
         dt = dt[:, None]
-    if params.efficiency_map is None and _compiled_soc_path() is not None:
+    compiled = _compiled_soc_path(n_steps, n)
+    if params.efficiency_map is None and compiled is not None:
         return _run_trace_compiled(params, v, dt, slope_rad, headwind_mps, ambient_c, charger_power_w, soc_start, options)
     dem = demand(params, v[:-1], v[1:], dt, slope_rad, headwind_mps, ambient_c, options)
     shape = (n_steps, n)
@@ -513,7 +514,6 @@ def run_trace(
     soc0 = np.broadcast_to(np.asarray(soc_start, dtype=float), (n,))
     # Only the SOC recursion needs the time loop; the rest follows from the SOC path at once.
     request = load - regen - charger_dc
-    compiled = _compiled_soc_path()
     if compiled is None:
         soc_path, _ = battery_soc_path(soc0, request, dt, battery, r_factor)
     else:
@@ -549,12 +549,23 @@ KERNELS = ("compiled", "numpy")
 _COMPILED = {}  # "module": ebussim.energy.compiled's soc_path, or None when numba does not import; "warned"
 
 
-def kernel_name() -> str:
-    """The SOC recursion :func:`run_trace` runs: ``EBUSSIM_KERNEL`` = ``compiled`` or ``numpy``.
+#: Unset EBUSSIM_KERNEL, a single bus's trace shorter than this runs the numpy twin until the
+#: compiled module is loaded: numba's import and cache load cost about 0.5 s once a process, the
+#: numpy twin's one-bus SOC loop about 1.5 us a step (battery._soc_path_one_bus), so numba pays
+#: from a few hundred thousand steps on (measured, tools/bench_energy.py and
+#: tools/bench_cycle_process.py; the figure is chosen from those, not tuned).
+ONE_BUS_NUMPY_STEPS = 200_000
 
-    Unset, it is ``compiled`` when numba imports and ``numpy`` otherwise, silently; asked for
-    ``compiled`` without numba, it is ``numpy`` with a warning (once a process). Both give the
-    same numbers (a test compares them to 1e-9); ``numpy`` is the reference,
+
+def kernel_name(n_steps: int | None = None, n_buses: int | None = None) -> str:
+    """The kernel :func:`run_trace` runs (for a trace of ``n_steps`` x ``n_buses``, if given):
+    ``EBUSSIM_KERNEL`` = ``compiled`` or ``numpy``.
+
+    Unset, it is ``compiled`` when numba imports and ``numpy`` otherwise, silently, except that a
+    single bus's trace of fewer than :data:`ONE_BUS_NUMPY_STEPS` steps runs numpy until the
+    compiled module is loaded (numba's start would cost more than it saves: ``ebussim cycle``).
+    Asked for ``compiled`` without numba, it is ``numpy`` with a warning (once a process). Both
+    give the same numbers (a test compares them to 1e-9); ``numpy`` is the reference,
     :func:`ebussim.energy.battery.battery_soc_path`.
 
     Raises
@@ -562,16 +573,19 @@ def kernel_name() -> str:
     ParameterError
         for any other value of ``EBUSSIM_KERNEL``.
     """
-    return "numpy" if _compiled_soc_path() is None else "compiled"
+    return "numpy" if _compiled_soc_path(n_steps, n_buses) is None else "compiled"
 
 
-def _compiled_soc_path():
+def _compiled_soc_path(n_steps=None, n_buses=None):
     asked = os.environ.get("EBUSSIM_KERNEL", "").strip().lower()
     if asked not in ("", *KERNELS):
         raise ParameterError(f"EBUSSIM_KERNEL = {os.environ['EBUSSIM_KERNEL']!r}: use one of {', '.join(KERNELS)} "
                              "(or leave it unset: compiled when numba is installed)")
     if asked == "numpy":
         return None
+    if (not asked and "module" not in _COMPILED and n_buses == 1 and n_steps is not None
+            and n_steps < ONE_BUS_NUMPY_STEPS):
+        return None  # a short one-bus trace: not worth numba's start
     if "module" not in _COMPILED:
         try:
             from ebussim.energy.compiled import soc_path
