@@ -180,6 +180,10 @@ def _read_table(path: Path):
 
 def _column(path, header, body, name):
     j = header.index(name)
+    try:  # every field a number (float() strips blanks itself): one pass, 2x the loop below
+        return np.array([float(r[j]) for r in body])
+    except ValueError:
+        pass  # blanks (NaN) or a bad field: the loop below takes blanks and names the bad line
     out = np.empty(len(body))
     for i, r in enumerate(body):
         s = r[j].strip()
