@@ -31,11 +31,12 @@ from lxml import etree
 
 from ebussim.day.config import DayConfig
 from ebussim.day.overnight import overnight_charging
-from ebussim.day.tables import (SeriesIndex, block_table, deadhead_table, energy_closure, energy_summary,
+from ebussim.day.tables import (StreamedSeriesIndex, block_table, deadhead_table, energy_summary, record_queries,
                                 stop_event_table, trip_table)
 from ebussim.errors import ParameterError, SumoError
 from ebussim.simulation.chargers import SESSION_COLUMNS, Charger, default_depot, read_chargers
-from ebussim.simulation.coupled import CoupledRun, read_series, run_coupled
+from ebussim.simulation.coupled import CoupledRun, run_coupled
+from ebussim.simulation.series import iter_series
 
 
 @dataclass
@@ -201,19 +202,21 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool) -> DayResult:
     names = list(buses["bus"])
     depot = next((x for x in charger_list if x.depot), None) or default_depot(len(names))
     night, night_soc = overnight_charging(buses, params, depot, options=options)
-    series = read_series(out) if run.series else None
-    soc_e = None
-    if closure and series is not None:
-        soc_e = energy_closure(series, dict(zip(buses["bus"], buses["soc_start"])), params, names, run.dt_s)
-    index = SeriesIndex(series, run.dt_s) if series is not None else None
-    if series is not None:
+    soc_e = index = None
+    if run.series:
+        # The tables from the series read one chunk at a time (memory flat in the period simulated):
+        # what they ask is recorded first, then answered in one pass (day.tables.StreamedSeriesIndex).
+        index = StreamedSeriesIndex(
+            iter_series(out), run.dt_s, record_queries(run.events, trips),
+            closure=(dict(zip(buses["bus"], buses["soc_start"])), params, names) if closure else None)
+        soc_e = index.closure
         tt = trip_table(run.events, trips, index)
     else:
         tt = trip_table(run.events.iloc[0:0], trips, None)
     tt = _with_load(tt, loads, masses, run.params, names)
     stop_events = stop_event_table(run.events, index)
     deadheads = deadhead_table(run.events, index)
-    del series, index
+    del index
     bt = block_table(buses, tt, blocks, night, soc_e, run.stranded, reserve_soc, deadheads=deadheads)
     ch = run.chargers.copy()
     depot_row = {"charger": depot.id, "bus_stops": "(depot, overnight)", "power_kw": depot.power_w / 1000.0,

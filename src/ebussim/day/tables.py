@@ -67,6 +67,20 @@ def energy_split(needed_kwh, refused_kwh) -> dict:
     return {k: float(v) if v.ndim == 0 else v for k, v in out.items()}
 
 
+def _window(d: dict, soc_start: float, soc_end: float, soc_min: float) -> dict:
+    """:meth:`SeriesIndex.between`'s answer from the window's sums ``d`` of step_amounts (SI) and its SOCs."""
+    out = {f"{k}_kwh": d.get(k, 0.0) / 3.6e6 for k in ("traction", "auxiliary", "regen", "braking", "friction", "loss",
+                                                      "charged", "unmet", "sumo")}
+    out["chemical_energy_kwh"] = d["chemical"] / 3.6e6
+    out["terminal_energy_kwh"] = d["terminal"] / 3.6e6
+    out["needed_kwh"] = out["traction_kwh"] + out["auxiliary_kwh"] - out["regen_kwh"]
+    out.update(energy_split(out["needed_kwh"], out.pop("unmet_kwh")))
+    out["distance_km"] = d["distance_m"] / 1000.0
+    out["ke_pos"], out["v3_dt"], out["halts"] = d["ke_pos_j_per_kg"], d["v3_dt"], d["halts"]
+    out["soc_start"], out["soc_end"], out["soc_min"] = soc_start, soc_end, soc_min
+    return out
+
+
 class SeriesIndex:
     """The per-step series grouped by bus, with running sums, for what happened between two times."""
 
@@ -92,20 +106,11 @@ class SeriesIndex:
         (energies in kWh, distance in km), SOC at t0 and t1 and the lowest SOC in between."""
         i0, i1 = self.position(bus, t0), self.position(bus, t1)
         d = {k: float(c[i1] - c[i0]) for k, c in self.cum.items()}
-        out = {f"{k}_kwh": d.get(k, 0.0) / 3.6e6 for k in ("traction", "auxiliary", "regen", "braking", "friction", "loss",
-                                                          "charged", "unmet", "sumo")}
-        out["chemical_energy_kwh"] = d["chemical"] / 3.6e6
-        out["terminal_energy_kwh"] = d["terminal"] / 3.6e6
-        out["needed_kwh"] = out["traction_kwh"] + out["auxiliary_kwh"] - out["regen_kwh"]
-        out.update(energy_split(out["needed_kwh"], out.pop("unmet_kwh")))
-        out["distance_km"] = d["distance_m"] / 1000.0
-        out["ke_pos"], out["v3_dt"], out["halts"] = d["ke_pos_j_per_kg"], d["v3_dt"], d["halts"]
         a, _ = self.span[bus]
-        out["soc_start"] = float(self.soc[i0 - 1]) if i0 > a else np.nan
-        out["soc_end"] = float(self.soc[i1 - 1]) if i1 > a else np.nan
-        out["soc_min"] = float(self.soc[i0:i1].min()) if i1 > i0 else out["soc_start"]
-        return out
-
+        soc_start = float(self.soc[i0 - 1]) if i0 > a else np.nan
+        soc_end = float(self.soc[i1 - 1]) if i1 > a else np.nan
+        soc_min = float(self.soc[i0:i1].min()) if i1 > i0 else soc_start
+        return _window(d, soc_start, soc_end, soc_min)
 
     def soc_at(self, bus: str, t: float) -> float:
         """The bus's SOC after the last step at or before ``t`` (NaN before its first step)."""
@@ -188,6 +193,14 @@ def _energy_columns(q: dict, distance_km: float) -> dict:
             "terminal_energy_kwh": q["terminal_energy_kwh"], "terminal_kwh_per_km": per_km(q["terminal_energy_kwh"])}
 
 
+def _closure_row(bus, soc_kwh, books, scale) -> dict:
+    return {"bus": str(bus), "battery_soc_kwh": soc_kwh, "battery_books_kwh": books,
+            "closure_rel_error": abs(soc_kwh - books) / max(scale, 1e-9)}
+
+
+_CLOSURE_COLUMNS = ["bus", "battery_soc_kwh", "battery_books_kwh", "closure_rel_error"]
+
+
 def energy_closure(series: pd.DataFrame, soc_start: dict, params, names, dt_s: float) -> pd.DataFrame:
     """Per bus, the battery's energy out - in two ways, from the per-step series.
 
@@ -210,9 +223,8 @@ def energy_closure(series: pd.DataFrame, soc_start: dict, params, names, dt_s: f
         books = float(np.sum(p["traction_power_w"] + p["auxiliary_power_w"] + p["loss_w"] - p["regen_power_w"]
                              - p["charger_power_w"] - p["unmet_power_w"]) * dt_s / 3.6e6)
         scale = float(np.sum(p["traction_power_w"] + p["auxiliary_power_w"]) * dt_s / 3.6e6)
-        rows.append({"bus": str(bus), "battery_soc_kwh": soc_kwh, "battery_books_kwh": books,
-                     "closure_rel_error": abs(soc_kwh - books) / max(scale, 1e-9)})
-    return pd.DataFrame(rows, columns=["bus", "battery_soc_kwh", "battery_books_kwh", "closure_rel_error"])
+        rows.append(_closure_row(bus, soc_kwh, books, scale))
+    return pd.DataFrame(rows, columns=_CLOSURE_COLUMNS)
 
 
 def deadhead_table(events: pd.DataFrame, index: SeriesIndex | None) -> pd.DataFrame:
@@ -309,3 +321,186 @@ def energy_summary(prefix: str, trips: pd.DataFrame, km: float) -> dict:
             f"{prefix}_delivered_kwh_per_km": per_km(kwh["delivered_kwh"]),
             f"{prefix}_chemical_kwh_per_km": per_km(kwh["chemical_energy_kwh"]),
             f"{prefix}_terminal_kwh_per_km": per_km(kwh["terminal_energy_kwh"])}
+
+
+# --- The same tables from the series read chunk by chunk (bounded memory) -----------------------
+#
+# The tables ask the series a fixed set of questions, known before the series is read: the sums
+# and SOCs of a bus's steps between two times (SeriesIndex.between) and its SOC at a time
+# (SeriesIndex.soc_at). SeriesQueries records them by running the table functions once without
+# a series; StreamedSeriesIndex then answers exactly those from one pass over the chunks, keeping
+# per bus only running sums (a prefix sum at every asked time, the lowest SOC of every asked
+# window), never the rows. The answers equal SeriesIndex's to rounding (its running sums run over
+# all buses' rows at once, these per bus), checked by a test on a run folder.
+
+
+class _AnyBus(dict):
+    """A span mapping that holds every bus (the recorder asks about every bus a table names)."""
+
+    def __contains__(self, bus) -> bool:
+        return True
+
+
+class SeriesQueries:
+    """Stands in for a :class:`SeriesIndex` and records what the tables ask of it.
+
+    ``points``: bus -> the times at which a prefix sum or SOC is asked; ``windows``: bus -> the
+    (t0, t1) whose lowest SOC is asked. Its answers are placeholders (zeros, NaN SOCs).
+    """
+
+    def __init__(self):
+        self.points: dict[str, set] = {}
+        self.windows: dict[str, set] = {}
+        self.span = _AnyBus()
+
+    def between(self, bus: str, t0: float, t1: float) -> dict:
+        bus = str(bus)
+        self.points.setdefault(bus, set()).update((float(t0), float(t1)))
+        self.windows.setdefault(bus, set()).add((float(t0), float(t1)))
+        return _window(_Zeros(), np.nan, np.nan, np.nan)
+
+    def soc_at(self, bus: str, t: float) -> float:
+        self.points.setdefault(str(bus), set()).add(float(t))
+        return np.nan
+
+
+class _Zeros(dict):
+    def __missing__(self, key):
+        return 0.0
+
+
+def record_queries(events: pd.DataFrame, trips: pd.DataFrame) -> SeriesQueries:
+    """What :func:`trip_table`, :func:`stop_event_table` and :func:`deadhead_table` will ask of the
+    series for these events and trips (their placeholder tables are dropped)."""
+    q = SeriesQueries()
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore")
+        trip_table(events, trips, q)
+        stop_event_table(events, q)
+        deadhead_table(events, q)
+    return q
+
+
+class StreamedSeriesIndex:
+    """:class:`SeriesIndex`'s answers to recorded questions (:class:`SeriesQueries`), from the series
+    read one chunk at a time; with ``closure`` (``(soc_start, params, names)``) also
+    :func:`energy_closure`'s table (``self.closure``), from the same pass.
+
+    ``chunks`` yields the series chunks in time order (DataFrames with the series' columns; a
+    bus's rows never go back in time from one chunk to the next, as the writer writes them).
+    Memory: per bus a few numbers per asked time and window, whatever the period simulated.
+    """
+
+    def __init__(self, chunks, dt_s: float, queries: SeriesQueries, closure=None):
+        self._pt_time = {b: np.array(sorted(ts), dtype=float) for b, ts in queries.points.items()}
+        self._pt_index = {b: {t: i for i, t in enumerate(ts)} for b, ts in self._pt_time.items()}
+        self._cum = {}  # bus -> (points, amounts) prefix sums at the asked times
+        self._soc = {b: np.full(len(ts), np.nan) for b, ts in self._pt_time.items()}
+        self._seen = {b: np.zeros(len(ts), bool) for b, ts in self._pt_time.items()}
+        self._win = {b: sorted(w) for b, w in queries.windows.items()}
+        self._win_t0 = {b: np.array([w[0] for w in ws]) for b, ws in self._win.items()}
+        self._win_t1 = {b: np.array([w[1] for w in ws]) for b, ws in self._win.items()}
+        self._win_min = {b: np.full(len(ws), np.inf) for b, ws in self._win.items()}
+        self._win_index = {b: {w: i for i, w in enumerate(ws)} for b, ws in self._win.items()}
+        self._keys = None
+        carry: dict[str, np.ndarray] = {}
+        rows: dict[str, int] = {}
+        closing = {} if closure is not None else None
+        for chunk in chunks:
+            bus_col = chunk["bus"].astype(str).to_numpy()
+            if closing is not None:  # energy_closure's rows come in the order buses first appear in the series
+                for name in pd.unique(bus_col):
+                    closing.setdefault(str(name), None)
+            order = np.lexsort((chunk["time_s"].to_numpy(), bus_col))
+            bus = bus_col[order]
+            time = chunk["time_s"].to_numpy()[order]
+            soc = chunk["soc"].to_numpy()[order]
+            d = {c: chunk[c].to_numpy(dtype=float)[order] for c in chunk.columns if c not in ("bus", "time_s")}
+            amounts = step_amounts(d, dt_s, GRAVITY_MPS2)
+            if self._keys is None:
+                self._keys = list(amounts)
+            table = np.array([amounts[k] for k in self._keys])  # (amounts, rows)
+            names, first = np.unique(bus, return_index=True)
+            last = np.append(first[1:], len(bus))
+            for name, a, b in zip(names, first, last):
+                name = str(name)
+                rows[name] = rows.get(name, 0) + int(b - a)
+                c0 = carry.get(name)
+                if c0 is None:
+                    c0 = np.zeros(len(self._keys))
+                cum = np.cumsum(np.concatenate([c0[:, None], table[:, a:b]], axis=1), axis=1)
+                carry[name] = cum[:, -1].copy()
+                self._answer(name, time[a:b], soc[a:b], cum)
+                if closing is not None:
+                    self._close(closing, name, soc[a:b], d, a, b, closure, dt_s)
+        self.span = {b: (0, n) for b, n in rows.items()}
+        self.closure = None
+        if closing is not None:
+            out = []
+            _, params, names_all = closure
+            index = {b: i for i, b in enumerate(names_all)}
+            for bus, c in closing.items():  # insertion order: first appearance
+                i = index[bus]
+                out.append(_closure_row(bus, c["soc_sum"] * params.battery_capacity_as[i] / 3.6e6,
+                                        c["books"] * dt_s / 3.6e6, c["scale"] * dt_s / 3.6e6))
+            self.closure = pd.DataFrame(out, columns=_CLOSURE_COLUMNS)
+
+    def _answer(self, bus, time, soc, cum):
+        pts = self._pt_time.get(bus)
+        if pts is not None and len(pts):
+            s = int(np.searchsorted(pts, time[0], side="left"))  # earlier times: no row of this chunk is <= them
+            if s < len(pts):
+                k = np.searchsorted(time, pts[s:], side="right")  # >= 1: rows of this chunk up to each time
+                c = self._cum.get(bus)
+                if c is None:
+                    c = self._cum[bus] = np.zeros((len(pts), len(self._keys)))
+                c[s:] = cum[:, k].T
+                self._soc[bus][s:] = soc[k - 1]
+                self._seen[bus][s:] = True
+        t0s = self._win_t0.get(bus)
+        if t0s is not None and len(t0s):
+            t1s = self._win_t1[bus]
+            i0 = np.searchsorted(time, t0s, side="right")
+            i1 = np.searchsorted(time, t1s, side="right")
+            mins = self._win_min[bus]
+            for j in np.flatnonzero(i1 > i0):
+                mins[j] = min(mins[j], float(soc[i0[j]:i1[j]].min()))
+
+    @staticmethod
+    def _close(closing, bus, soc, d, a, b, closure, dt_s):
+        soc_start, params, names = closure
+        st = closing.get(bus)
+        if st is None:
+            i = list(names).index(bus)
+            st = closing[bus] = {"prev": float(soc_start[bus]), "i": i, "soc_sum": 0.0, "books": 0.0, "scale": 0.0}
+        s = np.concatenate(([st["prev"]], soc))
+        mid = 0.5 * (s[1:] + s[:-1])
+        ocv = interpolate_ocv_v(mid, params.ocv_table_v[st["i"]])
+        st["soc_sum"] += float(np.sum(ocv * (s[:-1] - s[1:])))
+        p = {c: d[c][a:b] for c in ("traction_power_w", "auxiliary_power_w", "loss_w", "regen_power_w",
+                                     "charger_power_w", "unmet_power_w")}
+        st["books"] += float(np.sum(p["traction_power_w"] + p["auxiliary_power_w"] + p["loss_w"] - p["regen_power_w"]
+                                    - p["charger_power_w"] - p["unmet_power_w"]))
+        st["scale"] += float(np.sum(p["traction_power_w"] + p["auxiliary_power_w"]))
+        st["prev"] = float(soc[-1])
+
+    def _point(self, bus, t):
+        i = self._pt_index[bus][float(t)]
+        c = self._cum.get(bus)
+        values = c[i] if c is not None else np.zeros(len(self._keys or ()))
+        return dict(zip(self._keys or (), values)), (float(self._soc[bus][i]) if self._seen[bus][i] else np.nan)
+
+    def between(self, bus: str, t0: float, t1: float) -> dict:
+        """As :meth:`SeriesIndex.between`, for a (bus, t0, t1) the tables asked."""
+        bus = str(bus)
+        (c0, soc_start), (c1, soc_end) = self._point(bus, t0), self._point(bus, t1)
+        d = {k: float(c1[k] - c0[k]) for k in c0}
+        m = self._win_min[bus][self._win_index[bus][(float(t0), float(t1))]]
+        return _window(d, soc_start, soc_end, float(m) if np.isfinite(m) else soc_start)
+
+    def soc_at(self, bus: str, t: float) -> float:
+        """As :meth:`SeriesIndex.soc_at`, for a (bus, t) the tables asked."""
+        bus = str(bus)
+        if bus not in self.span:
+            return np.nan
+        return self._point(bus, t)[1]

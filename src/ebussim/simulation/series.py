@@ -178,3 +178,16 @@ def read_series(out_dir) -> pd.DataFrame:
     if not files:
         raise SumoError(f"{out_dir}: no series chunks ({SERIES_DIR}/part-*.parquet); run `ebussim simulate` into it first")
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+
+
+def iter_series(out_dir, columns=None):
+    """The per-step series of a run folder one chunk at a time (DataFrames in time order, the
+    chunks :func:`read_series` concatenates), so a reader holds one chunk, not the period.
+
+    ``columns``: read only these (None: all). Raises as :func:`read_series` when there are none.
+    """
+    files = series_chunks(out_dir)
+    if not files:
+        raise SumoError(f"{out_dir}: no series chunks ({SERIES_DIR}/part-*.parquet); run `ebussim simulate` into it first")
+    for f in files:
+        yield pd.read_parquet(f, columns=list(columns) if columns is not None else None)
