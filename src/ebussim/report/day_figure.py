@@ -625,5 +625,7 @@ def write_day_figures(result, out_dir=None, *, reserve_soc=None) -> list[Path]:
 
     folder = Path(result.folder)
     stranded = result.stranded if result.stranded is not None and len(result.stranded) else None
-    return write_soc_figures(read_series(folder), Path(out_dir) if out_dir is not None else folder / "figures",
+    # Only the columns the figures draw (4 of the series' 17: a quarter of the memory of the whole series).
+    series = read_series(folder, columns=("time_s", "bus", "soc", "charger_power_w"))
+    return write_soc_figures(series, Path(out_dir) if out_dir is not None else folder / "figures",
                              trips=result.trips, overnight=result.overnight_soc, reserve_soc=reserve_soc, stranded=stranded)

@@ -168,16 +168,14 @@ def clear_series(out_dir) -> None:
         old.unlink()
 
 
-def read_series(out_dir) -> pd.DataFrame:
+def read_series(out_dir, columns=None) -> pd.DataFrame:
     """The per-step series of a coupled run (all complete chunks, also of a run that was killed).
 
     The same table as ``pd.read_parquet(out_dir / "series")``; also reads the earlier layout
-    (``series_NNNN.parquet`` in the run folder itself).
+    (``series_NNNN.parquet`` in the run folder itself). ``columns``: only these (None: all; a
+    day's whole series is millions of rows, :func:`iter_series` reads it a chunk at a time).
     """
-    files = series_chunks(out_dir)
-    if not files:
-        raise SumoError(f"{out_dir}: no series chunks ({SERIES_DIR}/part-*.parquet); run `ebussim simulate` into it first")
-    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+    return pd.concat(list(iter_series(out_dir, columns)), ignore_index=True)
 
 
 def iter_series(out_dir, columns=None):
