@@ -85,6 +85,8 @@ def main(argv=None):
         env["PYTHONPATH"] = os.pathsep.join(str(Path(p).resolve()) for p in env["PYTHONPATH"].split(os.pathsep) if p)
     if args.kernel:
         env["EBUSSIM_KERNEL"] = args.kernel
+    # As an installed package runs (pip compiles the bytecode at install): the warm-up writes it.
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     with tempfile.TemporaryDirectory(prefix="bench_cycle_") as tmp:
         tmp = Path(tmp)
         trace, dri, vt, vid, info = write_inputs(tmp, args.steps, args.dwell, args.vehicle)
