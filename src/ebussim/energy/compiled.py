@@ -1,18 +1,22 @@
-"""The compiled twin of the battery's SOC recursion (numba), the only loop in time of the kernel.
+"""The compiled twin of :func:`ebussim.energy.run_trace` (numba); the numpy kernel stays the reference.
 
-:func:`ebussim.energy.run_trace` evaluates everything elementwise over the whole trace at once
-except the SOC recursion, which has to step: each step's SOC is the last one's minus its
-current. In numpy that loop costs about 20 us a step whatever the fleet size (a one-bus day of
-65,149 steps about 1.3 s), so it is the whole cost of a single bus's day. :func:`soc_path` is
-that loop compiled with numba, doing the same operations in the same order as
-:func:`ebussim.energy.battery._limited_step` (the numpy twin, kept as the reference and the
-fallback); a test compares the two on cycles and random fleets, limits and SOC bounds included.
+Two compiled functions, both doing the numpy twin's operations in its order (so the same numbers;
+a test compares every output to 1e-9, and on the benchmark day they are the same bits):
 
-Which one runs is chosen by ``EBUSSIM_KERNEL`` (:func:`ebussim.energy.kernel.kernel_name`):
+* :func:`run_trace` (``_run_trace``): the whole kernel fused, demand (forces, drivetrain limits,
+  regeneration), battery and SOC in one pass per step and bus, writing the 25 output arrays once.
+  The numpy path makes about a hundred (T, N) temporaries and loops the SOC in Python; this is
+  4-7x faster on 100 buses and 15x on one (tools/bench_energy.py).
+* :func:`soc_path` (``_soc_path``): only the SOC recursion of
+  :func:`ebussim.energy.battery.battery_soc_path`, for fleets with an efficiency map (whose
+  bilinear lookup stays numpy).
+
+Which kernel runs is chosen by ``EBUSSIM_KERNEL`` (:func:`ebussim.energy.kernel.kernel_name`):
 ``compiled`` (the default when numba imports), or ``numpy``. The machine code is cached on disk
-(numba's ``cache=True``: ``__pycache__`` beside this file, or the user-wide cache directory
-where the installed package is read-only, or ``NUMBA_CACHE_DIR``), so only the first run on a
-machine pays the compile (measured by ``tools/bench_energy.py``).
+(numba's ``cache=True``: ``NUMBA_CACHE_DIR`` if set, else ``__pycache__`` beside this file, else
+the user-wide cache directory where the installed package is read-only), so only the first run on
+a machine pays the compile (about 5 s); every process still pays numba's import and the cache load
+(0.6-1.6 s measured), which is why a short one-bus trace runs numpy unless asked otherwise.
 
 A pure leaf: it imports numpy and numba only.
 """

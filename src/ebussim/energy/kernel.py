@@ -10,7 +10,9 @@ Two stages, both pure numpy:
 
 :func:`step` chains them for one step (the path a traffic simulation calls every step);
 :func:`run_trace` evaluates the first stage for a whole known trace at once and loops only
-the battery. A test checks that both give the same numbers.
+the battery. A test checks that both give the same numbers. :func:`run_trace` runs the compiled
+twin of this module (:mod:`ebussim.energy.compiled`, numba) when it is available, chosen by
+``EBUSSIM_KERNEL`` (:func:`kernel_name`); this numpy code is its reference.
 
 Time discretisation: a step goes from speed ``v0`` to ``v1`` in ``dt`` with constant
 acceleration ``a = (v1 - v0)/dt``. The inertial power uses the step-mean speed, so the kinetic
