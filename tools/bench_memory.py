@@ -15,7 +15,7 @@ read at once (``read_series`` + ``SeriesIndex`` + ``energy_closure``, what it di
 child that only imports the same modules as the floor. Peak RSS in MB (ru_maxrss is in KiB on
 Linux). One simulation at a time.
 
-Run: ``python tools/bench_memory.py [--ends 54000,none,189787] [--keep DIR]``
+Run: ``python tools/bench_memory.py [--ends 30000,54000,none,189787] [--keep DIR]``
 """
 
 from __future__ import annotations
@@ -93,9 +93,9 @@ def child(code, *args, env=None):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--ends", default="54000,none,189787",
-                    help="comma-separated end_s of the cases, 'none' = the scenario's end (default: 15:00, the whole "
-                         "day to 25:36, two days = begin + 48 h)")
+    ap.add_argument("--ends", default="30000,54000,none,189787",
+                    help="comma-separated end_s of the cases, 'none' = the scenario's end (default: 8:20, 15:00, the "
+                         "whole day, two days = begin + 48 h; the run stops when every bus is home)")
     ap.add_argument("--scenario", default=str(CAIRNS), help="scenario folder (default the Cairns example)")
     ap.add_argument("--keep", help="keep the run folders under this folder (default: a temporary one)")
     args = ap.parse_args(argv)
