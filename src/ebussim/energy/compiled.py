@@ -134,13 +134,20 @@ def _run_trace(v, dt, slope, headwind, aux, charger, factor, use_factor, soc_sta
     n_steps = v.shape[0] - 1
     n_buses = v.shape[1]
     soc = soc_start.copy()
+    # 1 where an input has a row per step / a column per bus, 0 where it is broadcast
+    dt_t, dt_b = int(dt.shape[0] > 1), int(dt.shape[1] > 1)
+    sl_t, sl_b = int(slope.shape[0] > 1), int(slope.shape[1] > 1)
+    w_t, w_b = int(headwind.shape[0] > 1), int(headwind.shape[1] > 1)
+    a_t, a_b = int(aux.shape[0] > 1), int(aux.shape[1] > 1)
+    c_t, c_b = int(charger.shape[0] > 1), int(charger.shape[1] > 1)
+    f_t, f_b = int(factor.shape[0] > 1), int(factor.shape[1] > 1)
     for t in range(n_steps):
         for b in range(n_buses):
-            dt_s = dt[t if dt.shape[0] > 1 else 0, b if dt.shape[1] > 1 else 0]
-            sl = slope[t if slope.shape[0] > 1 else 0, b if slope.shape[1] > 1 else 0]
-            wind = headwind[t if headwind.shape[0] > 1 else 0, b if headwind.shape[1] > 1 else 0]
-            aux_w = aux[t if aux.shape[0] > 1 else 0, b if aux.shape[1] > 1 else 0]
-            offer_w = charger[t if charger.shape[0] > 1 else 0, b if charger.shape[1] > 1 else 0]
+            dt_s = dt[t * dt_t, b * dt_b]
+            sl = slope[t * sl_t, b * sl_b]
+            wind = headwind[t * w_t, b * w_b]
+            aux_w = aux[t * a_t, b * a_b]
+            offer_w = charger[t * c_t, b * c_b]
             # --- demand (kernel.demand, forces.road_load, drivetrain.drive)
             v0 = v[t, b]
             v1 = v[t + 1, b]
@@ -190,7 +197,7 @@ def _run_trace(v, dt, slope, headwind, aux, charger, factor, use_factor, soc_sta
             ocv = lower_v[j] + step_v[j] * (x - i)
             half_ocv = ocv * 0.5
             if use_factor:
-                f = factor[t if factor.shape[0] > 1 else 0, b if factor.shape[1] > 1 else 0]
+                f = factor[t * f_t, b * f_b]
                 r = p[_R, b] * f
                 inv_r = p[_INV_R, b] / f
             else:
