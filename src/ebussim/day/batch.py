@@ -77,6 +77,17 @@ HEADLINE = ("revenue_kwh_per_km", "soc_min", "stranded", "day_unmet_kwh", "buses
             "overnight_kwh", "mean_delay_s", "trips", "trips_complete", "teleports")
 #: Columns that measure time, not the result (left out when two tables are compared).
 TIME_COLUMNS = ("wall_s", "start_utc", "end_utc")
+#: Columns that say where a job ran and how often it was run again after its worker was lost, not
+#: its result (left out with :data:`TIME_COLUMNS` when the tables of a pool and a cluster are compared).
+PLACE_COLUMNS = ("host", "retries")
+#: How many times a job whose worker was lost (killed, crashed, its machine gone) is run again on the
+#: process pool. Chosen: Dask's own bound, ``distributed.scheduler.allowed-failures`` (default 3),
+#: so a job gets the same number of tries on a pool and on a cluster.
+MAX_RETRIES = 3
+#: How long a job waits for an earlier, lost run of its folder to end (the lock of a Dask job process
+#: that stops in order, the SUMO child of a killed pool worker, which notices within 50 steps and
+#: flushes one chunk). Chosen: far beyond both (seconds), short enough to report a stuck process.
+WAIT_FOR_LOST_S = 120.0
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._=+-]*$")
 
 
@@ -164,25 +175,136 @@ def reusable(job: Job, folder) -> bool:
 # --- one job ------------------------------------------------------------------------------------
 
 
+def writers(folder) -> list:
+    """The other processes of this machine that hold a file under ``folder`` open for writing
+    (their pids; Linux's ``/proc``, elsewhere none are found). A reader (``tail -f sumo.log``) is
+    not one."""
+    root = os.path.realpath(folder)
+    me = os.getpid()
+    try:
+        procs = [d for d in os.listdir("/proc") if d.isdigit() and int(d) != me]
+    except OSError:
+        return []
+    found = []
+    for d in procs:
+        try:
+            fds = os.listdir(f"/proc/{d}/fd")
+        except OSError:  # gone, or another user's
+            continue
+        for fd in fds:
+            try:
+                target = os.readlink(f"/proc/{d}/fd/{fd}")
+                if not (target == root or target.startswith(root + os.sep)):
+                    continue
+                flags = next(int(line.split()[1], 8) for line in open(f"/proc/{d}/fdinfo/{fd}")
+                             if line.startswith("flags:"))
+            except (OSError, StopIteration, ValueError):
+                continue
+            if flags & (os.O_WRONLY | os.O_RDWR):
+                found.append(int(d))
+                break
+    return found
+
+
+def running_jobs(out_root) -> dict:
+    """The jobs of a batch under ``out_root`` whose day is running now, with the pid of the process
+    that runs it (a pool worker, or a Dask job's process, whose parent is its Dask worker): the
+    ``running`` markers that name a pid, once SUMO's own process has started (``sumo.log``)."""
+    from ebussim.runfolder import read_status
+
+    out = {}
+    for folder in sorted(Path(out_root).iterdir()) if Path(out_root).is_dir() else ():
+        st = read_status(folder) if folder.is_dir() else None
+        if st and st.get("status") == "running" and isinstance(st.get("pid"), int) and (folder / "sumo.log").exists():
+            out[folder.name] = st["pid"]
+    return out
+
+
+class _FolderLock:
+    """An exclusive ``flock`` on ``out_root/.locks/<name>.lock`` for as long as a job's process runs
+    its day: a lost run's process that is still stopping (a Dask job process whose worker died
+    gets SIGTERM, flushes and marks its folder ``stopped``) holds it, so the job's retry waits for
+    it instead of racing it. Released when the holder ends, however it ends. On a shared folder
+    of several machines it needs a file system with working locks (NFSv4 and most cluster file
+    systems have them)."""
+
+    def __init__(self, out: Path):
+        self.path = out.parent / ".locks" / f"{out.name}.lock"
+        self.fd = None
+
+    def acquire(self, timeout_s: float) -> bool:
+        import fcntl
+
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        deadline = time.monotonic() + timeout_s
+        while True:
+            try:
+                fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                return True
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    return False
+                time.sleep(0.1)
+
+    def release(self) -> None:
+        if self.fd is not None:
+            os.close(self.fd)  # closing drops the flock
+            self.fd = None
+
+
+def _wait_for_lost_run(out: Path, lock: _FolderLock, timeout_s: float = WAIT_FOR_LOST_S) -> str:
+    """Before a job claims its folder: take its lock, and when the folder still says ``running``
+    (a run lost with its worker) wait until no process of this machine writes into it any more (the
+    killed worker's SUMO child, re-parented, notices within 50 steps, flushes and ends). '' when
+    the folder is free, else the reason it is not."""
+    from ebussim.runfolder import read_status
+
+    if not lock.acquire(timeout_s):
+        return (f"another process of this job still holds its lock {lock.path} after {timeout_s:.0f} s; "
+                "stop it (or wait for it) and run the batch again")
+    if (read_status(out) or {}).get("status") != "running":
+        return ""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        pids = writers(out)
+        if not pids:
+            return ""
+        if time.monotonic() > deadline:
+            return (f"its folder {out} is still written by process(es) {', '.join(map(str, pids))} of a lost run "
+                    f"after {timeout_s:.0f} s; stop them and run the batch again")
+        time.sleep(0.2)
+
+
 def _run_job(job: Job, out: str) -> dict:
-    """Run one job's day into ``out`` (in whatever process this is); the outcome as a dict
-    (``status`` complete/stopped/failed, ``message``, ``wall_s``, the warnings it raised)."""
+    """Run one job's day into ``out`` (in whatever process this is), holding the job's lock and
+    after any lost run of its folder has ended (:func:`_wait_for_lost_run`); the outcome as a
+    dict (``status`` complete/stopped/failed, ``message``, ``wall_s``, ``host``, the warnings it raised)."""
+    import socket
+
     from ebussim.day.run import simulate_day
 
     t0 = time.perf_counter()
     status, message = "complete", ""
+    lock = _FolderLock(Path(out))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            simulate_day(job.scenario, out, job.config, overwrite=True, progress=False)
+            busy = _wait_for_lost_run(Path(out), lock)
+            if busy:
+                status, message = "failed", f"job {job.name}: {busy}"
+            else:
+                simulate_day(job.scenario, out, job.config, overwrite=True, progress=False)
         except RunStopped as e:
             status, message = "stopped", str(e)
         except (EbussimError, InternalError) as e:
             status, message = "failed", str(e)
         except Exception as e:  # a bug outside simulate_day's own handling: the row says so, the batch goes on
             status, message = "failed", f"{type(e).__name__}: {e}"
+        finally:
+            lock.release()
     return {"name": job.name, "status": status, "message": message, "wall_s": time.perf_counter() - t0,
-            "warnings": [str(w.message) for w in caught]}
+            "host": socket.gethostname(), "warnings": [str(w.message) for w in caught]}
 
 
 def _cancelled(job: Job) -> dict:
@@ -211,10 +333,19 @@ def _job_process_main():
     runs the job, writes its outcome pickled to ``result_path``."""
     from ebussim.runfolder import die_with_parent
 
-    die_with_parent()  # the Dask worker's task thread went away: stop (SIGTERM: the run is marked stopped)
+    # The Dask worker died (killed, crashed, its nanny restarted it): SIGTERM, so the day stops in
+    # order and marks its folder stopped while this process still holds the job's lock; the
+    # scheduler's retry on another worker waits for that lock (_run_job).
+    die_with_parent()
+    parent = int(os.environ.get("EBUSSIM_JOB_PARENT", "0"))
+    if parent and os.getppid() != parent:  # the worker died before the line above took effect
+        sys.exit(1)
     job, out, result_path = pickle.loads(sys.stdin.buffer.read())
     outcome = _run_job(job, out)
-    Path(result_path).write_bytes(pickle.dumps(outcome))
+    if not parent or os.getppid() == parent:
+        Path(result_path).write_bytes(pickle.dumps(outcome))
+    else:  # the worker is gone: nobody reads it, and nobody else would delete the file its task made
+        Path(result_path).unlink(missing_ok=True)
 
 
 def _dask_job(job: Job, out: str, stop_event: str, poll_s: float = 0.5) -> dict:
@@ -233,7 +364,8 @@ def _dask_job(job: Job, out: str, stop_event: str, poll_s: float = 0.5) -> dict:
         import ebussim
 
         here = str(Path(ebussim.__file__).resolve().parents[1])  # the process imports the ebussim this worker has
-        env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)}
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p),
+               "EBUSSIM_JOB_PARENT": str(os.getpid())}
         proc = subprocess.Popen([sys.executable, "-c", "from ebussim.day.batch import _job_process_main as m; m()"],
                                 stdin=subprocess.PIPE, env=env)
         proc.stdin.write(pickle.dumps((job, out, result_path)))
@@ -270,40 +402,155 @@ def _outcome(future, job: Job) -> dict:
 # --- where the jobs run --------------------------------------------------------------------------
 
 
-def _pool(jobs, out_root: Path, workers: int):
+def _began_since(folder: Path, since_utc: str) -> bool:
+    """True if the run in ``folder`` began at or after ``since_utc`` (its marker's ``start_utc``)."""
+    from ebussim.runfolder import read_status
+
+    start = (read_status(folder) or {}).get("start_utc")
+    try:
+        return start is not None and pd.Timestamp(start) >= pd.Timestamp(since_utc)
+    except ValueError:
+        return False
+
+
+def _pool(jobs, out_root: Path, workers: int, retries: dict, say, max_retries: int = MAX_RETRIES):
     """Outcomes as the jobs finish on a local spawn pool. When the caller is interrupted the
     queued jobs are cancelled, the workers get SIGTERM (a running day stops and marks its
-    folder ``stopped``) and are joined before the interrupt goes on."""
+    folder ``stopped``) and are joined before the interrupt goes on.
+
+    A worker that dies (killed, crashed) breaks the pool: every job it had not finished raises
+    ``BrokenProcessPool`` (the pool SIGTERMs its other workers, whose days stop in order). Those
+    jobs run again on a fresh pool, after the broken one is joined; a job whose run had begun
+    counts a retry in ``retries`` (name -> count), and one lost more than ``max_retries`` times
+    is a ``failed`` outcome. A job's retry waits for its lost run to end (:func:`_run_job`).
+    ``say(text)``: what the progress line tells about it."""
+    import concurrent.futures as cf
     import multiprocessing as mp
 
     from ebussim.runfolder import on_pool
 
-    # spawned workers take over the signals themselves and do not re-run a caller's script that lacks
-    # the __main__ guard; a stopping day gets the session's grace (20 s) to flush
-    yield from on_pool(_pool_job, [(j, str(out_root / j.name)) for j in jobs], lambda i, f: _outcome(f, jobs[i]),
-                       workers=workers, mp_context=mp.get_context("spawn"), join_s=30.0, guard_main=True)
+    todo = list(jobs)
+    while todo:
+        begun = pd.Timestamp.now(tz="UTC").floor("s").isoformat()  # the markers' resolution is 1 s
+        lost = []
+
+        def collect(i, f, todo=todo):
+            try:
+                return f.result()
+            except cf.process.BrokenProcessPool as e:
+                return {"name": todo[i].name, "status": "lost", "message": str(e)}
+            except Exception as e:
+                return _outcome(f, todo[i])
+
+        # spawned workers take over the signals themselves and do not re-run a caller's script that lacks
+        # the __main__ guard; a stopping day gets the session's grace (20 s) to flush
+        for o in on_pool(_pool_job, [(j, str(out_root / j.name)) for j in todo], collect,
+                         workers=min(workers, len(todo)), mp_context=mp.get_context("spawn"), join_s=30.0,
+                         guard_main=True):
+            if o["status"] == "lost":
+                lost.append(o["name"])
+            else:
+                yield o
+        if not lost:
+            return
+        by_name = {j.name: j for j in todo}
+        ran = [n for n in lost if _began_since(out_root / n, begun)]
+        for n in ran or lost:  # none had begun (a worker died at its start): all count, so the loop ends
+            retries[n] = retries.get(n, 0) + 1
+        todo = []
+        for n in lost:
+            if retries.get(n, 0) > max_retries:
+                yield {"name": n, "status": "failed", "wall_s": math.nan, "warnings": [],
+                       "message": f"its worker was lost {retries[n]} times (killed or crashed while running it); "
+                                  f"not run again (at most {max_retries} retries): see its folder's sumo.log"}
+            else:
+                todo.append(by_name[n])
+        if todo:
+            say(f"a worker was lost: {len(todo)} unfinished job(s) run again on a fresh pool "
+                f"({', '.join(n for n in ran if retries.get(n, 0) <= max_retries) or 'none had begun'} retried)")
 
 
-def _dask(jobs, out_root: Path, scheduler):
-    """Outcomes as the jobs finish on a Dask cluster; interrupted, the stop event is set: tasks
-    not begun return at once, running jobs get up to 60 s to mark their folders ``stopped``, then
-    whatever is left is cancelled."""
+def local_workers(scheduler, workers: int | None = None) -> int | None:
+    """The number of workers of a LocalCluster asked for by ``scheduler`` (``"local"``: ``workers``
+    or the machine's CPUs; ``"local:N"``: N), or None when ``scheduler`` asks for none."""
+    if not isinstance(scheduler, str) or not (scheduler == "local" or scheduler.startswith("local:")):
+        return None
+    if scheduler == "local":
+        return workers or os.cpu_count() or 1
+    n = scheduler[len("local:"):]
+    if not n.isdigit() or not 1 <= int(n) <= 256:
+        raise ParameterError(f"scheduler {scheduler!r}: give local:N with N workers from 1 to 256 (e.g. local:2), "
+                             "'local' for one per CPU, or a Dask scheduler address (tcp://host:8786)")
+    return int(n)
+
+
+def _retried(client, key) -> int:
+    """How many times the scheduler ran ``key`` again because the worker running it was lost (its
+    task's ``suspicious`` count, which ``allowed-failures`` bounds); 0 if the scheduler does not say."""
+
+    def count(dask_scheduler, key=key):  # a nested function: pickled by value, the scheduler need not have ebussim
+        ts = dask_scheduler.tasks.get(key)
+        return 0 if ts is None else int(ts.suspicious)
+
+    try:
+        return int(client.run_on_scheduler(count))
+    except Exception:  # an older scheduler, or it is gone: unknown, said as none
+        return 0
+
+
+def _dask(jobs, out_root: Path, scheduler, retries: dict, say, n_local: int | None = None):
+    """Outcomes as the jobs finish on a Dask cluster: the one at ``scheduler`` (an address or a
+    ``Client``), or, with ``n_local``, a ``distributed.LocalCluster`` of that many worker processes
+    (one thread each) started here and closed after. A worker lost while it ran a job (killed,
+    crashed) makes the scheduler run the job again elsewhere, up to its ``allowed-failures``; the
+    job's process dies with its worker and its retry waits for it (:func:`_job_process_main`);
+    ``retries`` gets each job's count. Interrupted, the stop event is set: tasks not begun return
+    at once, running jobs get up to 60 s to mark their folders ``stopped``, then whatever is left is
+    cancelled."""
     from dask.distributed import Client, Event, as_completed, wait
 
-    if isinstance(scheduler, Client):
+    cluster = None
+    if n_local is not None:
+        import logging
+
+        from distributed import LocalCluster
+
+        from ebussim.runfolder import main_not_rerun
+
+        # spawned worker processes (also the nanny's restart of a lost one) must not re-run a caller's
+        # script that lacks the __main__ guard: __main__ stays hidden while the cluster lives
+        guard = main_not_rerun()
+        guard.__enter__()
+        try:
+            cluster = LocalCluster(n_workers=n_local, threads_per_worker=1, processes=True, dashboard_address=None,
+                                   silence_logs=logging.CRITICAL)  # its lost-worker logs: said by the batch instead
+            client = Client(cluster)
+        except BaseException:
+            if cluster is not None:
+                cluster.close()
+            guard.__exit__(None, None, None)
+            raise
+        say(f"started a Dask LocalCluster of {n_local} worker processes ({cluster.scheduler_address}); "
+            "it is closed after the batch")
+    elif isinstance(scheduler, Client):
         client = scheduler
     else:
         try:
             client = Client(scheduler)
         except (OSError, TimeoutError, ValueError) as e:
             raise ParameterError(f"scheduler {scheduler!r}: cannot connect ({e}); give the address of a running Dask "
-                                 "scheduler (tcp://host:8786) or a distributed.Client") from None
+                                 "scheduler (tcp://host:8786), local:N for a LocalCluster of N workers, or a "
+                                 "distributed.Client") from None
     stop = Event(f"ebussim-batch-stop-{uuid.uuid4().hex}", client=client)
     futs = []
     try:
         futs = {client.submit(_dask_job, j, str(out_root / j.name), stop.name, pure=False,
                               key=f"ebussim-job-{j.name}-{uuid.uuid4().hex[:8]}"): j for j in jobs}
         for f in as_completed(list(futs)):
+            n = _retried(client, f.key)
+            if n:
+                retries[futs[f].name] = n
+                say(f"job {futs[f].name} ran again after its worker was lost ({n} time(s))")
             yield _outcome(f, futs[f])
     except BaseException:
         try:
@@ -315,7 +562,11 @@ def _dask(jobs, out_root: Path, scheduler):
             pass
         raise
     finally:
-        if not isinstance(scheduler, Client):
+        if cluster is not None:
+            client.close()
+            cluster.close()
+            guard.__exit__(None, None, None)
+        elif not isinstance(scheduler, Client):
             client.close()
 
 
@@ -369,18 +620,20 @@ def _cell(v):
     return json.dumps(v, sort_keys=True)
 
 
-def batch_table(jobs, out_root, reused=(), outcomes=None) -> pd.DataFrame:
+def batch_table(jobs, out_root, reused=(), outcomes=None, retries=None) -> pd.DataFrame:
     """One row per job (in order) from its run folder: name, the varying config fields, status,
     reused, the headline numbers of ``summary.json`` (NaN where the run is not complete), the
-    run's message, start and end time (UTC) and wall time (the outcome's, where this batch ran
-    the job, else from the marker's times). A job refused before it made a run folder (a
-    missing scenario) has its outcome's status and message."""
+    run's message, start and end time (UTC), wall time (the outcome's, where this batch ran
+    the job, else from the marker's times), the host that ran it (this batch's runs) and its
+    ``retries`` (times it was run again after its worker was lost). A job refused before it made
+    a run folder (a missing scenario) has its outcome's status and message."""
     from ebussim.runfolder import read_status
 
     jobs = list(jobs)
     out_root = Path(out_root)
     fields = varying_fields(jobs)
     outcomes = outcomes or {}
+    retries = retries or {}
     rows = []
     for j in jobs:
         folder = out_root / j.name
@@ -405,6 +658,8 @@ def batch_table(jobs, out_root, reused=(), outcomes=None) -> pd.DataFrame:
         if w is None and row["start_utc"] and row["end_utc"]:
             w = (pd.Timestamp(row["end_utc"]) - pd.Timestamp(row["start_utc"])).total_seconds()
         row["wall_s"] = math.nan if w is None else float(w)
+        row["host"] = o.get("host")
+        row["retries"] = int(retries.get(j.name, 0))
         rows.append(row)
     t = pd.DataFrame(rows)
     for k in fields:  # a field given as a number in one job and a word in another (traffic): all as text
@@ -423,6 +678,13 @@ def run_many(jobs, out_root, *, workers: int | None = None, scheduler=None, prog
         run; 1: one after the other in this process).
     scheduler : a Dask scheduler address (``"tcp://host:8786"``) or a ``distributed.Client``;
         then the jobs run on that cluster (``out_root`` must be a folder its workers share).
+        ``"local:N"``: a Dask ``LocalCluster`` of N worker processes started for the batch and
+        closed after (``"local"``: ``workers`` or one per CPU).
+
+    A job whose worker is lost (killed, crashed) is run again: on a pool, on a fresh pool, at most
+    :data:`MAX_RETRIES` times; on Dask, by the scheduler, at most its ``allowed-failures``. The
+    progress line and a warning say so, and the table's ``retries`` column counts it. A job that
+    fails by itself (bad input) is a ``failed`` row and is not run again.
     progress : one progress line (``ebussim: batch | done/total | ...``) on stderr.
 
     Writes ``out_root/runs.parquet`` and ``runs.csv`` (also after a stop, with the runs so far)
@@ -436,27 +698,33 @@ def run_many(jobs, out_root, *, workers: int | None = None, scheduler=None, prog
     out_root = _check_root(out_root)
     if workers is not None and not (isinstance(workers, int) and not isinstance(workers, bool) and workers >= 1):
         raise ParameterError(f"workers = {workers!r}: give a whole number of processes >= 1")
+    n_local = local_workers(scheduler, workers)
     t0 = time.perf_counter()
     reused = [j.name for j in jobs if reusable(j, out_root / j.name)]
     todo = [j for j in jobs if j.name not in reused]
     ran, simulated, failed = {}, [], []  # ran: the outcome of each job run now
+    retries: dict = {}  # name -> times run again after its worker was lost
     n_workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
-    where = ("Dask" if scheduler is not None else "this process" if n_workers == 1 else f"{n_workers} processes")
+    where = (f"a Dask LocalCluster of {n_local}" if n_local is not None else "Dask" if scheduler is not None
+             else "this process" if n_workers == 1 else f"{n_workers} processes")
     bar = Progress("batch", total=len(jobs), note=f"{len(reused)} reused, {len(todo)} to run" + (f" on {where}" if todo else ""),
                    quiet=not progress)
     bar.start()
     done = len(reused)
     bar.update(done)
+
+    def say(text):  # a lost worker, a started cluster: on the progress line (the retries: a warning at the end)
+        bar.update(done, note=text)
     try:
         with stop_signals():
             if not todo:
                 outcomes = iter(())
             elif scheduler is not None:
-                outcomes = _dask(todo, out_root, scheduler)
+                outcomes = _dask(todo, out_root, scheduler, retries, say, n_local)
             elif n_workers == 1:
                 outcomes = (_run_job(j, str(out_root / j.name)) for j in todo)
             else:
-                outcomes = _pool(todo, out_root, n_workers)
+                outcomes = _pool(todo, out_root, n_workers, retries, say)
             try:
                 for o in outcomes:
                     ran[o["name"]] = o
@@ -469,14 +737,15 @@ def run_many(jobs, out_root, *, workers: int | None = None, scheduler=None, prog
                     else:
                         failed.append(o["name"])
                     done += 1
-                    bar.update(done, note=f"{len(reused)} reused, {len(simulated)} simulated, {len(failed)} failed")
+                    again = f", {len(retries)} retried after a lost worker" if retries else ""
+                    bar.update(done, note=f"{len(reused)} reused, {len(simulated)} simulated, {len(failed)} failed{again}")
             finally:
                 close = getattr(outcomes, "close", None)
                 if close is not None:
                     close()  # an interrupt between two jobs stops the pool here, not at garbage collection
     except KeyboardInterrupt:
         bar.close(None)
-        table = batch_table(jobs, out_root, reused, ran)
+        table = batch_table(jobs, out_root, reused, ran, retries)
         _write_table(table, out_root)
         n_complete = int((table["status"] == "complete").sum())
         raise RunStopped(f"batch stopped: {n_complete} of {len(jobs)} runs complete in {out_root} "
@@ -486,9 +755,14 @@ def run_many(jobs, out_root, *, workers: int | None = None, scheduler=None, prog
         bar.close(None)
         raise
     bar.close()
-    table = batch_table(jobs, out_root, reused, ran)
+    table = batch_table(jobs, out_root, reused, ran, retries)
     _write_table(table, out_root)
     order = {j.name: i for i, j in enumerate(jobs)}
+    if retries:
+        warnings.warn(f"{len(retries)} of {len(jobs)} jobs were run again after their worker was lost "
+                      f"({', '.join(f'{n} {k}x' for n, k in sorted(retries.items(), key=lambda x: order[x[0]]))}); "
+                      f"their rows are the retries' results (the retries column of {out_root / TABLE})",
+                      stacklevel=2)
     simulated.sort(key=order.get)
     failed.sort(key=order.get)
     if failed:
@@ -505,5 +779,6 @@ def _write_table(table: pd.DataFrame, out_root: Path) -> None:
     table.to_csv(out_root / "runs.csv", index=False)
 
 
-__all__ = ["Job", "BatchResult", "run_many", "batch_table", "reusable", "varying_fields", "HEADLINE", "TABLE",
-           "TIME_COLUMNS"]
+__all__ = ["Job", "BatchResult", "run_many", "batch_table", "reusable", "varying_fields", "local_workers", "writers",
+           "running_jobs",
+           "HEADLINE", "TABLE", "TIME_COLUMNS", "PLACE_COLUMNS", "MAX_RETRIES"]
