@@ -215,6 +215,10 @@ def _check_osm(path) -> None:
 _SCHEDULER = re.compile(r"^([a-z][a-z0-9+]*://)?(\[[0-9a-fA-F:.]+\]|[^\s:/\[\]]+):\d{1,5}$")
 
 
+#: A Dask LocalCluster started for the runs (ebussim.day.batch.local_workers checks N): local or local:N.
+_LOCAL_CLUSTER = re.compile(r"^local(:\d+)?$")
+
+
 #: A scenario's file name stem: it names files inside --out, so no folders and no leading dot.
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
@@ -868,8 +872,9 @@ def cmd_run(args) -> int:
         set_quiet(True)  # the build's phases too, not only the simulation's
     spec = RunSpec.from_toml(args.scenario)
     _check_out_folder("--out", args.out)
-    if args.scheduler and not _SCHEDULER.match(args.scheduler):
-        raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address, e.g. tcp://host:8786")
+    if args.scheduler and not (_SCHEDULER.match(args.scheduler) or _LOCAL_CLUSTER.match(args.scheduler)):
+        raise ParameterError(f"--scheduler {args.scheduler!r}: give a Dask scheduler address, e.g. tcp://host:8786, "
+                             "or local:N for a LocalCluster of N workers started for the sweep")
     r = run(spec, args.out, overwrite=args.overwrite, workers=args.workers, scheduler=args.scheduler,
             progress=not args.quiet, notify=print)
     _print_run(r)
@@ -882,7 +887,9 @@ def _print_run(r) -> None:
         b = r.batch
         t = r.summary
         cols = [c for c in t.columns if c not in ("message", "start_utc", "end_utc", "wall_s", "trips", "trips_complete",
-                                                    "teleports", "buses_with_unmet", "overnight_kwh", "mean_delay_s")]
+                                                    "teleports", "buses_with_unmet", "overnight_kwh", "mean_delay_s",
+                                                    "host")
+                and not (c == "retries" and not t[c].any())]  # retries shown when a lost worker made one
         print(t[cols].to_string(index=False, float_format=lambda x: f"{x:.3f}"))
         print(f"\n{len(t)} runs: {len(b.simulated)} simulated, {len(b.reused)} reused, {len(b.failed)} failed, in "
               f"{b.wall_s:.1f} s; table -> {r.folder / 'runs.parquet'} (and runs.csv); each run's folder has its "
@@ -1244,7 +1251,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "first (a sweep reuses its unchanged runs and runs the rest again without it)")
     ru.add_argument("--workers", type=_number(1, 256, integer=True), default=None,
                     help="a sweep's local worker processes (default: one per CPU)")
-    ru.add_argument("--scheduler", help="a sweep's runs on a Dask cluster: the scheduler's address (tcp://host:8786)")
+    ru.add_argument("--scheduler", help="a sweep's runs on a Dask cluster: the scheduler's address (tcp://host:8786), "
+                    "or local:N for a LocalCluster of N worker processes started for the sweep and closed after")
     ru.add_argument("--quiet", action="store_true", help="no progress bar")
     ru.set_defaults(func=cmd_run)
 

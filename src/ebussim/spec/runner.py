@@ -97,8 +97,9 @@ def run(spec, out, *, overwrite: bool = False, workers: int | None = None, sched
 
     overwrite : a single run's ``out`` may hold an earlier run (cleared first). A sweep's ``out``
         holds its runs: an unchanged run is reused, a changed or unfinished one run again.
-    workers, scheduler : a sweep's process pool size, or a Dask scheduler address / Client
-        (:func:`~ebussim.day.batch.run_many`).
+    workers, scheduler : a sweep's process pool size, or a Dask scheduler address / Client, or
+        ``"local:N"`` for a LocalCluster of N workers started for the sweep
+        (:func:`~ebussim.day.batch.run_many`; a lost worker's run is run again there).
     build_cache : where GTFS builds are kept (default :func:`~ebussim.spec.build_cache.cache_root`).
     notify : called with a line of text for what the caller should hear at once (a build made or
         reused, with its hash and build time); the command line prints it.
