@@ -24,7 +24,9 @@ have children):
   ``concurrent.futures.ProcessPoolExecutor`` with a spawn context. Its workers are not daemonic
   (since Python 3.9; checked by ``tests/test_batch.py``), so ``simulate_day`` runs in the worker
   as it does in a script, its own child included.
-* Dask (``scheduler``: an address or a ``distributed.Client``): Dask's workers are daemonic by
+* Dask (``scheduler``: an address, a ``distributed.Client``, or ``"local:N"``: a
+  ``distributed.LocalCluster`` of N worker processes started for the batch and closed after,
+  with ``__main__`` hidden while it lives, so a script needs no guard): Dask's workers are daemonic by
   default, and a cluster given by address may be configured either way. Each job's task therefore
   runs the day in a fresh Python process started with :mod:`subprocess` (not multiprocessing,
   so the daemon rule does not apply), which then starts the libsumo child as usual. Chosen over
@@ -44,7 +46,20 @@ job process), so each running day flushes and marks its folder ``stopped``; fini
 call resumes.
 
 A job that fails (bad input, or a bug: the folder's ``error.log``) is a ``failed`` row with its
-message; the other jobs go on, and a warning names the failed ones.
+message; the other jobs go on, and a warning names the failed ones. It is not run again.
+
+Lost workers: a worker that dies (killed, crashed) does not lose its jobs. On the pool it breaks
+the pool (``BrokenProcessPool``; the pool SIGTERMs its other workers, whose days stop in order):
+the jobs not finished run again on a fresh pool, at most :data:`MAX_RETRIES` times each. On Dask
+the scheduler runs the task again elsewhere, up to its ``allowed-failures``. The progress line
+and a warning say so; the table's ``retries`` counts the times (on Dask the scheduler's
+``suspicious`` count, which also counts a task only queued on the lost worker). A retry never
+races the lost run: a Dask job's process dies with its worker (``PR_SET_PDEATHSIG``, SIGTERM:
+its day stops in order and marks its folder ``stopped``) while holding the job's lock
+(``out_root/.locks/<name>.lock``); every job takes that lock first and, when its folder still
+says ``running``, waits until no process of this machine writes into it (:func:`writers`: the
+SUMO child of a killed pool worker, which notices within 50 steps and ends), at most
+:data:`WAIT_FOR_LOST_S`, then fails saying which process holds it.
 """
 
 from __future__ import annotations
