@@ -92,6 +92,26 @@ class Killer(threading.Thread):
                 return
 
 
+def import_once(scenario, config: DayConfig):
+    """A SUMO scenario ebussim did not build is imported once here, before the runs (each run
+    would import it through the build cache, and two imports finishing at once replace each
+    other's cache entry under a running day). Nothing to do for ebussim's own scenario folders,
+    or where this ebussim has no importer."""
+    try:
+        from ebussim.schedule.foreign import cached_import
+    except ImportError:
+        return None
+    from ebussim.schedule.folder import read_scenario
+
+    scen = read_scenario(scenario)
+    if "trips" not in scen.absent_tables:
+        return None
+    info = cached_import(scen.sumocfg, config.import_config())
+    print(f"cluster_check: imported {scen.sumocfg} once ({'reused' if info.reused else 'new'}: {info.folder})",
+          file=sys.stderr)
+    return info
+
+
 def batch(jobs, root: Path, *, workers: int, dask: bool, kill_after_s: float | None):
     killer = Killer(root, kill_after_s, dask) if kill_after_s is not None else None
     if killer:
@@ -127,6 +147,11 @@ def main(argv=None) -> int:
     except TypeError as e:
         print(f"cluster_check: --config-keys: {e}", file=sys.stderr)
         return 2
+    except EbussimError as e:
+        print(f"cluster_check: {e}", file=sys.stderr)
+        return 2
+    try:
+        import_once(args.scenario, jobs[0].config)
     except EbussimError as e:
         print(f"cluster_check: {e}", file=sys.stderr)
         return 2
