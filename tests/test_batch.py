@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from ebussim.day import DayConfig
-from ebussim.day.batch import HEADLINE, TABLE, TIME_COLUMNS, Job, run_many
+from ebussim.day.batch import HEADLINE, PLACE_COLUMNS, TABLE, TIME_COLUMNS, Job, run_many
 from ebussim.errors import ParameterError
 from ebussim.report.batch_figures import write_batch_figures
 
@@ -34,7 +34,8 @@ def eight_jobs():
 
 
 def results_only(table: pd.DataFrame) -> pd.DataFrame:
-    return table.drop(columns=list(TIME_COLUMNS)).reset_index(drop=True)
+    """Without when and where a run ran (a reused row has no host: this batch did not run it)."""
+    return table.drop(columns=[*TIME_COLUMNS, *PLACE_COLUMNS]).reset_index(drop=True)
 
 
 def start_times(root: Path, names) -> dict:

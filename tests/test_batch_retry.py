@@ -148,3 +148,11 @@ def test_a_job_waits_for_the_lock_of_a_lost_run_and_says_when_it_cannot(tmp_path
         assert _wait_for_lost_run(out, mine, timeout_s=0.5) == ""  # free now (and no folder: nothing to wait for)
     finally:
         mine.release()
+
+
+def test_the_place_columns_are_no_parameter_of_the_batch_figures():
+    from ebussim.report.batch_figures import numeric_parameters
+
+    t = pd.DataFrame({"name": ["a", "b"], "ambient_c": [0.0, 20.0], "status": ["complete"] * 2, "wall_s": [1.0, 2.0],
+                      "host": ["h", "h"], "retries": [0, 1]})
+    assert numeric_parameters(t) == ["ambient_c"]  # a figure per swept value, none of retries

@@ -14,8 +14,9 @@ from pathlib import Path
 
 import pandas as pd
 
-#: Table columns that are results or bookkeeping, never a varying parameter.
-_NOT_PARAMETERS = {"name", "status", "reused", "message", "start_utc", "end_utc", "wall_s"}
+#: Table columns that are results or bookkeeping (when, where and how often a run ran: the batch's
+#: TIME_COLUMNS and PLACE_COLUMNS), never a varying parameter.
+_NOT_PARAMETERS = {"name", "status", "reused", "message", "start_utc", "end_utc", "wall_s", "host", "retries"}
 
 
 def numeric_parameters(table: pd.DataFrame) -> list:
