@@ -211,8 +211,8 @@ def writers(folder) -> list:
                 target = os.readlink(f"/proc/{d}/fd/{fd}")
                 if not (target == root or target.startswith(root + os.sep)):
                     continue
-                flags = next(int(line.split()[1], 8) for line in open(f"/proc/{d}/fdinfo/{fd}")
-                             if line.startswith("flags:"))
+                with open(f"/proc/{d}/fdinfo/{fd}") as info:
+                    flags = next(int(line.split()[1], 8) for line in info if line.startswith("flags:"))
             except (OSError, StopIteration, ValueError):
                 continue
             if flags & (os.O_WRONLY | os.O_RDWR):
