@@ -522,40 +522,43 @@ def _dask(jobs, out_root: Path, scheduler, retries: dict, say, n_local: int | No
     ``retries`` gets each job's count. Interrupted, the stop event is set: tasks not begun return
     at once, running jobs get up to 60 s to mark their folders ``stopped``, then whatever is left is
     cancelled."""
-    from dask.distributed import Client, Event, as_completed, wait
+    import contextlib
 
-    cluster = None
-    if n_local is not None:
-        import logging
+    from dask.distributed import Client
 
-        from distributed import LocalCluster
+    with contextlib.ExitStack() as stack:  # closed last: the client, then the cluster, then __main__ back
+        if n_local is not None:
+            import logging
 
-        from ebussim.runfolder import main_not_rerun
+            from distributed import LocalCluster
 
-        # spawned worker processes (also the nanny's restart of a lost one) must not re-run a caller's
-        # script that lacks the __main__ guard: __main__ stays hidden while the cluster lives
-        guard = main_not_rerun()
-        guard.__enter__()
-        try:
-            cluster = LocalCluster(n_workers=n_local, threads_per_worker=1, processes=True, dashboard_address=None,
-                                   silence_logs=logging.CRITICAL)  # its lost-worker logs: said by the batch instead
-            client = Client(cluster)
-        except BaseException:
-            if cluster is not None:
-                cluster.close()
-            guard.__exit__(None, None, None)
-            raise
-        say(f"started a Dask LocalCluster of {n_local} worker processes ({cluster.scheduler_address}); "
-            "it is closed after the batch")
-    elif isinstance(scheduler, Client):
-        client = scheduler
-    else:
-        try:
-            client = Client(scheduler)
-        except (OSError, TimeoutError, ValueError) as e:
-            raise ParameterError(f"scheduler {scheduler!r}: cannot connect ({e}); give the address of a running Dask "
-                                 "scheduler (tcp://host:8786), local:N for a LocalCluster of N workers, or a "
-                                 "distributed.Client") from None
+            from ebussim.runfolder import main_not_rerun
+
+            # spawned worker processes (also the nanny's restart of a lost one) must not re-run a caller's
+            # script that lacks the __main__ guard: __main__ stays hidden while the cluster lives
+            stack.enter_context(main_not_rerun())
+            cluster = stack.enter_context(LocalCluster(
+                n_workers=n_local, threads_per_worker=1, processes=True, dashboard_address=None,
+                silence_logs=logging.CRITICAL))  # its lost-worker logs: said by the batch instead
+            client = stack.enter_context(Client(cluster))
+            say(f"started a Dask LocalCluster of {n_local} worker processes ({cluster.scheduler_address}); "
+                "it is closed after the batch")
+        elif isinstance(scheduler, Client):
+            client = scheduler
+        else:
+            try:
+                client = stack.enter_context(Client(scheduler))
+            except (OSError, TimeoutError, ValueError) as e:
+                raise ParameterError(f"scheduler {scheduler!r}: cannot connect ({e}); give the address of a running "
+                                     "Dask scheduler (tcp://host:8786), local:N for a LocalCluster of N workers, or "
+                                     "a distributed.Client") from None
+        yield from _on_client(client, jobs, out_root, retries, say)
+
+
+def _on_client(client, jobs, out_root: Path, retries: dict, say):
+    """:func:`_dask`'s outcomes on a connected client."""
+    from dask.distributed import Event, as_completed, wait
+
     stop = Event(f"ebussim-batch-stop-{uuid.uuid4().hex}", client=client)
     futs = []
     try:
@@ -576,13 +579,6 @@ def _dask(jobs, out_root: Path, scheduler, retries: dict, say, n_local: int | No
         except Exception:  # the cluster is gone: nothing left to stop there
             pass
         raise
-    finally:
-        if cluster is not None:
-            client.close()
-            cluster.close()
-            guard.__exit__(None, None, None)
-        elif not isinstance(scheduler, Client):
-            client.close()
 
 
 # --- the batch ------------------------------------------------------------------------------------
