@@ -85,7 +85,7 @@ SLOW = {
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
-    "test_batch_retry.py": {"test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree"},  # 67 s at load 7 (pool and a LocalCluster, a worker killed in each)
+    "test_batch_retry.py": {"test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree"},  # 46-67 s at load 5-7 (pool and a LocalCluster, a worker killed in each)
     "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
                             "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10-30 s (2 days)
                             "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",  # ~30 s (2 rounds)

@@ -31,7 +31,7 @@ AMBIENT_C = (-10.0, 20.0, 35.0)
 
 def jobs(tmp_path):
     good = [Job(f"t{a:+g}", SCENARIO, DayConfig(vehicle_id="byd_k9", ambient_c=a)) for a in AMBIENT_C]
-    return good + [Job("bad", tmp_path / "no_such_scenario")]  # fails by itself: never retried
+    return [Job("bad", tmp_path / "no_such_scenario"), *good]  # fails by itself: its failure is not retried
 
 
 def _state(pid: int) -> str | None:
@@ -92,10 +92,12 @@ def test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree(tmp
     good = [f"t{a:+g}" for a in AMBIENT_C]
     for r, job, w in ((pool, p_job, p_warn), (dask, d_job, d_warn)):
         t = r.table.set_index("name")
-        assert r.simulated == good and r.failed == ["bad"]
+        assert r.simulated == good and r.failed == ["bad"] and list(t.index) == ["bad", *good]
         assert (t.loc[good, "status"] == "complete").all() and t.loc["bad", "status"] == "failed"
         assert t.loc[job, "retries"] >= 1  # the killed job was run again, and its row is the retry's
-        assert t.loc["bad", "retries"] == 0  # bad input is not retried
+        # bad input is not run again for failing; on Dask the scheduler's count would take one
+        # if the task happened to be queued on the lost worker
+        assert t.loc["bad", "retries"] <= (1 if r is dask else 0)
         assert t["retries"].max() <= MAX_RETRIES
         assert any("run again after their worker was lost" in m for m in w)
         assert not running_jobs(r.out_root)
