@@ -260,7 +260,7 @@ class _FolderLock:
             except BlockingIOError:
                 if time.monotonic() > deadline:
                     return False
-                time.sleep(0.1)
+                time.sleep(0.1)  # chosen: a lost run stops in seconds; ten looks a second cost nothing
 
     def release(self) -> None:
         if self.fd is not None:
@@ -288,7 +288,7 @@ def _wait_for_lost_run(out: Path, lock: _FolderLock, timeout_s: float = WAIT_FOR
         if time.monotonic() > deadline:
             return (f"its folder {out} is still written by process(es) {', '.join(map(str, pids))} of a lost run "
                     f"after {timeout_s:.0f} s; stop them and run the batch again")
-        time.sleep(0.2)
+        time.sleep(0.2)  # chosen: a scan of /proc takes milliseconds; five a second
 
 
 def _run_job(job: Job, out: str) -> dict:
