@@ -32,6 +32,7 @@ SUMO_USES = {
     "test_batch.py": {"test_pool_and_dask_give_the_same_table", "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",
                       "test_a_failing_job_is_a_row_and_the_others_run", "test_a_stopped_batch_keeps_its_finished_runs_and_resumes",
                       "test_a_dask_job_stops_when_the_batch_stops"},
+    "test_batch_retry.py": {"test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree"},
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
@@ -73,6 +74,8 @@ SUMO_USES = {
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early", "test_the_limit_driver_is_todays_sumo"},
     "test_foreign_scenario.py": {"test_sumo_runs_the_imported_folder_as_it_runs_the_source",
                                  "test_a_battery_carries_across_two_chained_trips"},
+    "test_city_examples.py": {"test_a_broken_route_is_reconnected_through_its_known_edges",  # duarouter
+                              "test_a_short_libsumo_run_completes_bus_trips"},
 }
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
@@ -84,6 +87,7 @@ SLOW = {
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
+    "test_batch_retry.py": {"test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree"},  # 46-67 s at load 5-7 (pool and a LocalCluster, a worker killed in each)
     "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
                             "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10-30 s (2 days)
                             "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",  # ~30 s (2 rounds)
@@ -128,6 +132,9 @@ SLOW = {
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},  # 7 s (two builds, two one-bus days)
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
+    "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 2.1 s (the import)
+                              "test_most_imports_960_trips_into_80_buses",  # 3.7 s (the import)
+                              "test_a_short_libsumo_run_completes_bus_trips"},  # 12-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.
