@@ -206,6 +206,32 @@ def test_an_import_is_cached_by_its_inputs(tmp_path):
     assert not changed.reused and changed.key != first.key
 
 
+def test_two_processes_importing_the_same_key_keep_one_import(tmp_path, monkeypatch):
+    """Two runs of one foreign scenario importing at once (a sweep's jobs): the second to finish
+    finds the first's entry renamed into place (its own rename fails) and uses it, no error."""
+    import ebussim.schedule.foreign as foreign
+
+    cfg = ImportConfig(line_pattern=r"bus_(\d+)_")
+    real_replace = foreign.os.replace
+    raced = []
+
+    def replace(src, dst):
+        if not raced and Path(dst).name.startswith("import-"):  # the other process finishes its import of the same key just before this one renames
+            raced.append(True)
+            monkeypatch.setattr(foreign.os, "replace", real_replace)
+            other = tmp_path / "other"
+            foreign.import_scenario(DATA / "pertrip.sumocfg", other, config=cfg)
+            (other / "cache.json").write_text((Path(src) / "cache.json").read_text())
+            real_replace(other, dst)
+        return real_replace(src, dst)
+
+    monkeypatch.setattr(foreign.os, "replace", replace)
+    info = cached_import(DATA / "pertrip.sumocfg", cfg, root=tmp_path / "cache")
+    assert raced and not info.reused
+    assert read_scenario(info.folder).trips["bus"].nunique() == 2
+    assert [p.name for p in (tmp_path / "cache").iterdir()] == [info.folder.name]  # its own copy removed
+
+
 def test_simulate_day_refuses_import_options_on_a_built_folder(tmp_path):
     from ebussim.day import simulate_day
 

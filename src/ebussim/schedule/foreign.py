@@ -902,16 +902,23 @@ def cached_import(sumocfg, config: ImportConfig, *, root=None) -> ImportInfo:
         (tmp / "cache.json").write_text(json.dumps({"key": key, "inputs": inputs, "source": str(Path(cfg_path).resolve()),
                                                     "built_s": round(built_s, 3),
                                                     "built_utc": datetime.now(timezone.utc).isoformat(timespec="seconds")}, indent=1))
-        if entry.exists():  # an incomplete leftover, or another process's import of the same key (keep that one)
+        def complete() -> bool:  # the entry holds a finished import of this key (written whole, then renamed)
             try:
-                done = json.loads(rec_path.read_text()).get("key") == key
+                return json.loads(rec_path.read_text()).get("key") == key
             except (OSError, ValueError):
-                done = False
-            if done:
+                return False
+
+        if entry.exists():  # an incomplete leftover, or another process's import of the same key (keep that one)
+            if complete():
                 shutil.rmtree(tmp)
                 return ImportInfo(entry, key, False, built_s, str(cfg_path))
-            shutil.rmtree(entry)
-        os.replace(tmp, entry)
+            shutil.rmtree(entry, ignore_errors=True)
+        try:
+            os.replace(tmp, entry)
+        except OSError:  # another process renamed its import of the same key into place first: keep that one
+            if not complete():
+                raise
+            shutil.rmtree(tmp, ignore_errors=True)
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)
