@@ -62,3 +62,81 @@ def test_traffic_levels_names_numbers_and_text():
     assert traffic_level("450") == 450.0 and traffic_level(200) == 200.0
     with pytest.raises(ParameterError, match="traffic = 'medium': give none, light, heavy or a number"):
         traffic_level("medium")
+
+
+# --- capacity-sized levels ---------------------------------------------------------------------
+
+
+class _Link:
+    """A stand-in for a sumolib Connection: what the link-share rule reads."""
+
+    def __init__(self, state="M", tls="", index=-1):
+        self.state, self.tls, self.index = state, tls, index
+
+    def getTLSID(self):
+        return self.tls
+
+    def getTLLinkIndex(self):
+        return self.index
+
+    def getState(self):
+        return self.state
+
+
+def test_a_link_may_go_for_its_green_share_or_its_priority():
+    from ebussim.schedule import traffic as t
+
+    phases = {"j": (60.0, [(27.0, "Gg"), (3.0, "yy"), (30.0, "rr")])}  # 60 s cycle, 27 s green
+    assert t._link_share(_Link(tls="j", index=0), phases) == pytest.approx(27 / 60)
+    assert t._link_share(_Link(tls="j", index=1), phases) == pytest.approx(27 / 60 * t.PERMISSIVE_GREEN_SHARE)
+    assert t._link_share(_Link("M"), phases) == 1.0
+    assert t._link_share(_Link("m"), phases) == t.MINOR_LINK_SHARE
+    assert t._link_share(_Link("s"), phases) == t.STOP_LINK_SHARE
+
+
+def test_an_edge_serves_its_movements_at_their_flow_weighted_harmonic_mean():
+    from ebussim.schedule.traffic import SATURATION_FLOW_VPH_PER_LANE as S, edge_capacities
+
+    shares = {"a": (1, {"b": 1.0, "c": 0.25}), "d": (2, {}), "b": (1, {"x": 0.5})}
+    turns = {"_by_edge": {"a": {"b": 100.0, "c": 100.0}}}
+    cap = edge_capacities(shares, turns)
+    assert cap["a"] == pytest.approx(S * 200 / (100 / 1.0 + 100 / 0.25))  # c_SH = sum v / sum(v / c)
+    assert cap["d"] == pytest.approx(2 * S)  # a dead end: both lanes at the saturation flow
+    assert cap["b"] == pytest.approx(0.5 * S)  # no flows: the movements weigh the same
+    no_flow = edge_capacities(shares)["a"]
+    assert no_flow == pytest.approx(S * 2 / (1 / 1.0 + 1 / 0.25))
+
+
+def test_volume_to_capacity_takes_the_loaded_edges_and_names_the_bottleneck():
+    from ebussim.schedule.traffic import volume_to_capacity
+
+    r = volume_to_capacity({"a": 300.0, "b": 100.0, "walk": 50.0}, {"a": 1000.0, "b": 200.0, "c": 900.0})
+    assert r["vc_max"] == pytest.approx(0.5) and r["bottleneck_edge"] == "b" and r["loaded_edges"] == 2
+    assert volume_to_capacity({}, {"a": 1.0})["vc_max"] == 0.0
+
+
+def test_light_and_heavy_meet_their_target_vc_seeded(grid, tmp_path):
+    from ebussim.schedule.traffic import LEVELS, VC_TOLERANCE, day_traffic
+
+    kw = dict(first_departure_s=600, last_arrival_s=2400)
+    light = day_traffic(grid, tmp_path / "l.rou.xml", "light", seed=2, **kw)
+    again = day_traffic(grid, tmp_path / "l2.rou.xml", "light", seed=2, **kw)
+    heavy = day_traffic(grid, tmp_path / "h.rou.xml", "heavy", seed=2, **kw)
+    for s, level in ((light, "light"), (heavy, "heavy")):
+        assert s["vc_max"] == pytest.approx(LEVELS[level], rel=VC_TOLERANCE)
+        assert 1 <= s["iterations"] <= 4 and s["bottleneck_edge"]
+    assert again["vehicles"] == light["vehicles"] and again["rounds"] == light["rounds"]
+    assert heavy["vehicles"] > 1.5 * light["vehicles"]
+    assert day_traffic(grid, tmp_path / "n.rou.xml", "none", **kw) is None
+
+
+def test_a_number_stays_vehicles_per_hour_and_warns_over_capacity(tmp_path):
+    from ebussim.schedule.traffic import day_traffic
+
+    net = tmp_path / "long.net.xml"  # 3 km blocks: many lane-km (the density guard passes), few roads
+    subprocess.run([str(sumo_binary("netgenerate")), "--grid", "--grid.number", "3", "--grid.length", "3000",
+                    "--default.lanenumber", "1", "-o", str(net)], check=True, capture_output=True)
+    kw = dict(first_departure_s=600, last_arrival_s=1200)
+    with pytest.warns(UserWarning, match=r"loads edge .* \(v/c > 1"):
+        s = day_traffic(net, tmp_path / "x.rou.xml", 8000, **kw)  # 112 per lane-km and hour
+    assert s["period_s"] == pytest.approx(0.45) and s["vc_max"] > 1.0

@@ -1,8 +1,10 @@
 """A SUMO network from OpenStreetMap, with the GTFS trips map-matched onto it.
 
-1. netconvert reads the OSM extract and keeps only the edges open to buses inside the selected
+1. netconvert reads the OSM extract and keeps the edges open to buses or cars inside the selected
    trips' bounding box plus ``margin_m`` (``--keep-edges.in-geo-boundary``,
-   ``--keep-edges.by-vclass bus``, ``--remove-edges.isolated``), with the usual OSM clean-up
+   ``--keep-edges.by-vclass bus,passenger``, ``--remove-edges.isolated``): the roads cars use
+   around the bus routes stay, so background traffic has somewhere to go (the bus routes are
+   still matched onto bus edges only, step 3). The usual OSM clean-up
    (``--geometry.remove --ramps.guess --junctions.join --roundabouts.guess``, traffic lights
    from OSM signals: ``--tls.guess-signals --tls.discard-simple --tls.join``).
 2. Elevation: a :class:`~ebussim.network.elevation.GeoTiffElevation` in degrees is handed to
@@ -57,7 +59,7 @@ SERVICE_TYPE = (
 
 #: netconvert options for OSM input (besides input, output, crop and elevation).
 OSM_OPTIONS = (
-    "--keep-edges.by-vclass", "bus", "--remove-edges.isolated",
+    "--keep-edges.by-vclass", "bus,passenger", "--remove-edges.isolated",
     "--geometry.remove", "--ramps.guess", "--junctions.join", "--roundabouts.guess",
     "--tls.guess-signals", "--tls.discard-simple", "--tls.join",
     "--output.street-names", "--no-warnings", "--xml-validation", "never",

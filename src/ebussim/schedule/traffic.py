@@ -1,25 +1,75 @@
-"""Background traffic for a scenario: seeded random trips at a set intensity, with a gridlock guard.
+"""Background traffic for a scenario: seeded random trips sized to the network's capacity.
 
 SUMO's ``randomTrips.py`` draws origin-destination pairs on the network (fringe edges
-favoured, so cars cross the area) and routes them with ``duarouter``; we set its period from
-the intensity the user asks for. A grid with too many cars locks up (SUMO-NOTES: ``-p 0.2``
-gridlocked a 6x6 grid with 4,036 teleports), so the intensity is checked against the network's
-size first (``max_vehicles_per_lane_km_h``: 120 veh/h per lane-km keeps, with trips of a few
-minutes, well under 10 cars per lane-km on the road at once, far below the ~25 at which
-urban traffic breaks down), and a run's teleports are counted and reported by
-:func:`teleports_from_log`.
+favoured, so cars cross the area) and routes them with ``duarouter``; the period between
+departures sets the demand.
+
+**Levels.** ``light`` and ``heavy`` are loads, not counts: a level is a target
+volume-to-capacity ratio (v/c) of the network's most loaded edge, so the same word means
+the same load on a network of bus roads only and on a whole city. The demand is found by
+iteration (:func:`capacity_traffic`): route the random trips, count each edge's hourly flow
+from the routes (the trips depart uniformly over the window, so a flow is the edge's uses
+over the window's hours), divide by the edge's capacity (:func:`edge_capacities`), take the
+statistic (:data:`VC_STATISTIC`, the maximum over the edges cars use) and scale the period
+by target / statistic; stop within :data:`VC_TOLERANCE` or after :data:`MAX_ITERATIONS`
+rounds. The sizing routes one sample hour (:data:`SAMPLE_S`) and the day repeats it, so each
+hour loads the network as measured. Seeded: the same seed gives the same routes.
+
+**Capacity** of an edge: the sum over its lanes open to cars of the base saturation flow
+(:data:`SATURATION_FLOW_VPH_PER_LANE`, 1,900 passenger cars per hour of green per lane,
+HCM 2010 ch. 18) times the lane's share of the time its movements may go: at a traffic
+light the share of the cycle its links show green (``G``; a permissive ``g``, which yields,
+counts half), read from the network's own signal programmes; at an unsignalised junction a
+major link (``M``) counts 1, a minor or right-before-left link (``m``, ``=``) counts
+:data:`MINOR_LINK_SHARE`, a stop or all-way stop link (``s``, ``w``) :data:`STOP_LINK_SHARE`;
+a lane's share is the mean over its links; a dead end counts 1.
+
+**A number** (``--traffic 450``) stays vehicles per hour: no scaling, but the run's v/c is
+measured and a warning says when the most loaded edge is over capacity; it keeps the density
+guard of :func:`background_traffic` (``max_vehicles_per_lane_km_h``). A run's teleports are
+counted by :func:`teleports_from_log`.
 """
 
 from __future__ import annotations
 
+import math
 import re
+import warnings
+from collections import Counter
 from pathlib import Path
+
+import numpy as np
 
 from ebussim.errors import ParameterError
 from ebussim.progress import Progress
 
-#: Intensity levels of the CLI's --traffic [vehicles per hour per km of lane].
-LEVELS = {"none": 0.0, "light": 2.0, "heavy": 8.0}
+#: Target v/c of :data:`VC_STATISTIC` per level of the CLI's --traffic. Chosen (not from a source):
+#: 0.3 leaves even the bottleneck mostly empty ("light"); 0.7 is a busy but stable bottleneck whose
+#: queues clear, short of the 0.85-1.0 at which delay grows steeply toward capacity ("heavy").
+LEVELS = {"none": 0.0, "light": 0.3, "heavy": 0.7}
+#: The statistic that meets the target: the maximum of edge v/c over the edges cars use, because a
+#: jam starts at the network's bottleneck and spills back (a percentile would let 5 % of edges jam).
+VC_STATISTIC = "max"
+#: Base saturation flow [passenger cars per hour of green per lane]: the Highway Capacity Manual's
+#: (HCM 2010, TRB, chapter 18, signalised intersections) base saturation flow rate.
+SATURATION_FLOW_VPH_PER_LANE = 1900.0
+#: Share of the saturation flow a yielding (minor or right-before-left) link gets. Chosen: a minor
+#: stream waits for gaps in the major one; half the saturation flow at moderate conflicting flow.
+MINOR_LINK_SHARE = 0.5
+#: Share for a stop or all-way-stop link. Chosen: each car stops fully, about a third of the
+#: saturation flow.
+STOP_LINK_SHARE = 0.35
+#: A permissive green (``g``: the movement may go but yields) counts this much of a protected ``G``. Chosen.
+PERMISSIVE_GREEN_SHARE = 0.5
+#: The iteration stops when the statistic is within this relative error of the target, or after
+#: :data:`MAX_ITERATIONS` routings. Chosen.
+VC_TOLERANCE = 0.10
+MAX_ITERATIONS = 4
+#: First guess of the demand [veh/h per lane-km] before the first routing (the old fixed "light"). Chosen.
+FIRST_GUESS_VPH_PER_LANE_KM = 2.0
+#: The routed sample of traffic the demand is sized on and the day repeats [s]. Chosen: an hour
+#: holds thousands of trips on a city, enough for a stable maximum, and routes in seconds.
+SAMPLE_S = 3600.0
 
 
 def traffic_level(traffic):
@@ -35,14 +85,24 @@ def traffic_level(traffic):
 
 def day_traffic(net_file, out_file, traffic, *, first_departure_s: float, last_arrival_s: float, seed: int = 0):
     """Background traffic for a service day, from 10 minutes before the first departure to the
-    last arrival: a level of :data:`LEVELS` (vehicles per hour per lane-km of the network) or
-    vehicles per hour. Returns :func:`background_traffic`'s summary, or None for no traffic."""
+    last arrival: a level of :data:`LEVELS` (a target v/c, :func:`capacity_traffic`) or
+    vehicles per hour (:func:`background_traffic`, its v/c measured and warned about over 1).
+    Returns the summary (vehicles, period, v/c statistic, bottleneck edge...), or None for no traffic."""
     level = traffic_level(traffic)
-    vph = LEVELS[level] * lane_km(net_file) if isinstance(level, str) else level
-    if vph == 0:
+    begin_s, end_s = max(float(first_departure_s) - 600.0, 0.0), float(last_arrival_s)
+    if isinstance(level, str):
+        if LEVELS[level] == 0:
+            return None
+        return capacity_traffic(net_file, out_file, target_vc=LEVELS[level], begin_s=begin_s, end_s=end_s, seed=seed)
+    if level == 0:
         return None
-    return background_traffic(net_file, out_file, vehicles_per_hour=vph, begin_s=max(float(first_departure_s) - 600.0, 0.0),
-                              end_s=float(last_arrival_s), seed=seed)
+    s = background_traffic(net_file, out_file, vehicles_per_hour=level, begin_s=begin_s, end_s=end_s, seed=seed)
+    vc = route_load(net_file, out_file, hours=(end_s - begin_s) / 3600.0)
+    s.update(vc)
+    if vc["vc_max"] > 1.0:
+        warnings.warn(f"traffic {level:g} veh/h loads edge {vc['bottleneck_edge']!r} to {vc['vc_max']:.2f} of its capacity "
+                      f"(v/c > 1: expect queues and teleports); `--traffic heavy` sizes the demand to v/c {LEVELS['heavy']:g}")
+    return s
 
 
 def lane_km(net_file) -> float:
@@ -51,6 +111,134 @@ def lane_km(net_file) -> float:
 
     net = sumolib.net.readNet(str(net_file))
     return sum(lane.getLength() for e in net.getEdges() for lane in e.getLanes()) / 1000.0
+
+
+def _link_share(conn, phases) -> float:
+    """Share of the time one link (a sumolib Connection) may go, see the module docstring."""
+    tls = conn.getTLSID()
+    if tls and tls in phases:
+        cycle, ph = phases[tls]
+        i = conn.getTLLinkIndex()
+        if cycle <= 0 or i < 0:
+            return 1.0
+        green = sum(d * (1.0 if s[i] == "G" else PERMISSIVE_GREEN_SHARE if s[i] == "g" else 0.0)
+                    for d, s in ph if i < len(s))
+        return green / cycle
+    state = conn.getState()
+    if state in ("m", "="):
+        return MINOR_LINK_SHARE
+    if state in ("s", "w"):
+        return STOP_LINK_SHARE
+    return 1.0
+
+
+def movement_shares(net, *, vclass: str = "passenger") -> dict:
+    """Per edge open to ``vclass``: its number of such lanes and, per next edge, the share of the
+    time that movement may go (the mean over the links making it; see the module docstring).
+    ``net``: a sumolib net read with ``withPrograms=True``, or a net file."""
+    import sumolib
+
+    if not hasattr(net, "getEdges"):
+        net = sumolib.net.readNet(str(net), withPrograms=True)
+    phases = {}
+    for t in net.getTrafficLights():
+        progs = t.getPrograms()
+        if not progs:
+            continue
+        p = progs[sorted(progs)[0]]  # the first programme by id ("0" as netconvert writes it)
+        ph = [(float(x.duration), x.state) for x in p.getPhases()]
+        phases[t.getID()] = (sum(d for d, _ in ph), ph)
+    out = {}
+    for e in net.getEdges():
+        if e.getFunction() == "internal":
+            continue
+        lanes = [lane for lane in e.getLanes() if lane.allows(vclass)]
+        if not lanes:
+            continue
+        shares = {}
+        for lane in lanes:
+            for c in lane.getOutgoing():
+                if c.allows(vclass):
+                    shares.setdefault(c.getTo().getID(), []).append(_link_share(c, phases))
+        out[e.getID()] = (len(lanes), {t: float(np.mean(v)) for t, v in shares.items()})
+    return out
+
+
+def edge_capacities(net, turns: dict | None = None, *, vclass: str = "passenger",
+                    saturation_flow_vph: float = SATURATION_FLOW_VPH_PER_LANE) -> dict:
+    """Hourly capacity of every edge open to ``vclass`` [veh/h]: lanes x saturation flow x the
+    edge's share of green.
+
+    The share combines the movements the way the HCM combines the movements of a shared lane
+    (c_SH = sum(v) / sum(v / c_m)): a car waiting for its turn holds up the ones behind it, so
+    the edge serves at the harmonic mean of its movements' shares weighted by their flows
+    ``turns[(edge, next_edge)]`` (routes that end on the edge count with share 1). Without
+    flows the movements weigh the same. ``net``: a sumolib net (``withPrograms=True``), a net
+    file, or :func:`movement_shares`' result.
+    """
+    ms = net if isinstance(net, dict) else movement_shares(net, vclass=vclass)
+    turns = turns or {}
+    cap = {}
+    for e, (n_lanes, shares) in ms.items():
+        if e in turns.get("_by_edge", {}):
+            flows = turns["_by_edge"][e]
+            num = sum(flows.values())
+            den = sum(v / max(shares.get(t, 1.0), 1e-3) if t is not None else v for t, v in flows.items())
+            share = num / den if den > 0 else 1.0
+        elif shares:
+            share = len(shares) / sum(1.0 / max(v, 1e-3) for v in shares.values())
+        else:
+            share = 1.0  # a dead end
+        cap[e] = n_lanes * saturation_flow_vph * share
+    return cap
+
+
+def edge_flows(route_file, *, hours: float) -> Counter:
+    """Each edge's hourly flow [veh/h] from a routes file (every vehicle's route edges, counted
+    once per use, over ``hours``)."""
+    return route_flows(route_file, hours=hours)[0]
+
+
+def route_flows(route_file, *, hours: float) -> tuple[Counter, dict]:
+    """Hourly flows [veh/h] from a routes file over ``hours``: per edge, and per edge and next
+    edge (``{"_by_edge": {edge: {next_edge or None: flow}}}``, None where routes end)."""
+    from lxml import etree
+
+    if not hours > 0:
+        raise ParameterError(f"hours = {hours!r}: give the routes' time window in hours (> 0)")
+    uses = Counter()
+    by_edge: dict = {}
+    for _, el in etree.iterparse(str(route_file), tag="vehicle"):
+        r = el.find("route")
+        if r is None:
+            r = el.find("routeDistribution/route")
+        if r is not None and r.get("edges"):
+            edges = r.get("edges").split()
+            uses.update(edges)
+            for a, b in zip(edges, edges[1:] + [None]):
+                d = by_edge.setdefault(a, {})
+                d[b] = d.get(b, 0.0) + 1.0 / hours
+        el.clear()
+    return Counter({e: n / hours for e, n in uses.items()}), {"_by_edge": by_edge}
+
+
+def volume_to_capacity(flows: dict, capacities: dict) -> dict:
+    """The v/c of the edges with flow: max, 95th percentile and median, and the bottleneck edge.
+    Flow on an edge without capacity for the class (not open to it) is ignored."""
+    vc = {e: f / capacities[e] for e, f in flows.items() if e in capacities and f > 0}
+    if not vc:
+        return {"vc_max": 0.0, "vc_p95": 0.0, "vc_median": 0.0, "bottleneck_edge": None, "loaded_edges": 0}
+    v = np.fromiter(vc.values(), float)
+    worst = max(vc, key=vc.get)
+    return {"vc_max": float(v.max()), "vc_p95": float(np.percentile(v, 95)), "vc_median": float(np.median(v)),
+            "bottleneck_edge": worst, "bottleneck_flow_vph": float(flows[worst]),
+            "bottleneck_capacity_vph": float(capacities[worst]), "loaded_edges": len(vc)}
+
+
+def route_load(net_file, route_file, *, hours: float, shares: dict | None = None) -> dict:
+    """:func:`volume_to_capacity` of a routes file on its network."""
+    flows, turns = route_flows(route_file, hours=hours)
+    return volume_to_capacity(flows, edge_capacities(net_file if shares is None else shares, turns))
 
 
 def background_traffic(
@@ -110,3 +298,89 @@ def teleports_from_log(text: str) -> int:
     if m:
         return int(m.group(1))
     return len(re.findall(r"Teleporting vehicle", text))
+
+
+def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, end_s: float, seed: int = 0,
+                     tolerance: float = VC_TOLERANCE, max_iterations: int = MAX_ITERATIONS,
+                     sample_s: float = SAMPLE_S, **kw) -> dict:
+    """Random car routes for ``[begin_s, end_s)`` whose most loaded edge has v/c ``target_vc``.
+
+    One sample of ``sample_s`` (the whole window if shorter) is routed: the demand starts from
+    :data:`FIRST_GUESS_VPH_PER_LANE_KM` and is scaled by the target over the measured statistic
+    after each routing, at most ``max_iterations`` routings, until within ``tolerance``. The day
+    repeats the last sample's routes (new ids, departures shifted by ``sample_s``), so every
+    sample-long stretch loads the network as measured; routing a city's whole day once
+    (Terre Haute, 71,000 trips) took over 9 minutes, a sampled hour seconds. Returns
+    :func:`background_traffic`'s summary for the day with the v/c statistics, the target, the
+    iterations and each round's (veh/h, v/c). ``kw`` goes to :func:`background_traffic`
+    (``vclass``, ``extra_args``); its density guard is off unless given, the v/c sizing replaces it.
+    """
+    if not (0.0 < target_vc <= 1.5):
+        raise ParameterError(f"target_vc = {target_vc!r}: give a volume-to-capacity ratio in (0, 1.5]")
+    if int(max_iterations) < 1:
+        raise ParameterError(f"max_iterations = {max_iterations!r}: give 1 or more")
+    if not (sample_s >= 60.0):
+        raise ParameterError(f"sample_s = {sample_s!r}: give at least 60 s of routed traffic to measure")
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withPrograms=True)
+    shares = movement_shares(net, vclass=kw.get("vclass", "passenger"))
+    if not shares:
+        raise ParameterError(f"{net_file}: no edge open to {kw.get('vclass', 'passenger')!r} cars; background traffic needs "
+                             "roads cars may use (build with `--osm` for a road network, or give --traffic none)")
+    km = sum(lane.getLength() for e in net.getEdges() for lane in e.getLanes()) / 1000.0
+    out_file = Path(out_file)
+    window_s = min(float(sample_s), end_s - begin_s)
+    sample = out_file.with_name(out_file.name.replace(".rou.xml", "") + ".sample.rou.xml")
+    vph = FIRST_GUESS_VPH_PER_LANE_KM * km
+    rounds = []
+    for it in range(int(max_iterations)):
+        s = background_traffic(net_file, sample, vehicles_per_hour=vph, begin_s=begin_s, end_s=begin_s + window_s,
+                               seed=seed, **{"max_vehicles_per_lane_km_h": math.inf, **kw})
+        vc = route_load(net_file, sample, hours=window_s / 3600.0, shares=shares)
+        stat = vc[f"vc_{VC_STATISTIC}"]
+        rounds.append((round(vph, 1), round(stat, 3)))
+        if stat <= 0:
+            raise ParameterError(f"{net_file}: the random trips at {vph:.0f} veh/h load no edge; is the network connected for cars?")
+        if abs(stat / target_vc - 1.0) <= tolerance or it == int(max_iterations) - 1:
+            break
+        vph *= target_vc / stat
+    n = _repeat_routes(sample, out_file, begin_s=begin_s, end_s=end_s, every_s=window_s)
+    for f in (sample, sample.with_suffix(".trips.xml")):
+        f.unlink(missing_ok=True)
+    s.update(vc)
+    s.update({"vehicles": n, "target_vc": target_vc, "vc_statistic": VC_STATISTIC, "iterations": len(rounds),
+              "vehicles_per_hour": 3600.0 / s["period_s"], "sample_s": window_s, "rounds": rounds})
+    if abs(stat / target_vc - 1.0) > tolerance:
+        warnings.warn(f"background traffic: after {len(rounds)} routings the {VC_STATISTIC} v/c is {stat:.2f}, not within "
+                      f"{tolerance:.0%} of the target {target_vc:g} (demand per round, veh/h and v/c: {rounds})")
+    return s
+
+
+def _repeat_routes(sample, out_file, *, begin_s: float, end_s: float, every_s: float) -> int:
+    """Write ``sample``'s vehicles again every ``every_s`` from ``begin_s`` to ``end_s`` (ids
+    suffixed ``.k`` for the k-th repeat, departures sorted); returns the vehicles written."""
+    from lxml import etree
+
+    root = etree.parse(str(sample)).getroot()
+    vehicles = [v for v in root if v.tag == "vehicle"]
+    others = [v for v in root if v.tag != "vehicle" and isinstance(v.tag, str)]
+    out = etree.Element("routes")
+    for o in others:
+        out.append(o)
+    n = 0
+    k = 0
+    while begin_s + k * every_s < end_s:
+        for v in vehicles:
+            t = float(v.get("depart")) + k * every_s
+            if t >= end_s:
+                break
+            c = etree.fromstring(etree.tostring(v))
+            c.set("depart", f"{t:.2f}")
+            if k:
+                c.set("id", f"{v.get('id')}.{k}")
+            out.append(c)
+            n += 1
+        k += 1
+    etree.ElementTree(out).write(str(out_file), pretty_print=True, xml_declaration=True, encoding="UTF-8")
+    return n
