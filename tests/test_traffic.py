@@ -124,7 +124,7 @@ def test_light_and_heavy_meet_their_target_vc_seeded(grid, tmp_path):
     heavy = day_traffic(grid, tmp_path / "h.rou.xml", "heavy", seed=2, **kw)
     for s, level in ((light, "light"), (heavy, "heavy")):
         assert s["vc_max"] == pytest.approx(LEVELS[level], rel=VC_TOLERANCE)
-        assert 1 <= s["iterations"] <= 4 and s["bottleneck_edge"]
+        assert 1 <= s["routings"] <= 4 and s["bottleneck_edge"]
     assert again["vehicles"] == light["vehicles"] and again["rounds"] == light["rounds"]
     assert heavy["vehicles"] > 1.5 * light["vehicles"]
     assert day_traffic(grid, tmp_path / "n.rou.xml", "none", **kw) is None

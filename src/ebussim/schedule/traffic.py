@@ -10,19 +10,20 @@ the same load on a network of bus roads only and on a whole city. The demand is 
 iteration (:func:`capacity_traffic`): route the random trips, count each edge's hourly flow
 from the routes (the trips depart uniformly over the window, so a flow is the edge's uses
 over the window's hours), divide by the edge's capacity (:func:`edge_capacities`), take the
-statistic (:data:`VC_STATISTIC`, the maximum over the edges cars use) and scale the period
-by target / statistic; stop within :data:`VC_TOLERANCE` or after :data:`MAX_ITERATIONS`
-rounds. The sizing routes one sample hour (:data:`SAMPLE_S`) and the day repeats it, so each
+statistic (:data:`VC_STATISTIC`, the maximum over the edges cars use) and scale the demand
+by target / statistic (thinning the routed cars when there are too many, routing again when
+too few); stop within :data:`VC_TOLERANCE` or after :data:`MAX_ITERATIONS` routings. The sizing routes one sample hour (:data:`SAMPLE_S`) and the day repeats it, so each
 hour loads the network as measured. Seeded: the same seed gives the same routes.
 
-**Capacity** of an edge: the sum over its lanes open to cars of the base saturation flow
+**Capacity** of an edge: its lanes open to cars times the base saturation flow
 (:data:`SATURATION_FLOW_VPH_PER_LANE`, 1,900 passenger cars per hour of green per lane,
-HCM 2010 ch. 18) times the lane's share of the time its movements may go: at a traffic
+HCM 2010 ch. 18) times the share of the time its movements may go: at a traffic
 light the share of the cycle its links show green (``G``; a permissive ``g``, which yields,
 counts half), read from the network's own signal programmes; at an unsignalised junction a
 major link (``M``) counts 1, a minor or right-before-left link (``m``, ``=``) counts
 :data:`MINOR_LINK_SHARE`, a stop or all-way stop link (``s``, ``w``) :data:`STOP_LINK_SHARE`;
-a lane's share is the mean over its links; a dead end counts 1.
+a movement's share is the mean over its links; the edge's combines its movements as the HCM
+combines a shared lane's (:func:`edge_capacities`); a dead end counts 1.
 
 **A number** (``--traffic 450``) stays vehicles per hour: no scaling, but the run's v/c is
 measured and a warning says when the most loaded edge is over capacity; it keeps the density
@@ -252,6 +253,7 @@ def background_traffic(
     max_vehicles_per_lane_km_h: float = 120.0,
     vclass: str = "passenger",
     extra_args=(),
+    net_lane_km: float | None = None,
 ) -> dict:
     """Write seeded random car routes (``.rou.xml``) for ``[begin_s, end_s)``.
 
@@ -267,7 +269,7 @@ def background_traffic(
         raise ParameterError(f"background traffic: end_s {end_s} must be after begin_s {begin_s}")
     out_file = Path(out_file)
     out_file.parent.mkdir(parents=True, exist_ok=True)
-    km = lane_km(net_file)
+    km = lane_km(net_file) if net_lane_km is None else float(net_lane_km)  # given: a caller that read the net already
     density = vehicles_per_hour / km if km > 0 else float("inf")
     if density > max_vehicles_per_lane_km_h:
         raise ParameterError(
@@ -305,15 +307,20 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
                      sample_s: float = SAMPLE_S, **kw) -> dict:
     """Random car routes for ``[begin_s, end_s)`` whose most loaded edge has v/c ``target_vc``.
 
-    One sample of ``sample_s`` (the whole window if shorter) is routed: the demand starts from
-    :data:`FIRST_GUESS_VPH_PER_LANE_KM` and is scaled by the target over the measured statistic
-    after each routing, at most ``max_iterations`` routings, until within ``tolerance``. The day
-    repeats the last sample's routes (new ids, departures shifted by ``sample_s``), so every
-    sample-long stretch loads the network as measured; routing a city's whole day once
-    (Terre Haute, 71,000 trips) took over 9 minutes, a sampled hour seconds. Returns
-    :func:`background_traffic`'s summary for the day with the v/c statistics, the target, the
-    iterations and each round's (veh/h, v/c). ``kw`` goes to :func:`background_traffic`
-    (``vclass``, ``extra_args``); its density guard is off unless given, the v/c sizing replaces it.
+    One sample of ``sample_s`` (the whole window if shorter) is routed at a demand starting from
+    :data:`FIRST_GUESS_VPH_PER_LANE_KM`. Too much: the routed cars are thinned (each car keeps a
+    seeded uniform draw and stays when it is below a fraction, so a smaller fraction keeps a
+    subset of a larger one) and the fraction scaled by target / statistic until within
+    ``tolerance`` (thinning needs no routing; the subsets are nested, so the statistic only
+    grows with the fraction). Too little: routed again at the demand scaled by
+    1.2 x target / statistic (the 20 % so that the next step thins; chosen), at most
+    ``max_iterations`` routings. The day repeats the kept sample (new ids, departures shifted
+    by ``sample_s``), so every sample-long stretch loads the network as measured: routing
+    Terre Haute's whole day once (71,000 trips) took over 9 minutes, a sampled hour about 2.
+    Returns :func:`background_traffic`'s summary for the day with the v/c statistics, the
+    target, the routings and each step's (veh/h, v/c). ``kw`` goes to
+    :func:`background_traffic` (``vclass``, ``extra_args``); its density guard is off unless
+    given, the v/c sizing replaces it.
     """
     if not (0.0 < target_vc <= 1.5):
         raise ParameterError(f"target_vc = {target_vc!r}: give a volume-to-capacity ratio in (0, 1.5]")
@@ -322,6 +329,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     if not (sample_s >= 60.0):
         raise ParameterError(f"sample_s = {sample_s!r}: give at least 60 s of routed traffic to measure")
     import sumolib
+    from lxml import etree
 
     net = sumolib.net.readNet(str(net_file), withPrograms=True)
     shares = movement_shares(net, vclass=kw.get("vclass", "passenger"))
@@ -331,40 +339,68 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     km = sum(lane.getLength() for e in net.getEdges() for lane in e.getLanes()) / 1000.0
     out_file = Path(out_file)
     window_s = min(float(sample_s), end_s - begin_s)
+    hours = window_s / 3600.0
     sample = out_file.with_name(out_file.name.replace(".rou.xml", "") + ".sample.rou.xml")
     vph = FIRST_GUESS_VPH_PER_LANE_KM * km
     rounds = []
-    for it in range(int(max_iterations)):
+    routings = 0
+
+    def load(cars):
+        uses, turns = Counter(), {}
+        for _, edges in cars:
+            uses.update(edges)
+            for a, b in zip(edges, edges[1:] + [None]):
+                d = turns.setdefault(a, {})
+                d[b] = d.get(b, 0.0) + 1.0 / hours
+        flows = Counter({e: n / hours for e, n in uses.items()})
+        return volume_to_capacity(flows, edge_capacities(shares, {"_by_edge": turns}))
+
+    while True:
         s = background_traffic(net_file, sample, vehicles_per_hour=vph, begin_s=begin_s, end_s=begin_s + window_s,
-                               seed=seed, **{"max_vehicles_per_lane_km_h": math.inf, **kw})
-        vc = route_load(net_file, sample, hours=window_s / 3600.0, shares=shares)
+                               seed=seed, net_lane_km=km, **{"max_vehicles_per_lane_km_h": math.inf, **kw})
+        routings += 1
+        root = etree.parse(str(sample)).getroot()
+        cars = [(v, v.find("route").get("edges").split()) for v in root.iter("vehicle") if v.find("route") is not None]
+        draw = np.random.default_rng(seed).random(len(cars))
+        keep = cars
+        vc = load(keep)
         stat = vc[f"vc_{VC_STATISTIC}"]
-        rounds.append((round(vph, 1), round(stat, 3)))
+        rounds.append((round(len(keep) / hours, 1), round(stat, 3)))
         if stat <= 0:
             raise ParameterError(f"{net_file}: the random trips at {vph:.0f} veh/h load no edge; is the network connected for cars?")
-        if abs(stat / target_vc - 1.0) <= tolerance or it == int(max_iterations) - 1:
+        fraction = 1.0
+        for _ in range(12):  # thinning: cheap, bounded (chosen)
+            if stat <= target_vc * (1.0 + tolerance):
+                break
+            fraction *= target_vc / stat
+            keep = [c for c, u in zip(cars, draw) if u < fraction]
+            vc = load(keep)
+            stat = vc[f"vc_{VC_STATISTIC}"]
+            rounds.append((round(len(keep) / hours, 1), round(stat, 3)))
+        if stat >= target_vc * (1.0 - tolerance) or routings >= int(max_iterations):
             break
-        vph *= target_vc / stat
-    n = _repeat_routes(sample, out_file, begin_s=begin_s, end_s=end_s, every_s=window_s)
+        vph = (len(keep) / hours) * 1.2 * target_vc / max(stat, 1e-9)
+    n = _repeat_routes([c for c, _ in keep], [c for c in root if c.tag != "vehicle" and isinstance(c.tag, str)], out_file,
+                       begin_s=begin_s, end_s=end_s, every_s=window_s)
     for f in (sample, sample.with_suffix(".trips.xml")):
         f.unlink(missing_ok=True)
+    kept_vph = len(keep) / hours
     s.update(vc)
-    s.update({"vehicles": n, "target_vc": target_vc, "vc_statistic": VC_STATISTIC, "iterations": len(rounds),
-              "vehicles_per_hour": 3600.0 / s["period_s"], "sample_s": window_s, "rounds": rounds})
+    s.update({"vehicles": n, "period_s": 3600.0 / kept_vph if kept_vph > 0 else None, "vehicles_per_hour": kept_vph,
+              "vehicles_per_lane_km_h": kept_vph / km if km > 0 else float("inf"), "target_vc": target_vc,
+              "vc_statistic": VC_STATISTIC, "routings": routings, "sample_s": window_s, "rounds": rounds})
     if abs(stat / target_vc - 1.0) > tolerance:
-        warnings.warn(f"background traffic: after {len(rounds)} routings the {VC_STATISTIC} v/c is {stat:.2f}, not within "
-                      f"{tolerance:.0%} of the target {target_vc:g} (demand per round, veh/h and v/c: {rounds})")
+        warnings.warn(f"background traffic: after {routings} routings the {VC_STATISTIC} v/c is {stat:.2f}, not within "
+                      f"{tolerance:.0%} of the target {target_vc:g} (cars/h and v/c per step: {rounds})")
     return s
 
 
-def _repeat_routes(sample, out_file, *, begin_s: float, end_s: float, every_s: float) -> int:
-    """Write ``sample``'s vehicles again every ``every_s`` from ``begin_s`` to ``end_s`` (ids
-    suffixed ``.k`` for the k-th repeat, departures sorted); returns the vehicles written."""
+def _repeat_routes(vehicles, others, out_file, *, begin_s: float, end_s: float, every_s: float) -> int:
+    """Write ``vehicles`` (lxml elements, sorted by departure, from ``begin_s``) again every
+    ``every_s`` up to ``end_s`` (ids suffixed ``.k`` for the k-th repeat), after ``others``
+    (vTypes, routes); returns the vehicles written."""
     from lxml import etree
 
-    root = etree.parse(str(sample)).getroot()
-    vehicles = [v for v in root if v.tag == "vehicle"]
-    others = [v for v in root if v.tag != "vehicle" and isinstance(v.tag, str)]
     out = etree.Element("routes")
     for o in others:
         out.append(o)
