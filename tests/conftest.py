@@ -101,7 +101,7 @@ SLOW = {
     "test_gtfs_fuzz.py": {"test_corrupted_feeds_give_a_feed_or_a_typed_error"},  # 25-33 s (150 hypothesis cases)
     "test_install.py": {"test_wheel_and_sdist_ship_the_examples"},  # 8-10 s (builds an sdist and a wheel)
     "test_network_osm.py": {"build_and_progress",  # 11.8 s
-                            "test_osm_net_is_cropped_bus_only_and_loads_in_sumo",  # 6.5 s
+                            "test_osm_net_is_cropped_keeps_car_roads_and_loads_in_sumo",  # 6.5 s
                             "test_elevation_reaches_the_osm_nodes"},  # 4.3-4.6 s
     "test_optimise.py": {"test_exact_optimum_is_never_worse_than_monte_carlo"},  # 4.0 s
     "test_optimise_day_input.py": {"case_run",  # 8.2 s

@@ -106,11 +106,15 @@ def test_matched_routes_are_connected_in_driving_direction_with_stops_in_order(f
     assert any("stops lie more than 50 m from their trip's route" in w for w in build.warnings)
 
 
-def test_osm_net_is_cropped_bus_only_and_loads_in_sumo(build):
+def test_osm_net_is_cropped_keeps_car_roads_and_loads_in_sumo(build):
     net = build.net()
     xmin, ymin, xmax, ymax = net.getBoundary()
     assert (xmax - xmin) < 15_000 and (ymax - ymin) < 25_000  # the crop, not the whole extract
-    assert all(e.allows("bus") for e in net.getEdges(withInternal=False))
+    edges = net.getEdges(withInternal=False)
+    assert all(e.allows("bus") or e.allows("passenger") for e in edges)  # --keep-edges.by-vclass bus,passenger
+    assert sum(e.allows("passenger") for e in edges) > 0.5 * len(edges)  # cars have a road network
+    matched = {e for r in build.route_edges.values() for e in r}
+    assert all(net.getEdge(e).allows("bus") for e in matched)  # buses are matched onto bus edges only
     assert build.n_edges > 500 and build.n_nodes > 200
     check_loads(build.net_file)
 
