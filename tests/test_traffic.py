@@ -140,3 +140,19 @@ def test_a_number_stays_vehicles_per_hour_and_warns_over_capacity(tmp_path):
     with pytest.warns(UserWarning, match=r"loads edge .* \(v/c > 1"):
         s = day_traffic(net, tmp_path / "x.rou.xml", 8000, **kw)  # 112 per lane-km and hour
     assert s["period_s"] == pytest.approx(0.45) and s["vc_max"] > 1.0
+
+
+def test_the_day_repeats_the_sized_sample_with_new_ids_in_departure_order(tmp_path):
+    from lxml import etree
+
+    from ebussim.schedule.traffic import _repeat_routes
+
+    vehicles = [etree.fromstring(f'<vehicle id="car{i}" depart="{d}"><route edges="a b"/></vehicle>')
+                for i, d in enumerate((100.0, 1500.0, 3000.0))]
+    n = _repeat_routes(vehicles, [etree.fromstring('<vType id="t"/>')], tmp_path / "d.rou.xml",
+                       begin_s=0.0, end_s=8000.0, every_s=3600.0)
+    root = etree.parse(str(tmp_path / "d.rou.xml")).getroot()
+    got = [(v.get("id"), float(v.get("depart"))) for v in root.iter("vehicle")]
+    assert n == len(got) == 7 and root[0].tag == "vType"
+    assert got == [("car0", 100), ("car1", 1500), ("car2", 3000), ("car0.1", 3700), ("car1.1", 5100),
+                   ("car2.1", 6600), ("car0.2", 7300)]

@@ -8,7 +8,8 @@ on; nothing here uses ebussim's own GTFS import.
 
 Steps: (1) the network: a given ``--net`` (a ``.net.xml[.gz]``), else the full OSM build of
 ``ebussim gtfs build --osm`` on all routes of the day (the network only, in ``OUT/network``);
-(2) ``gtfs2pt.py --network NET --gtfs FEED --date YYYYMMDD --modes bus`` in ``OUT`` (SUMO's
+(2) the feed's empty stop times filled (:func:`fill_stop_times`: gtfs2pt.py fails on them), then
+``gtfs2pt.py --network NET --gtfs FEED --date YYYYMMDD --modes bus`` in ``OUT`` (SUMO's
 minimal call, tools/import/gtfs; it needs ``rtree`` and ``pyproj``: ``pip install rtree``);
 (3) ``OUT/gtfs2pt.sumocfg`` with the net, vTypes, routes and stops; (4) the day in ``sumo``
 with ``--stop-output``, counting the pt vehicles, their stops reached and the teleports.
@@ -48,6 +49,67 @@ def build_net(shared: Path, out: Path) -> Path:
         feed = read_feed(shared / FEED, date=DATE)
         nb = network_from_osm(shared / OSM, feed, out / "network", name="terre_haute")
     return nb.net_file
+
+
+def fill_stop_times(feed: Path, out: Path) -> tuple[Path, int]:
+    """A copy of the feed whose empty stop times are filled, as a SUMO user must do first.
+
+    GTFS allows empty ``arrival_time``/``departure_time`` at stops that are no timepoint (Terre
+    Haute leaves 942 of its rows empty); gtfs2pt.py 1.28 then fails (``time2sec``: 'float' object
+    has no attribute 'split'). The empty times are interpolated linearly in ``shape_dist_traveled``
+    between the trip's timed stops (by stop order where a distance is missing). An empty
+    ``route_short_name`` (Terre Haute: all 12; GTFS asks for a short or a long name) fails too
+    (``'float' object has no attribute 'replace'``): it becomes the route_id. Returns the copy
+    (``out/gtfs_filled.zip``) and the number of values filled.
+    """
+    import zipfile
+
+    import numpy as np
+    import pandas as pd
+
+    def secs(t):
+        h, m, s_ = (int(x) for x in t.split(":"))
+        return 3600 * h + 60 * m + s_
+
+    def hms(x):
+        x = int(round(x))
+        return f"{x // 3600:02d}:{x % 3600 // 60:02d}:{x % 60:02d}"
+
+    with zipfile.ZipFile(feed) as z:
+        names = z.namelist()
+        st = pd.read_csv(z.open("stop_times.txt"), dtype=str, keep_default_na=False)
+        filled = 0
+        parts = []
+        st["_seq"] = st["stop_sequence"].astype(int)
+        for _, g in st.sort_values(["trip_id", "_seq"]).groupby("trip_id", sort=False):
+            g = g.copy()
+            dist = pd.to_numeric(g["shape_dist_traveled"], errors="coerce").to_numpy(float)
+            x = dist if np.isfinite(dist).all() else np.arange(len(g), dtype=float)
+            for col in ("arrival_time", "departure_time"):
+                other = "departure_time" if col == "arrival_time" else "arrival_time"
+                v = g[col].where(g[col] != "", g[other])
+                known = (v != "").to_numpy()
+                if known.all():
+                    g[col] = v
+                    continue
+                t = np.interp(x, x[known], [secs(a) for a in v[known]])
+                filled += int((~known).sum())
+                g[col] = [a if k else hms(b) for a, k, b in zip(v, known, t)]
+            parts.append(g)
+        st = pd.concat(parts).drop(columns="_seq")
+        path = out / "gtfs_filled.zip"
+        with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as w:
+            for n in names:
+                if n not in ("stop_times.txt", "routes.txt"):
+                    w.writestr(n, z.read(n))
+            w.writestr("stop_times.txt", st.to_csv(index=False))
+            if "routes.txt" in names:  # gtfs2pt 1.28 needs route_short_name (GTFS: short or long name)
+                r = pd.read_csv(z.open("routes.txt"), dtype=str, keep_default_na=False)
+                empty = r["route_short_name"] == "" if "route_short_name" in r else pd.Series(True, index=r.index)
+                r["route_short_name"] = r.get("route_short_name", "").where(~empty, r["route_id"])
+                filled += int(empty.sum())
+                w.writestr("routes.txt", r.to_csv(index=False))
+    return path, filled
 
 
 def run_gtfs2pt(net: Path, feed: Path, out: Path, date: str) -> dict:
@@ -124,7 +186,9 @@ def main(argv=None):
     t0 = time.perf_counter()
     net = Path(args.net) if args.net else build_net(shared, out)
     print(f"network: {net} ({net.stat().st_size / 1e6:.1f} MB) in {time.perf_counter() - t0:.1f} s")
-    g = run_gtfs2pt(net, shared / FEED, out, DATE)
+    feed, filled = fill_stop_times(shared / FEED, out)
+    print(f"feed: {filled} empty stop times and route short names filled (gtfs2pt needs them) -> {feed}")
+    g = run_gtfs2pt(net, feed, out, DATE)
     d = describe(out)
     print(f"gtfs2pt: {d['vehicles']} vehicles ({d['with_line']} with a line, {d['lines']} lines), {d['routes']} routes, "
           f"{d['stops_with_until']} stops with until, {d['bus_stops']} busStops; {g['wall_s']:.1f} s")

@@ -45,11 +45,16 @@ EXAMPLES = {
         how="network from the feed's 12 GTFS shapes (no map data); depot at 39.4667 N, 87.4139 W",
         kwargs=dict(depot_lonlat=(-87.4139, 39.4667)),
     ),
+    # All routes of the day on the OSM roads buses and cars use (edges open to buses or cars, the
+    # crop is all routes' bounding box + 500 m). No traffic file is shipped: `--traffic light`
+    # sizes it at simulate time (41,938 cars over the day, 4 min 19 s of routing, measured), and
+    # its routes would add 3.3 MB gzipped to the 4.6 MB network.
     "terre_haute_osm": dict(
         feed="gtfs/terre_haute/terre-haute-gtfs.zip", date="2017-06-07",
         source="Terre Haute Transit GTFS + the OpenStreetMap extract terre-haute.osm.xml.gz (data (c) OpenStreetMap contributors, ODbL)",
-        how="network from OpenStreetMap cropped around routes 1952, 1958, 1995, GTFS map-matched onto it; depot at 39.4667 N, 87.4139 W",
-        kwargs=dict(osm="gtfs/terre_haute/terre-haute.osm.xml.gz", routes=["1952", "1958", "1995"], depot_lonlat=(-87.4139, 39.4667)),
+        how="network from OpenStreetMap (the roads open to buses or cars) cropped around all routes of the day, GTFS "
+            "map-matched onto the bus roads; depot at 39.4667 N, 87.4139 W",
+        kwargs=dict(osm="gtfs/terre_haute/terre-haute.osm.xml.gz", depot_lonlat=(-87.4139, 39.4667)),
     ),
     # The benchmark network of the coupled run: >= 50 buses and >= 500 cars. Depot on the two-way
     # road past The Pier, ~150 m from the city terminus (The Pier Cairns - Terminus, stops A-E,
