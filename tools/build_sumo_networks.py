@@ -59,10 +59,14 @@ EXAMPLES = {
     # The benchmark network of the coupled run: >= 50 buses and >= 500 cars. Depot on the two-way
     # road past The Pier, ~150 m from the city terminus (The Pier Cairns - Terminus, stops A-E,
     # where most trips start); the terminus's own edges are the shapes' dead ends. Traffic: a
-    # fixed 200 cars/h, not "light" (2 per lane-km and hour = 733 cars/h on these 366 lane-km):
-    # on a network of only the bus roads, light traffic gridlocked (seed 0: 409 teleports,
-    # 2,479 cars still on the road at the end, 2,639 bus stops missed); 400/h ran clean but
-    # with waiting times rising (seed 1: 1 teleport), 550/h gridlocked (36 teleports).
+    # fixed 200 cars/h, not "light". Light is sized to v/c 0.3 on the most loaded edge, which
+    # on these 366 lane-km is 734 cars/h (bottleneck e299, 163 of 570 veh/h), the same as the
+    # old 2 per lane-km and hour; it gridlocks this network of bus roads only although no edge
+    # is near its capacity: `sumo -c` with it (seed 0) had 90 teleports by 21:00 (the first at
+    # 08:32, at the signals n2327 and n1972 where edge v/c is 0.2-0.25) and the cars on the road
+    # grew steadily, 201 at 05:43 to 2,061 at 20:43 (1,293 standing). Before, with the lane-km
+    # level: seed 0 409 teleports; 400/h ran clean but with waiting times rising (seed 1: 1
+    # teleport), 550/h gridlocked (36 teleports).
     "cairns_shapes": dict(
         feed="gtfs/cairns_gtfs.zip", date="2014-06-10",
         source="Sunbus Cairns (TransLink Queensland feed via mrcagney/gtfs_kit, MIT)",

@@ -67,8 +67,8 @@ def build_gtfs_scenario(feed_path, out_dir, config: BuildConfig | None = None, *
     config : a :class:`~ebussim.schedule.config.BuildConfig` (the date and every option);
         instead, its fields may be given as keywords (``build_gtfs_scenario(feed, out,
         date="2018-03-04")``), not both.
-    traffic : ``none``, ``light``, ``heavy`` (vehicles per hour per lane-km, see
-        :data:`ebussim.schedule.traffic.LEVELS`) or a number of vehicles per hour.
+    traffic : ``none``, ``light``, ``heavy`` (a target volume-to-capacity ratio of the most
+        loaded edge, see :data:`ebussim.schedule.traffic.LEVELS`) or a number of vehicles per hour.
     depot_lonlat : (lon, lat) of the depot; default: each block starts and ends at its first
         terminal (no pull-out distance).
     lanes, speed_kmh, tls_lonlat : networks from shapes: lanes per direction, speed limit, and
