@@ -116,17 +116,27 @@ def test_volume_to_capacity_takes_the_loaded_edges_and_names_the_bottleneck():
 
 
 def test_light_and_heavy_meet_their_target_vc_seeded(grid, tmp_path):
-    from ebussim.schedule.traffic import LEVELS, VC_TOLERANCE, day_traffic
+    from ebussim.schedule.traffic import LEVELS, VC_TOLERANCE, capacity_traffic
 
-    kw = dict(first_departure_s=600, last_arrival_s=2400)
-    light = day_traffic(grid, tmp_path / "l.rou.xml", "light", seed=2, **kw)
-    again = day_traffic(grid, tmp_path / "l2.rou.xml", "light", seed=2, **kw)
-    heavy = day_traffic(grid, tmp_path / "h.rou.xml", "heavy", seed=2, **kw)
+    kw = dict(begin_s=0, end_s=1800)
+    light = capacity_traffic(grid, tmp_path / "l.rou.xml", target_vc=LEVELS["light"], seed=2, **kw)
+    again = capacity_traffic(grid, tmp_path / "l2.rou.xml", target_vc=LEVELS["light"], seed=2, **kw)
+    heavy = capacity_traffic(grid, tmp_path / "h.rou.xml", target_vc=LEVELS["heavy"], seed=2, **kw)
     for s, level in ((light, "light"), (heavy, "heavy")):
         assert s["vc_max"] == pytest.approx(LEVELS[level], rel=VC_TOLERANCE)
-        assert 1 <= s["routings"] <= 4 and s["bottleneck_edge"]
+        assert 1 <= s["routings"] <= 4 and s["bottleneck_edge"] and not s["capped"]
     assert again["vehicles"] == light["vehicles"] and again["rounds"] == light["rounds"]
     assert heavy["vehicles"] > 1.5 * light["vehicles"]
+
+
+def test_a_level_is_capped_at_its_old_density_and_none_is_no_traffic(grid, tmp_path):
+    from ebussim.schedule.traffic import LEVEL_CAP_VPH_PER_LANE_KM, day_traffic, lane_km
+
+    kw = dict(first_departure_s=600, last_arrival_s=2400)
+    s = day_traffic(grid, tmp_path / "l.rou.xml", "light", seed=2, **kw)  # v/c 0.3 needs ~2,400 veh/h here
+    cap = LEVEL_CAP_VPH_PER_LANE_KM["light"] * lane_km(grid)
+    assert s["capped"] and s["vehicles_per_hour"] == pytest.approx(cap, rel=0.1) and s["vc_max"] < 0.3
+    assert s["routings"] == 1  # the first guess is the cap: no routing beyond it
     assert day_traffic(grid, tmp_path / "n.rou.xml", "none", **kw) is None
 
 

@@ -48,6 +48,13 @@ from ebussim.progress import Progress
 #: 0.3 leaves even the bottleneck mostly empty ("light"); 0.7 is a busy but stable bottleneck whose
 #: queues clear, short of the 0.85-1.0 at which delay grows steeply toward capacity ("heavy").
 LEVELS = {"none": 0.0, "light": 0.3, "heavy": 0.7}
+#: Upper bound of each level [veh/h per lane-km]: the fixed levels before the v/c sizing, kept as a
+#: cap, so the sizing can only lower them. Measured: on a network of bus roads only SUMO congests far
+#: below the edges' nominal capacity (Terre Haute's shapes network at v/c 0.3 = 1,067 cars/h: a bus
+#: 60 min late by 08:10, the cars' median time loss 155 s, P90 1,302 s; at the cap, 348 cars/h, the
+#: day runs), while on Terre Haute's full OSM network v/c 0.3 (2,396 cars/h, below its cap of 4,071)
+#: ran the day with 0 teleports and no jam warning.
+LEVEL_CAP_VPH_PER_LANE_KM = {"light": 2.0, "heavy": 8.0}
 #: The statistic that meets the target: the maximum of edge v/c over the edges cars use, because a
 #: jam starts at the network's bottleneck and spills back (a percentile would let 5 % of edges jam).
 VC_STATISTIC = "max"
@@ -86,7 +93,8 @@ def traffic_level(traffic):
 
 def day_traffic(net_file, out_file, traffic, *, first_departure_s: float, last_arrival_s: float, seed: int = 0):
     """Background traffic for a service day, from 10 minutes before the first departure to the
-    last arrival: a level of :data:`LEVELS` (a target v/c, :func:`capacity_traffic`) or
+    last arrival: a level of :data:`LEVELS` (a target v/c, :func:`capacity_traffic`, at most
+    :data:`LEVEL_CAP_VPH_PER_LANE_KM`) or
     vehicles per hour (:func:`background_traffic`, its v/c measured and warned about over 1).
     Returns the summary (vehicles, period, v/c statistic, bottleneck edge...), or None for no traffic."""
     level = traffic_level(traffic)
@@ -94,7 +102,8 @@ def day_traffic(net_file, out_file, traffic, *, first_departure_s: float, last_a
     if isinstance(level, str):
         if LEVELS[level] == 0:
             return None
-        return capacity_traffic(net_file, out_file, target_vc=LEVELS[level], begin_s=begin_s, end_s=end_s, seed=seed)
+        return capacity_traffic(net_file, out_file, target_vc=LEVELS[level], begin_s=begin_s, end_s=end_s, seed=seed,
+                                max_vehicles_per_lane_km_h=LEVEL_CAP_VPH_PER_LANE_KM[level])
     if level == 0:
         return None
     s = background_traffic(net_file, out_file, vehicles_per_hour=level, begin_s=begin_s, end_s=end_s, seed=seed)
@@ -304,8 +313,9 @@ def teleports_from_log(text: str) -> int:
 
 def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, end_s: float, seed: int = 0,
                      tolerance: float = VC_TOLERANCE, max_iterations: int = MAX_ITERATIONS,
-                     sample_s: float = SAMPLE_S, **kw) -> dict:
-    """Random car routes for ``[begin_s, end_s)`` whose most loaded edge has v/c ``target_vc``.
+                     sample_s: float = SAMPLE_S, max_vehicles_per_lane_km_h: float = math.inf, **kw) -> dict:
+    """Random car routes for ``[begin_s, end_s)`` whose most loaded edge has v/c ``target_vc``,
+    at most ``max_vehicles_per_lane_km_h`` (thinned to it; ``capped`` in the summary says so).
 
     One sample of ``sample_s`` (the whole window if shorter) is routed at a demand starting from
     :data:`FIRST_GUESS_VPH_PER_LANE_KM`. Too much: the routed cars are thinned (each car keeps a
@@ -341,7 +351,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     window_s = min(float(sample_s), end_s - begin_s)
     hours = window_s / 3600.0
     sample = out_file.with_name(out_file.name.replace(".rou.xml", "") + ".sample.rou.xml")
-    vph = FIRST_GUESS_VPH_PER_LANE_KM * km
+    vph = min(FIRST_GUESS_VPH_PER_LANE_KM, max_vehicles_per_lane_km_h) * km
     rounds = []
     routings = 0
 
@@ -357,7 +367,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
 
     while True:
         s = background_traffic(net_file, sample, vehicles_per_hour=vph, begin_s=begin_s, end_s=begin_s + window_s,
-                               seed=seed, net_lane_km=km, **{"max_vehicles_per_lane_km_h": math.inf, **kw})
+                               seed=seed, net_lane_km=km, max_vehicles_per_lane_km_h=math.inf, **kw)
         routings += 1
         root = etree.parse(str(sample)).getroot()
         cars = [(v, v.find("route").get("edges").split()) for v in root.iter("vehicle") if v.find("route") is not None]
@@ -377,9 +387,17 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             vc = load(keep)
             stat = vc[f"vc_{VC_STATISTIC}"]
             rounds.append((round(len(keep) / hours, 1), round(stat, 3)))
-        if stat >= target_vc * (1.0 - tolerance) or routings >= int(max_iterations):
+        cap_vph = max_vehicles_per_lane_km_h * km
+        if stat >= target_vc * (1.0 - tolerance) or routings >= int(max_iterations) or vph >= cap_vph * (1 - 1e-9):
             break
-        vph = (len(keep) / hours) * 1.2 * target_vc / max(stat, 1e-9)
+        vph = min((len(keep) / hours) * 1.2 * target_vc / max(stat, 1e-9), cap_vph)
+    capped = len(keep) / hours > max_vehicles_per_lane_km_h * km
+    if capped:
+        fraction *= max_vehicles_per_lane_km_h * km / (len(keep) / hours)
+        keep = [c for c, u in zip(cars, draw) if u < fraction]
+        vc = load(keep)
+        stat = vc[f"vc_{VC_STATISTIC}"]
+        rounds.append((round(len(keep) / hours, 1), round(stat, 3)))
     n = _repeat_routes([c for c, _ in keep], [c for c in root if c.tag != "vehicle" and isinstance(c.tag, str)], out_file,
                        begin_s=begin_s, end_s=end_s, every_s=window_s)
     for f in (sample, sample.with_suffix(".trips.xml")):
@@ -388,8 +406,9 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     s.update(vc)
     s.update({"vehicles": n, "period_s": 3600.0 / kept_vph if kept_vph > 0 else None, "vehicles_per_hour": kept_vph,
               "vehicles_per_lane_km_h": kept_vph / km if km > 0 else float("inf"), "target_vc": target_vc,
-              "vc_statistic": VC_STATISTIC, "routings": routings, "sample_s": window_s, "rounds": rounds})
-    if abs(stat / target_vc - 1.0) > tolerance:
+              "vc_statistic": VC_STATISTIC, "routings": routings, "sample_s": window_s, "rounds": rounds,
+              "capped": capped})
+    if abs(stat / target_vc - 1.0) > tolerance and not capped:
         warnings.warn(f"background traffic: after {routings} routings the {VC_STATISTIC} v/c is {stat:.2f}, not within "
                       f"{tolerance:.0%} of the target {target_vc:g} (cars/h and v/c per step: {rounds})")
     return s
