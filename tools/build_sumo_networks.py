@@ -64,7 +64,9 @@ EXAMPLES = {
     # old 2 per lane-km and hour; it gridlocks this network of bus roads only although no edge
     # is near its capacity: `sumo -c` with it (seed 0) had 90 teleports by 21:00 (the first at
     # 08:32, at the signals n2327 and n1972 where edge v/c is 0.2-0.25) and the cars on the road
-    # grew steadily, 201 at 05:43 to 2,061 at 20:43 (1,293 standing). Before, with the lane-km
+    # grew steadily, 201 at 05:43 to 2,061 at 20:43 (1,293 standing); `ebussim simulate
+    # sumo_networks/cairns_shapes --traffic light` (733 cars/h, the cap) warns from 07:15 (buses
+    # late) and stops at 08:11 (bus C020 61 min behind). Before, with the lane-km
     # level: seed 0 409 teleports; 400/h ran clean but with waiting times rising (seed 1: 1
     # teleport), 550/h gridlocked (36 teleports).
     "cairns_shapes": dict(
