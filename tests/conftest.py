@@ -67,7 +67,7 @@ SUMO_USES = {
     "test_simulate_options.py": {"runs", "test_rerun_uses_the_copied_vehicle_file"},
     "test_sumo_crosscheck.py": {"*"},
     "test_run_spec.py": {"*"},
-    "test_traffic.py": {"grid"},
+    "test_traffic.py": {"grid", "test_a_number_stays_vehicles_per_hour_and_warns_over_capacity"},
     "test_weather.py": {"test_a_day_with_an_hourly_profile_heats_in_its_cold_hours_only"},
     "test_passenger_load.py": {"counted"},
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},
@@ -109,7 +109,7 @@ SLOW = {
     "test_gtfs_fuzz.py": {"test_corrupted_feeds_give_a_feed_or_a_typed_error"},  # 25-33 s (150 hypothesis cases)
     "test_install.py": {"test_wheel_and_sdist_ship_the_examples"},  # 8-10 s (builds an sdist and a wheel)
     "test_network_osm.py": {"build_and_progress",  # 11.8 s
-                            "test_osm_net_is_cropped_bus_only_and_loads_in_sumo",  # 6.5 s
+                            "test_osm_net_is_cropped_keeps_car_roads_and_loads_in_sumo",  # 6.5 s
                             "test_elevation_reaches_the_osm_nodes"},  # 4.3-4.6 s
     "test_optimise.py": {"test_exact_optimum_is_never_worse_than_monte_carlo"},  # 4.0 s
     "test_optimise_day_input.py": {"case_run",  # 8.2 s
@@ -125,6 +125,7 @@ SLOW = {
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
+    "test_traffic.py": {"test_light_and_heavy_meet_their_target_vc_seeded"},  # 17 s (3 sizings, 2-3 routings each)
     "test_simulate_options.py": {"runs",  # three Israel days, 9-14 s
                                  "test_rerun_uses_the_copied_vehicle_file"},  # one Israel day, ~3 s
     "test_weather.py": {"test_a_day_with_an_hourly_profile_heats_in_its_cold_hours_only"},  # the case study to 09:30, ~8 s

@@ -62,3 +62,107 @@ def test_traffic_levels_names_numbers_and_text():
     assert traffic_level("450") == 450.0 and traffic_level(200) == 200.0
     with pytest.raises(ParameterError, match="traffic = 'medium': give none, light, heavy or a number"):
         traffic_level("medium")
+
+
+# --- capacity-sized levels ---------------------------------------------------------------------
+
+
+class _Link:
+    """A stand-in for a sumolib Connection: what the link-share rule reads."""
+
+    def __init__(self, state="M", tls="", index=-1):
+        self.state, self.tls, self.index = state, tls, index
+
+    def getTLSID(self):
+        return self.tls
+
+    def getTLLinkIndex(self):
+        return self.index
+
+    def getState(self):
+        return self.state
+
+
+def test_a_link_may_go_for_its_green_share_or_its_priority():
+    from ebussim.schedule import traffic as t
+
+    phases = {"j": (60.0, [(27.0, "Gg"), (3.0, "yy"), (30.0, "rr")])}  # 60 s cycle, 27 s green
+    assert t._link_share(_Link(tls="j", index=0), phases) == pytest.approx(27 / 60)
+    assert t._link_share(_Link(tls="j", index=1), phases) == pytest.approx(27 / 60 * t.PERMISSIVE_GREEN_SHARE)
+    assert t._link_share(_Link("M"), phases) == 1.0
+    assert t._link_share(_Link("m"), phases) == t.MINOR_LINK_SHARE
+    assert t._link_share(_Link("s"), phases) == t.STOP_LINK_SHARE
+
+
+def test_an_edge_serves_its_movements_at_their_flow_weighted_harmonic_mean():
+    from ebussim.schedule.traffic import SATURATION_FLOW_VPH_PER_LANE as S, edge_capacities
+
+    shares = {"a": (1, {"b": 1.0, "c": 0.25}), "d": (2, {}), "b": (1, {"x": 0.5})}
+    turns = {"_by_edge": {"a": {"b": 100.0, "c": 100.0}}}
+    cap = edge_capacities(shares, turns)
+    assert cap["a"] == pytest.approx(S * 200 / (100 / 1.0 + 100 / 0.25))  # c_SH = sum v / sum(v / c)
+    assert cap["d"] == pytest.approx(2 * S)  # a dead end: both lanes at the saturation flow
+    assert cap["b"] == pytest.approx(0.5 * S)  # no flows: the movements weigh the same
+    no_flow = edge_capacities(shares)["a"]
+    assert no_flow == pytest.approx(S * 2 / (1 / 1.0 + 1 / 0.25))
+
+
+def test_volume_to_capacity_takes_the_loaded_edges_and_names_the_bottleneck():
+    from ebussim.schedule.traffic import volume_to_capacity
+
+    r = volume_to_capacity({"a": 300.0, "b": 100.0, "walk": 50.0}, {"a": 1000.0, "b": 200.0, "c": 900.0})
+    assert r["vc_max"] == pytest.approx(0.5) and r["bottleneck_edge"] == "b" and r["loaded_edges"] == 2
+    assert volume_to_capacity({}, {"a": 1.0})["vc_max"] == 0.0
+
+
+def test_light_and_heavy_meet_their_target_vc_seeded(grid, tmp_path):
+    from ebussim.schedule.traffic import LEVELS, VC_TOLERANCE, capacity_traffic
+
+    kw = dict(begin_s=0, end_s=1800)
+    light = capacity_traffic(grid, tmp_path / "l.rou.xml", target_vc=LEVELS["light"], seed=2, **kw)
+    again = capacity_traffic(grid, tmp_path / "l2.rou.xml", target_vc=LEVELS["light"], seed=2, **kw)
+    heavy = capacity_traffic(grid, tmp_path / "h.rou.xml", target_vc=LEVELS["heavy"], seed=2, **kw)
+    for s, level in ((light, "light"), (heavy, "heavy")):
+        assert s["vc_max"] == pytest.approx(LEVELS[level], rel=VC_TOLERANCE)
+        assert 1 <= s["routings"] <= 4 and s["bottleneck_edge"] and not s["capped"]
+    assert again["vehicles"] == light["vehicles"] and again["rounds"] == light["rounds"]
+    assert heavy["vehicles"] > 1.5 * light["vehicles"]
+
+
+def test_a_level_is_capped_at_its_old_density_and_none_is_no_traffic(grid, tmp_path):
+    from ebussim.schedule.traffic import LEVEL_CAP_VPH_PER_LANE_KM, day_traffic, lane_km
+
+    kw = dict(first_departure_s=600, last_arrival_s=2400)
+    s = day_traffic(grid, tmp_path / "l.rou.xml", "light", seed=2, **kw)  # v/c 0.3 needs ~2,400 veh/h here
+    cap = LEVEL_CAP_VPH_PER_LANE_KM["light"] * lane_km(grid)
+    assert s["capped"] and s["vehicles_per_hour"] == pytest.approx(cap, rel=0.1) and s["vc_max"] < 0.3
+    assert s["routings"] == 1  # the first guess is the cap: no routing beyond it
+    assert day_traffic(grid, tmp_path / "n.rou.xml", "none", **kw) is None
+
+
+def test_a_number_stays_vehicles_per_hour_and_warns_over_capacity(tmp_path):
+    from ebussim.schedule.traffic import day_traffic
+
+    net = tmp_path / "long.net.xml"  # 3 km blocks: many lane-km (the density guard passes), few roads
+    subprocess.run([str(sumo_binary("netgenerate")), "--grid", "--grid.number", "3", "--grid.length", "3000",
+                    "--default.lanenumber", "1", "-o", str(net)], check=True, capture_output=True)
+    kw = dict(first_departure_s=600, last_arrival_s=1200)
+    with pytest.warns(UserWarning, match=r"loads edge .* \(v/c > 1"):
+        s = day_traffic(net, tmp_path / "x.rou.xml", 8000, **kw)  # 112 per lane-km and hour
+    assert s["period_s"] == pytest.approx(0.45) and s["vc_max"] > 1.0
+
+
+def test_the_day_repeats_the_sized_sample_with_new_ids_in_departure_order(tmp_path):
+    from lxml import etree
+
+    from ebussim.schedule.traffic import _repeat_routes
+
+    vehicles = [etree.fromstring(f'<vehicle id="car{i}" depart="{d}"><route edges="a b"/></vehicle>')
+                for i, d in enumerate((100.0, 1500.0, 3000.0))]
+    n = _repeat_routes(vehicles, [etree.fromstring('<vType id="t"/>')], tmp_path / "d.rou.xml",
+                       begin_s=0.0, end_s=8000.0, every_s=3600.0)
+    root = etree.parse(str(tmp_path / "d.rou.xml")).getroot()
+    got = [(v.get("id"), float(v.get("depart"))) for v in root.iter("vehicle")]
+    assert n == len(got) == 7 and root[0].tag == "vType"
+    assert got == [("car0", 100), ("car1", 1500), ("car2", 3000), ("car0.1", 3700), ("car1.1", 5100),
+                   ("car2.1", 6600), ("car0.2", 7300)]
