@@ -96,58 +96,123 @@ def step_amounts(d, dt_s: float, gravity_mps2: float) -> dict:
 class SeriesWriter:
     """Collects evaluated blocks of steps and writes them as one chunk per :meth:`flush`.
 
-    ``add`` keeps references to the block's arrays (steps x buses on the road); ``flush``
-    flattens them into rows, calls ``on_rows(bus_codes, columns)`` (the plugin's per-bus totals)
-    and writes ``out_dir/series/part-NNNNNN.parquet``.
+    ``add`` keeps references to the block's arrays (steps x buses on the road); ``flush`` hands
+    what was added to a writer thread, which flattens it into rows, calls ``on_rows(bus_codes,
+    columns)`` (the plugin's per-bus totals) and writes ``out_dir/series/part-NNNNNN.parquet``,
+    so the step loop does not wait for Parquet (pyarrow's writing releases the GIL). At most one
+    chunk waits for the thread (a bounded queue: memory stays at two chunks). :meth:`close`
+    (or ``flush(wait=True)``) waits until every chunk handed over is on disk and raises here any
+    error the thread met. Chunks are written in order, each whole under a hidden name and then
+    renamed, so a killed run leaves only readable chunks.
+
+    Floats are written without Parquet's dictionary encoding (only ``bus`` has it): a dictionary
+    over continuous values costs ~8x the write time of plain encoding and saves nothing
+    (130,000 rows x 17 columns: 165 ms -> 20 ms, 12.4 MB -> 8.5 MB; /tmp/h5/pq.py in the
+    commit that made it). The schema is the same.
     """
 
-    def __init__(self, out_dir, bus_names, *, sumo_energy: bool = False):
+    def __init__(self, out_dir, bus_names, *, sumo_energy: bool = False, threaded: bool = True):
         self.folder = Path(out_dir) / SERIES_DIR
         self.bus_names = list(bus_names)
         self.sumo_energy = bool(sumo_energy)
+        self.threaded = bool(threaded)
+        self._new_buffers()
+        self.files: list[str] = []  # chunks on disk, in order (appended by the writer)
+        self.n_chunks = 0  # chunks handed over (numbers the files)
+        self.write_s = 0.0  # wall time the writer spent on the chunks (thread time when threaded)
+        self._queue = None
+        self._thread = None
+        self._error: BaseException | None = None
+
+    def _new_buffers(self):
         self.columns: dict[str, list] = {k: [] for k in SERIES[2:]}
         self.sumo_power_w: list = []
         self.time_s: list = []  # per buffered step: its time, its number of buses, their codes
         self.buses_per_step: list = []
         self.bus_codes: list = []
-        self.files: list[str] = []
 
     def add(self, times_s, bus_codes, columns: dict, sumo_power_w=None) -> None:
         """One block: ``times_s`` (steps), ``bus_codes`` (the buses' indices), ``columns`` (series
-        column -> steps x buses array) and, with SUMO's energy booked, its power (steps x buses)."""
+        column -> steps x buses array) and, with SUMO's energy booked, its power (steps x buses).
+        The arrays are kept, not copied: the caller does not change them afterwards."""
         n_steps, m = len(times_s), len(bus_codes)
         for k, v in columns.items():
             self.columns[k].append(v)
         if self.sumo_energy:
             self.sumo_power_w.append(sumo_power_w)
         self.time_s.extend(times_s)
-        self.buses_per_step.extend([m] * n_steps)
-        self.bus_codes.extend([bus_codes] * n_steps)
+        self.buses_per_step.append((n_steps, m))
+        self.bus_codes.append(bus_codes)
 
-    def flush(self, on_rows=None) -> None:
-        """Write what was added since the last flush as the next chunk (nothing if empty)."""
-        if not self.time_s:
-            return
-        m = np.array(self.buses_per_step)
-        codes = np.concatenate(self.bus_codes)
-        data = {k: np.concatenate([a.ravel() for a in v]) for k, v in self.columns.items()}
+    def flush(self, on_rows=None, *, wait: bool = True) -> None:
+        """Hand what was added since the last flush over as the next chunk (nothing if empty);
+        ``wait``: return once every chunk so far is on disk (and ``on_rows`` has run for it)."""
+        if self.time_s:
+            job = (self.n_chunks, self.time_s, self.buses_per_step, self.bus_codes, self.columns, self.sumo_power_w, on_rows)
+            self.n_chunks += 1
+            self._new_buffers()
+            if self.threaded:
+                self._start()
+                self._queue.put(job)
+            else:
+                self._write(job)
+        if wait:
+            self.close()
+
+    def close(self) -> None:
+        """Wait for the writer thread to write every chunk handed over; its error is raised here."""
+        if self._thread is not None:
+            self._queue.put(None)
+            self._thread.join()
+            self._thread = self._queue = None
+        if self._error is not None:
+            e, self._error = self._error, None
+            raise e
+
+    def _start(self):
+        if self._thread is None:
+            import queue
+            import threading
+
+            self._queue = queue.Queue(maxsize=1)
+            self._thread = threading.Thread(target=self._run, name="series-writer", daemon=True)
+            self._thread.start()
+
+    def _run(self):
+        while True:
+            job = self._queue.get()
+            if job is None:
+                return
+            if self._error is None:  # after an error, drain without writing (close raises it)
+                try:
+                    self._write(job)
+                except BaseException as e:  # noqa: BLE001 (raised again in the caller's thread by close)
+                    self._error = e
+
+    def _write(self, job) -> None:
+        import time
+
+        t0 = time.perf_counter()
+        number, time_s, shape, bus_codes, columns, sumo_power_w, on_rows = job
+        m = np.concatenate([np.full(n, k, dtype=np.intp) for n, k in shape])
+        codes = np.concatenate([np.tile(c, n) for (n, _), c in zip(shape, bus_codes)])
+        data = {k: np.concatenate([a.ravel() for a in v]) for k, v in columns.items()}
         if self.sumo_energy:
-            data["sumo_power_w"] = np.concatenate([a.ravel() for a in self.sumo_power_w])
+            data["sumo_power_w"] = np.concatenate([a.ravel() for a in sumo_power_w])
         if on_rows is not None:
             on_rows(codes, data)
         df = pd.DataFrame({
-            "time_s": np.repeat(np.array(self.time_s), m),
+            "time_s": np.repeat(np.array(time_s, dtype=float), m),
             "bus": pd.Categorical.from_codes(codes, categories=self.bus_names),
             **{k: (v if k in FLOAT64_COLUMNS else v.astype(np.float32)) for k, v in data.items()},
         })
-        for v in (*self.columns.values(), self.sumo_power_w, self.time_s, self.buses_per_step, self.bus_codes):
-            v.clear()
         self.folder.mkdir(parents=True, exist_ok=True)
-        path = self.folder / f"part-{len(self.files):06d}.parquet"
+        path = self.folder / f"part-{number:06d}.parquet"
         tmp = self.folder / f".{path.name}.tmp"  # hidden: pyarrow's dataset discovery skips it
-        df.to_parquet(tmp, index=False)
+        df.to_parquet(tmp, index=False, use_dictionary=["bus"])
         os.replace(tmp, path)  # whole files only: a killed run leaves no half-written chunk
         self.files.append(str(path))
+        self.write_s += time.perf_counter() - t0
 
 
 def series_chunks(out_dir) -> list[Path]:
