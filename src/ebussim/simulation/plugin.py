@@ -55,6 +55,12 @@ STRANDED_COLUMNS = ["bus", "vehicle", "time_s", "soc", "trip_id", "last_stop", "
                     "lat", "placed_s"]
 
 
+def _hms(t_s: float) -> str:
+    """A simulation time as HH:MM:SS."""
+    t = int(round(t_s))
+    return f"{t // 3600:02d}:{t % 3600 // 60:02d}:{t % 60:02d}"
+
+
 @dataclass(frozen=True)
 class PluginConfig:
     """What the energy plugin needs, pickled into the simulation child.
@@ -125,8 +131,12 @@ class EnergyPlugin:
         self.batch_steps = int(cfg.batch_steps)
         self.run_trace = run_trace
         self.refused_regen_to_friction = refused_regen_to_friction
-        # buffered steps of the current set on the road (one kernel block): speeds, times, height changes, SUMO's power
+        # buffered steps of the current set on the road (one kernel block): speeds, times, height changes, SUMO's power.
+        # Speeds are kept as SUMO gave them, plain lists (one a step) of the buses read, with the selection they
+        # were read for (``buf_sel``: the moving_j array, None: every bus on the road); the block's array is built
+        # once in _evaluate (a numpy array a step cost more than reading the buses).
         self.buf_speed_mps: list = []
+        self.buf_sel: list = []
         self.buf_time_s: list = []
         self.buf_dz_m: list = []
         self.buf_sumo_power_w: list = []
@@ -150,9 +160,26 @@ class EnergyPlugin:
         # cost SUMO time inside every step, a getter only when called. A bus standing at a stop
         # has speed 0 until the stop ends and is not read meanwhile, except for the SUMO
         # cross-check, which reads SUMO's own energy every step.
-        self.get_speed = ls.vehicle.getSpeed
+        # libsumo's own C functions where the module has them (its Python wrappers add ~0.3 us a call);
+        # a stand-in for libsumo (the tests) gives its getters.
+        raw = getattr(ls, "_libsumo", None)
+        self.get_speed = getattr(raw, "vehicle_getSpeed", None) or ls.vehicle.getSpeed
         self.get_z = lambda v, _p=ls.vehicle.getPosition3D: _p(v)[-1]  # [-1]: a teleporting bus gets (x, y)
         self.get_energy = ls.vehicle.getElectricityConsumption
+        # vehicle -> its stops as SUMO had them when it departed (getStops once), and how many it reached:
+        # a stop that starts is looked up there instead of asking SUMO every time (checked against its lane)
+        self.route_stops: dict = {}
+        self.stops_reached: dict = {}
+        self.get_lane = getattr(raw, "vehicle_getLaneID", None) or getattr(ls.vehicle, "getLaneID", None)
+        # A bus on the road as two SUMO vehicles at once (its next trip's vehicle departed before the
+        # previous one arrived): SOC at gather, per slot, so both vehicles' drops come off the one battery.
+        self.gather_soc = np.zeros(0)
+        self.gather_charged_j = np.zeros(0)
+        self.road_shared = False  # some bus is on the road twice
+        self.overlap: dict = {}  # bus -> [earlier vehicle, later vehicle, since [s]] of its first overlap, until warned
+        self.overlap_warned: set = set()
+        self.notices: list[str] = []  # warnings for the parent (the session forwards them)
+        self.bus_steps = 0  # steps booked, summed over the buses on the road
         self.skip_standing = not self.sumo_energy
         self.at_stop: set = set()  # vehicles standing at a stop (not read)
         self.moving_dirty = True  # the moving_* selection needs rebuilding
@@ -200,7 +227,12 @@ class EnergyPlugin:
     # -- moving state between the per-bus arrays and the compact arrays of the active buses --
     def _scatter(self):
         """Write the road_* arrays back into the per-bus arrays (before the set on the road changes)."""
-        if len(self.road_bus):
+        if self.road_shared:  # a bus on the road twice: every vehicle's drop comes off the one battery
+            self.soc[self.road_bus] = self.gather_soc
+            np.subtract.at(self.soc, self.road_bus, self.gather_soc - self.road_soc)
+            self.charged_j[self.road_bus] = self.gather_charged_j
+            np.add.at(self.charged_j, self.road_bus, self.road_charged_j - self.gather_charged_j)
+        elif len(self.road_bus):
             self.soc[self.road_bus] = self.road_soc
             self.charged_j[self.road_bus] = self.road_charged_j
         for j, v in enumerate(self.on_road):
@@ -212,6 +244,10 @@ class EnergyPlugin:
         self.road_bus = i
         self.road_soc = self.soc[i]
         self.road_charged_j = self.charged_j[i]
+        self.road_shared = len(i) > 0 and bool((np.bincount(i, minlength=self.n_buses)[i] > 1).any())
+        if self.road_shared:  # copies: road_charged_j is added to in place
+            self.gather_soc = self.road_soc.copy()
+            self.gather_charged_j = self.road_charged_j.copy()
         last = [self.last_state[v] for v in self.on_road]
         self.road_speed_mps = np.array([x[0] for x in last], dtype=float)
         self.road_height_m = np.array([x[1] for x in last], dtype=float)
@@ -241,7 +277,7 @@ class EnergyPlugin:
         hits = np.flatnonzero(self.road_bus == b)
         if not len(hits):
             return
-        j = int(hits[0])
+        j = int(next((k for k in hits if self.on_road[k] in self.open_stop), hits[0]))  # a bus on the road twice: the one at the stop
         v = self.on_road[j]
         ev = self.open_stop.get(v)
         soc = float(self.road_soc[j])
@@ -300,6 +336,11 @@ class EnergyPlugin:
             self._evaluate()  # the buffered steps belong to the old set of buses on the road
             self._scatter()
             for v in arrived:
+                ov = self.overlap.get(self.bus_of_vehicle[v])
+                if ov is not None and v in ov[:2]:
+                    self._overlap_notice(self.bus_of_vehicle[v], t, v)
+                self.route_stops.pop(v, None)
+                self.stops_reached.pop(v, None)
                 self.at_stop.discard(v)
                 if v in self.open_stop:  # arrived while standing at its last stop
                     self._stop_end(v, t)
@@ -310,10 +351,15 @@ class EnergyPlugin:
                 if self.pacer is not None:
                     self.pacer.arrive(v)
             for v in dep:
+                b = self.bus_of_vehicle[v]
+                other = next((u for u in self.on_road if self.bus_of_vehicle[u] == b), None)
+                if other is not None and b not in self.overlap and b not in self.overlap_warned:
+                    self.overlap[b] = [other, v, t]
                 if v in self.unroaded_m and not self.read_only:
                     self._book_unroaded(v, t)
                 self.on_road.append(v)
-                b = self.bus_of_vehicle[v]
+                self.route_stops[v] = self.ls.vehicle.getStops(v, 0)
+                self.stops_reached[v] = 0
                 if math.isnan(self.first_depart_s[b]):
                     self.first_depart_s[b] = t
                 self.last_state[v] = (0.0, 0.0, False)
@@ -331,6 +377,7 @@ class EnergyPlugin:
                 if self.pacer is not None:
                     self.pacer.leave(v, t)
         if self.on_road:
+            self.bus_steps += len(self.on_road)
             self._energy(t, len(self.on_road))
         for v in ls.simulation.getStopStartingVehiclesIDList():
             if v in self.road_slot:
@@ -341,37 +388,47 @@ class EnergyPlugin:
 
     def _energy(self, t: float, m: int):
         """Read the active buses' speed (and height) for this step; the kernel runs on the
-        buffered steps in :meth:`_evaluate`."""
+        buffered steps in :meth:`_evaluate`.
+
+        On a flat network the speeds stay a plain list until the block is evaluated (SUMO's
+        invalid values of a teleporting bus are zeroed there, as here before); with heights, or
+        SUMO's own energy, each step is an array, as the jump and height logic need it."""
         if self.moving_dirty:  # the buses on the road that are not standing at a stop
             self.moving_j = np.array([j for j, v in enumerate(self.on_road) if v not in self.at_stop], dtype=np.intp)
             self.moving_vehicles = [self.on_road[j] for j in self.moving_j]
             self.moving_all = len(self.moving_j) == m
             self.moving_dirty = False
-        k = len(self.moving_j)
-        gs = self.get_speed
-        if self.moving_all:
-            v1 = np.fromiter([gs(v) for v in self.moving_vehicles], float, m)
-        else:
-            v1 = np.zeros(m)
-            v1[self.moving_j] = np.fromiter([gs(v) for v in self.moving_vehicles], float, k)
+        sp = list(map(self.get_speed, self.moving_vehicles))
+        sel = None if self.moving_all else self.moving_j
+        pace = self.pacer is not None and t >= self.pacer.next_check_s
+        if not (self.elevation or self.sumo_energy):
+            self.buf_speed_mps.append(sp)
+            self.buf_sel.append(sel)
+            self.buf_time_s.append(t)
+            if pace:  # buses moving off after a halt between stops
+                self.pacer.starts(self._speed_row(sp, sel, m), self.road_bus, self.on_road, t)
+            if len(self.buf_time_s) >= self.batch_steps:
+                self._evaluate()
+            return
+        v1 = self._speed_row(sp, sel, m)
         if self.elevation:
             z1 = self.road_height_m.copy()  # standing buses keep their height
             gz = self.get_z
-            z1[self.moving_j] = np.fromiter([gz(v) for v in self.moving_vehicles], float, k)
+            z1[self.moving_j] = np.fromiter([gz(v) for v in self.moving_vehicles], float, len(self.moving_j))
         else:
             z1 = self.road_height_m
-        if v1.min() < -1.0 or self.road_fresh:  # SUMO's invalid values (teleport), or buses new on the road
-            ok = v1 > -1.0
-            v1[~ok] = 0.0
+        if self.road_fresh or (sp and min(sp) < -1.0):  # SUMO's invalid values (teleport), or buses new on the road
+            ok = self._valid_row(sp, sel, m)
             if self.elevation:
                 z1[~ok] = self.road_height_m[~ok]
                 fresh = ~(ok & self.road_valid)
                 self.road_height_m[fresh] = z1[fresh]  # no height change across a jump or at the first step
             self.road_valid = ok
             self.road_fresh = not ok.all()
-        if self.pacer is not None:  # buses moving off after a halt between stops
+        if pace:
             self.pacer.starts(v1, self.road_bus, self.on_road, t)
         self.buf_speed_mps.append(v1)
+        self.buf_sel.append(None)
         self.buf_time_s.append(t)
         if self.elevation:
             self.buf_dz_m.append(z1 - self.road_height_m)
@@ -380,8 +437,52 @@ class EnergyPlugin:
             ge = self.get_energy
             e = np.fromiter([ge(v) for v in self.on_road], float, m)
             self.buf_sumo_power_w.append(np.where(e > -1e9, e, 0.0) * (3600.0 / self.dt_s))  # Wh a step -> W
-        if len(self.buf_speed_mps) >= self.batch_steps:
+        if len(self.buf_time_s) >= self.batch_steps:
             self._evaluate()
+
+    @staticmethod
+    def _valid_row(sp: list, sel, m: int):
+        """Which of the ``m`` buses on the road have a valid value this step (standing ones do)."""
+        ok = np.ones(m, dtype=bool)
+        if sp:
+            good = np.asarray(sp, dtype=float) > -1.0
+            if sel is None:
+                ok = good
+            else:
+                ok[sel] = good
+        return ok
+
+    @staticmethod
+    def _speed_row(sp: list, sel, m: int):
+        """One step's speeds of all ``m`` buses on the road (standing ones 0, SUMO's invalid values 0)."""
+        if sel is None:
+            v1 = np.array(sp, dtype=float).reshape(m)
+        else:
+            v1 = np.zeros(m)
+            v1[sel] = sp
+        v1[v1 < -1.0] = 0.0
+        return v1
+
+    def _speed_block(self, n_steps: int, m: int):
+        """The buffered steps' speeds as one (n_steps + 1) x m array, row 0 the speed before the
+        block (standing buses 0; a teleporting bus's invalid value 0)."""
+        speed = np.zeros((n_steps + 1, m))
+        speed[0] = self.road_speed_mps
+        sels, rows = self.buf_sel, self.buf_speed_mps
+        k = 0
+        while k < n_steps:  # runs of steps read for the same selection of buses
+            sel = sels[k]
+            e = k + 1
+            while e < n_steps and sels[e] is sel:
+                e += 1
+            if sel is None:
+                speed[k + 1:e + 1] = rows[k:e]
+            elif len(sel):
+                speed[k + 1:e + 1, sel] = rows[k:e]
+            k = e
+        body = speed[1:]
+        body[body < -1.0] = 0.0  # SUMO's invalid values (a teleporting bus): standing
+        return speed
 
     def _evaluate(self):
         """Run the energy kernel over the buffered steps of the current active set.
@@ -391,19 +492,17 @@ class EnergyPlugin:
         checks this); a block ends whenever the set of buses on the road or a charger's offer
         changes, so every step sees the SOC, speed and charger it would see step by step.
         """
-        n_steps = len(self.buf_speed_mps)
+        n_steps = len(self.buf_time_s)
         if not n_steps:
             return
+        m = len(self.road_bus)
         if self.read_only:  # the benchmark's floor: read, book nothing
-            self.road_speed_mps = self.buf_speed_mps[-1]
-            for buf in (self.buf_speed_mps, self.buf_time_s, self.buf_dz_m, self.buf_sumo_power_w):
+            self.road_speed_mps = self._speed_row(self.buf_speed_mps[-1], self.buf_sel[-1], m)
+            for buf in (self.buf_speed_mps, self.buf_sel, self.buf_time_s, self.buf_dz_m, self.buf_sumo_power_w):
                 buf.clear()
             return
-        m = len(self.road_bus)
         dt = self.dt_s
-        speed = np.empty((n_steps + 1, m))
-        speed[0] = self.road_speed_mps
-        speed[1:] = self.buf_speed_mps
+        speed = self._speed_block(n_steps, m)
         if self.elevation:
             # Slope from the height change over SUMO's (Euler) position update v1 dt.
             grade = np.asarray(self.buf_dz_m) / np.maximum(speed[1:] * dt, 1e-3)
@@ -428,16 +527,16 @@ class EnergyPlugin:
         if soc.min() < self.reserve_soc:
             self._strand(soc)
         self.buf_speed_mps.clear()
+        self.buf_sel.clear()
         self.buf_time_s.clear()
         self.buf_dz_m.clear()
         self.buf_sumo_power_w.clear()
 
     def _stop_start(self, v: str, t: float):
         """Vehicle ``v`` started a stop: record the event, stop reading it, plug it in at a charger."""
-        stops = self.ls.vehicle.getStops(v, 1)
-        if not stops:
+        sd = self._current_stop(v)
+        if sd is None:
             return
-        sd = stops[0]
         b = self.bus_of_vehicle[v]
         ev = {"bus": self.bus_names[b], "vehicle": v, "bus_stop": sd.stoppingPlaceID, "trip_id": sd.tripId,
               "arrive_s": t, "depart_s": np.nan, "until_s": sd.until if sd.until > -1e9 else np.nan}
@@ -451,6 +550,26 @@ class EnergyPlugin:
         if sd.stoppingPlaceID in self.bank.at_stop:
             self._evaluate()  # the charger books energy up to now
             self._set_offer(self.bank.arrive(b, sd.stoppingPlaceID, t, self._charged(b)))
+
+    def _current_stop(self, v: str):
+        """The stop vehicle ``v`` has just started: the next of the stops it departed with
+        (getStops once at departure) when it stands on that stop's lane; else (a stop SUMO
+        skipped, or one added since) SUMO's own next stop, and the count resynchronised to it.
+        None: SUMO knows no stop of it."""
+        stops = self.route_stops.get(v, ())
+        k = self.stops_reached.get(v, 0)
+        if k < len(stops) and self.get_lane is not None and self.get_lane(v) == stops[k].lane:
+            self.stops_reached[v] = k + 1
+            return stops[k]
+        got = self.ls.vehicle.getStops(v, 1)
+        if not got:
+            return None
+        sd = got[0]
+        for j in range(k, len(stops)):
+            if (stops[j].lane, stops[j].stoppingPlaceID, stops[j].endPos) == (sd.lane, sd.stoppingPlaceID, sd.endPos):
+                self.stops_reached[v] = j + 1
+                break
+        return sd
 
     def _stop_end(self, v: str, t: float):
         """Vehicle ``v`` left its stop: close the event, read it again, unplug it."""
@@ -524,11 +643,24 @@ class EnergyPlugin:
                                   "trip_id": "", "last_stop": "(unroaded deadhead)", "edge": "", "lane_pos_m": np.nan,
                                   "x_m": np.nan, "y_m": np.nan, "lon": np.nan, "lat": np.nan, "placed_s": t})
 
+    def _overlap_notice(self, b: int, t: float, arrived: str | None) -> None:
+        """Bus ``b``'s first overlap (two of its vehicles on the road at once) ended at ``t``
+        (``arrived`` left the network; None: the run ended first): one warning for the bus."""
+        earlier, later, since = self.overlap.pop(b)
+        self.overlap_warned.add(b)
+        until = f"until {arrived} arrived at {_hms(t)}" if arrived else f"until the run ended at {_hms(t)}"
+        self.notices.append(
+            f"bus {self.bus_names[b]}: vehicle {later} departed at {_hms(since)} while vehicle {earlier} of the same bus "
+            f"was still on the road (its trip ran late); both drew from the one battery for {t - since:.0f} s, {until}. "
+            "Both vehicles' energy is booked on the bus (its series has two rows a step meanwhile); give the bus more "
+            "layover or another bus for the later trip (further overlaps of this bus are not reported)")
+
     # -- output --
-    def flush(self):
-        """Evaluate the buffered steps and write the series since the last flush as one chunk."""
+    def flush(self, wait: bool = True):
+        """Evaluate the buffered steps and hand the series since the last flush over as one chunk
+        (``wait``: return once every chunk is on disk; the step loop does not wait)."""
         self._evaluate()
-        self.series.flush(on_rows=self._add_totals)
+        self.series.flush(on_rows=self._add_totals, wait=wait)
 
     def _add_totals(self, codes, d):
         """Add a chunk's rows (bus codes, series columns) to the per-bus totals and SOC minima."""
@@ -542,6 +674,8 @@ class EnergyPlugin:
         (buses, events, stranded, chargers, sessions): :meth:`result`, the charger bank's table and
         every charger session."""
         self.flush()
+        for b in list(self.overlap):
+            self._overlap_notice(b, t_s, None)
         self.bank.close(t_s, self._charged)
         buses, events, stranded = self.result()
         return buses, events, stranded, self.bank.table(t_s - begin_s), self.bank.session_table(self.bus_names)

@@ -211,6 +211,17 @@ class SessionResult:
     stranded: object = None
     series: list = field(default_factory=list)
     sessions: object = None  # every charger session (ChargerBank.session_table)
+    writer_s: float = 0.0  # the series writer thread's wall time (beside the step loop, not in plugin_s)
+    bus_steps: int = 0  # steps booked, summed over the buses on the road (the plugin's count)
+    peak_rss_mb: float = 0.0  # the child's peak resident memory [MB] (getrusage)
+
+
+def peak_rss_mb() -> float:
+    """This process's peak resident set size [MB] (``getrusage``: kB on Linux, bytes on macOS)."""
+    import resource
+
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return rss / (1024.0 * 1024.0) if sys.platform == "darwin" else rss / 1024.0
 
 
 def _note(ls, plugin, teleports: int) -> str:
@@ -283,7 +294,11 @@ def _session_child(spec: SessionSpec, queue):
             if plugin is not None:
                 plugin.step(t, arrived)
                 if steps % plugin.chunk_steps == 0:
-                    plugin.flush()
+                    plugin.flush(wait=False)  # the writer thread writes it; the loop goes on
+                if plugin.notices:
+                    for w in plugin.notices:
+                        queue.put(("warning", w))
+                    plugin.notices.clear()
             if spec.progress and k0 - last_print > 0.1:
                 last_print = k0
                 bar.update(t, note=_note(ls, plugin, teleports))
@@ -306,6 +321,11 @@ def _session_child(spec: SessionSpec, queue):
         if plugin is not None:
             result.buses, result.events, result.stranded, result.chargers, result.sessions = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
+            result.writer_s = plugin.series.write_s
+            result.bus_steps = plugin.bus_steps
+            for w in plugin.notices:
+                queue.put(("warning", w))
+        result.peak_rss_mb = peak_rss_mb()
         bar.close()
         queue.put(("ok", result))
     except Exception as e:  # handed to the parent: the same input error, or an InternalError with the traceback
