@@ -166,11 +166,6 @@ class EnergyPlugin:
         self.get_speed = getattr(raw, "vehicle_getSpeed", None) or ls.vehicle.getSpeed
         self.get_z = lambda v, _p=ls.vehicle.getPosition3D: _p(v)[-1]  # [-1]: a teleporting bus gets (x, y)
         self.get_energy = ls.vehicle.getElectricityConsumption
-        # vehicle -> its stops as SUMO had them when it departed (getStops once), and how many it reached:
-        # a stop that starts is looked up there instead of asking SUMO every time (checked against its lane)
-        self.route_stops: dict = {}
-        self.stops_reached: dict = {}
-        self.get_lane = getattr(raw, "vehicle_getLaneID", None) or getattr(ls.vehicle, "getLaneID", None)
         # A bus on the road as two SUMO vehicles at once (its next trip's vehicle departed before the
         # previous one arrived): SOC at gather, per slot, so both vehicles' drops come off the one battery.
         self.gather_soc = np.zeros(0)
@@ -339,8 +334,6 @@ class EnergyPlugin:
                 ov = self.overlap.get(self.bus_of_vehicle[v])
                 if ov is not None and v in ov[:2]:
                     self._overlap_notice(self.bus_of_vehicle[v], t, v)
-                self.route_stops.pop(v, None)
-                self.stops_reached.pop(v, None)
                 self.at_stop.discard(v)
                 if v in self.open_stop:  # arrived while standing at its last stop
                     self._stop_end(v, t)
@@ -358,8 +351,6 @@ class EnergyPlugin:
                 if v in self.unroaded_m and not self.read_only:
                     self._book_unroaded(v, t)
                 self.on_road.append(v)
-                self.route_stops[v] = self.ls.vehicle.getStops(v, 0)
-                self.stops_reached[v] = 0
                 if math.isnan(self.first_depart_s[b]):
                     self.first_depart_s[b] = t
                 self.last_state[v] = (0.0, 0.0, False)
@@ -534,9 +525,10 @@ class EnergyPlugin:
 
     def _stop_start(self, v: str, t: float):
         """Vehicle ``v`` started a stop: record the event, stop reading it, plug it in at a charger."""
-        sd = self._current_stop(v)
-        if sd is None:
+        stops = self.ls.vehicle.getStops(v, 1)  # 1.3 us a call on Cairns: the stops cached from the route would save 0.1 %
+        if not stops:
             return
+        sd = stops[0]
         b = self.bus_of_vehicle[v]
         ev = {"bus": self.bus_names[b], "vehicle": v, "bus_stop": sd.stoppingPlaceID, "trip_id": sd.tripId,
               "arrive_s": t, "depart_s": np.nan, "until_s": sd.until if sd.until > -1e9 else np.nan}
@@ -550,26 +542,6 @@ class EnergyPlugin:
         if sd.stoppingPlaceID in self.bank.at_stop:
             self._evaluate()  # the charger books energy up to now
             self._set_offer(self.bank.arrive(b, sd.stoppingPlaceID, t, self._charged(b)))
-
-    def _current_stop(self, v: str):
-        """The stop vehicle ``v`` has just started: the next of the stops it departed with
-        (getStops once at departure) when it stands on that stop's lane; else (a stop SUMO
-        skipped, or one added since) SUMO's own next stop, and the count resynchronised to it.
-        None: SUMO knows no stop of it."""
-        stops = self.route_stops.get(v, ())
-        k = self.stops_reached.get(v, 0)
-        if k < len(stops) and self.get_lane is not None and self.get_lane(v) == stops[k].lane:
-            self.stops_reached[v] = k + 1
-            return stops[k]
-        got = self.ls.vehicle.getStops(v, 1)
-        if not got:
-            return None
-        sd = got[0]
-        for j in range(k, len(stops)):
-            if (stops[j].lane, stops[j].stoppingPlaceID, stops[j].endPos) == (sd.lane, sd.stoppingPlaceID, sd.endPos):
-                self.stops_reached[v] = j + 1
-                break
-        return sd
 
     def _stop_end(self, v: str, t: float):
         """Vehicle ``v`` left its stop: close the event, read it again, unplug it."""
