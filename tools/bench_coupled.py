@@ -1,20 +1,33 @@
-"""Benchmark: the energy plugin's overhead on a libsumo run (ratio in one run).
+"""Benchmark: the energy plugin's overhead on a libsumo run, on any scenario (ratios in one run).
 
-The same scenario stepped in libsumo with no plugin (the baseline) and with the energy plugin
-on every bus every step (:func:`ebussim.simulation.coupled.run_coupled`), each in its own
-process, alternated ``--repeat`` times (this 2-core machine's timings wander by +-20 %; the
-median of each is compared). Default: the shipped ``cairns_shapes`` day (56 buses, 3,840
-background cars), the issue's target case (>= 50 buses, >= 500 cars; target <= 10 %).
+The same scenario stepped in libsumo three ways, each in its own process, alternated ``--repeat``
+times (this 2-core machine is shared and its timings wander; every figure is the median of its
+runs with the spread, min-max, beside it):
 
-It prints the wall time of each, how much of the coupled run is spent inside SUMO's own step
-and how much in the plugin, per step, and the floor: the same run reading what the plugin
-reads from SUMO and handling the stop events, but computing no energy (``plugin="read"``).
-``--batch-steps 1`` runs one kernel call per step. ``--driver limit|schedule`` is how the coupled
-and reading-only runs drive (:mod:`ebussim.simulation.pacing`; the bare baseline has no plugin,
-so it drives at the limit); ``--driver both`` alternates a coupled run of each and prints the
-schedule driver's cost per step against the limit's.
+* **bare**: no plugin (:func:`ebussim.simulation.coupled.run_coupled` with ``plugin=False``),
+  SUMO drives at the limit;
+* **reading only**: the plugin reads what it reads from SUMO and handles the stop events (and,
+  under the ``schedule`` driver, paces the buses) but computes no energy (``plugin="read"``):
+  the floor of any plugin on this network;
+* **full**: the energy plugin on every bus every step.
 
-Run: ``python tools/bench_coupled.py [--scenario DIR] [--repeat 3] [--batch-steps 60] [--driver both]``
+Printed per run kind: the wall time of the step loop, SUMO's own step time (inside
+``simulationStep``) and the plugin's own time per step and per bus-step, as wall time and as
+the step loop's CPU time (``time.thread_time``: less sensitive to the other jobs on the
+machine), the series writer thread's time (beside the step loop), the vehicles and buses on the
+road (mean over the steps) and the peak RSS of the run's process (``getrusage``). Then one
+whole-overhead percentage per scenario: median full wall / median bare wall - 1, with the
+min-max of the paired runs' ratios.
+
+``--driver limit`` makes the plugin runs drive as the bare one does (SUMO at the limit), so
+SUMO's step with and without the plugin is the same simulation; ``schedule`` (the default, as
+``ebussim simulate``) paces the buses, so their steps differ a little too; ``both`` adds a full
+run under the limit driver and prints the schedule driver's cost per step against it.
+
+Scenarios: an ebussim scenario folder (its ``*.sumocfg``, not ``run.sumocfg``), or a ``.sumocfg``
+file ebussim can read (:func:`ebussim.schedule.folder.read_scenario`).
+
+Run: ``python tools/bench_coupled.py [--scenario DIR|FILE ...] [--repeat 3] [--end-s 32400] [--driver limit]``
 """
 
 from __future__ import annotations
@@ -25,79 +38,102 @@ import sys
 import tempfile
 from pathlib import Path
 
-from lxml import etree
-
 from ebussim.schedule.folder import read_scenario
 from ebussim.simulation.coupled import run_coupled
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _cars(cfg: Path) -> int:
-    routes = etree.parse(str(cfg)).getroot().find("input/route-files").get("value").split(",")
-    n = 0
-    for r in routes:
-        p = cfg.parent / r.strip()
-        if p.name.startswith("traffic"):
-            import gzip
+def scenario_config(arg: str) -> Path:
+    """The scenario's configuration: a ``.sumocfg`` as given, or the one in a scenario folder."""
+    p = Path(arg)
+    if p.is_file():
+        return p
+    found = [c for c in sorted(p.glob("*.sumocfg")) if c.name != "run.sumocfg"]
+    if not found:
+        raise SystemExit(f"{p}: no .sumocfg in it (give a scenario folder or a .sumocfg file)")
+    return found[0]
 
-            opener = gzip.open if p.suffix == ".gz" else open
-            with opener(p, "rb") as f:
-                n += f.read().count(b"<vehicle ")
-    return n
+
+def spread(xs) -> str:
+    """median [min-max] of a few numbers."""
+    return f"{statistics.median(xs):.2f} [{min(xs):.2f}-{max(xs):.2f}]"
+
+
+def _row(name: str, runs: list) -> str:
+    steps = runs[0].steps
+    us = lambda xs: [x / steps * 1e6 for x in xs]  # noqa: E731
+    wall = [r.wall_s for r in runs]
+    out = (f"  {name:<13} wall {spread(wall)} s; SUMO's step {spread(us([r.sumo_s for r in runs]))} us "
+           f"(CPU {spread(us([r.sumo_cpu_s for r in runs]))})")
+    if runs[0].bus_steps:
+        per_bus = lambda xs: [x / r.bus_steps * 1e6 for x, r in zip(xs, runs)]  # noqa: E731
+        out += (f"; plugin {spread(us([r.kernel_s for r in runs]))} us a step, "
+                f"{spread(per_bus([r.kernel_s for r in runs]))} us a bus-step "
+                f"(CPU {spread(per_bus([r.plugin_cpu_s for r in runs]))})")
+        if any(r.writer_s for r in runs):
+            out += f"; writer thread {spread([r.writer_s for r in runs])} s (CPU {spread([r.writer_cpu_s for r in runs])})"
+    out += f"; peak RSS {spread([r.peak_rss_mb for r in runs])} MB"
+    return out
+
+
+def bench(cfg: Path, *, repeat: int, batch_steps: int, end_s, driver: str) -> dict:
+    """Alternated bare / reading-only / full runs of ``cfg``; prints the table and returns the medians."""
+    n_buses = read_scenario(cfg).buses["bus"].nunique()
+    plugin_driver = "schedule" if driver == "both" else driver
+    kinds = {"bare": [], "reading only": [], f"full ({plugin_driver})": []}
+    if driver == "both":
+        kinds["full (limit)"] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(repeat):
+            for name, runs in kinds.items():
+                kw = dict(end_s=end_s, batch_steps=batch_steps)
+                if name == "bare":
+                    kw["plugin"] = False
+                elif name == "reading only":
+                    kw.update(plugin="read", driver=plugin_driver)
+                else:
+                    kw["driver"] = "limit" if name == "full (limit)" else plugin_driver
+                runs.append(run_coupled(cfg, Path(tmp) / f"{name.split()[0]}{k}", **kw))
+            print(f"  run {k + 1}/{repeat}: " + ", ".join(f"{n} {r[-1].wall_s:.2f} s" for n, r in kinds.items()),
+                  file=sys.stderr, flush=True)
+    bare, read, full = kinds["bare"], kinds["reading only"], kinds[f"full ({plugin_driver})"]
+    steps = full[0].steps
+    print(f"{cfg.parent.name}/{cfg.name}: {n_buses} buses; {steps:,} steps to {full[0].end_s:.0f} s; "
+          f"on the road (mean) {full[0].vehicle_steps / steps:.0f} vehicles, {full[0].bus_steps / steps:.1f} buses; "
+          f"{repeat} alternated runs of each, median [min-max]; batch_steps {batch_steps}")
+    for name, runs in kinds.items():
+        print(_row(name, runs))
+    ratio = [f.wall_s / b.wall_s - 1 for f, b in zip(full, bare)]
+    ratio_read = [r.wall_s / b.wall_s - 1 for r, b in zip(read, bare)]
+    b_med = statistics.median(r.wall_s for r in bare)
+    overhead = statistics.median(r.wall_s for r in full) / b_med - 1
+    sumo_delta = [(f.sumo_cpu_s - b.sumo_cpu_s) / steps * 1e6 for f, b in zip(full, bare)]
+    print(f"  SUMO's own step with the plugin - without (CPU, paired runs): {spread(sumo_delta)} us a step"
+          + ("" if plugin_driver == "limit" else " (the schedule driver paces the buses: not quite the same simulation)"))
+    print(f"  reading only: +{100 * (statistics.median(r.wall_s for r in read) / b_med - 1):.1f} % "
+          f"(paired {100 * min(ratio_read):+.1f} to {100 * max(ratio_read):+.1f} %)")
+    plugin_us = statistics.median(r.kernel_s / r.bus_steps * 1e6 for r in full)
+    plugin_cpu_us = statistics.median(r.plugin_cpu_s / r.bus_steps * 1e6 for r in full)
+    print(f"WHOLE OVERHEAD {cfg.parent.name}: {100 * overhead:+.1f} % (paired runs {100 * min(ratio):+.1f} to "
+          f"{100 * max(ratio):+.1f} %); the plugin's own time {plugin_us:.2f} us a bus-step (CPU {plugin_cpu_us:.2f})")
+    return {"overhead": overhead, "plugin_us_per_bus_step": plugin_us, "plugin_cpu_us_per_bus_step": plugin_cpu_us}
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scenario", default=str(ROOT / "sumo_networks" / "cairns_shapes"))
+    ap.add_argument("--scenario", nargs="+", default=[str(ROOT / "sumo_networks" / "cairns_shapes")],
+                    help="scenario folders or .sumocfg files (default: the shipped cairns_shapes)")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--batch-steps", type=int, default=60)
     ap.add_argument("--end-s", type=float, default=None, help="stop at this simulation time (default: all buses home)")
     ap.add_argument("--driver", choices=("schedule", "limit", "both"), default="schedule",
                     help="how the buses drive in the plugin runs (default schedule, the simulation's default)")
     args = ap.parse_args(argv)
-    cfg = next(p for p in sorted(Path(args.scenario).glob("*.sumocfg")) if p.name != "run.sumocfg")
-    buses = read_scenario(cfg).buses["bus"].nunique()
-    cars = _cars(cfg)
-    driver = "schedule" if args.driver == "both" else args.driver
-    bare, read, coupled, limit = [], [], [], []
-    with tempfile.TemporaryDirectory() as tmp:
-        for k in range(args.repeat):
-            bare.append(run_coupled(cfg, Path(tmp) / f"bare{k}", plugin=False, end_s=args.end_s))
-            read.append(run_coupled(cfg, Path(tmp) / f"read{k}", plugin="read", end_s=args.end_s, driver=driver))
-            coupled.append(run_coupled(cfg, Path(tmp) / f"coupled{k}", batch_steps=args.batch_steps, end_s=args.end_s,
-                                       driver=driver))
-            if args.driver == "both":
-                limit.append(run_coupled(cfg, Path(tmp) / f"limit{k}", batch_steps=args.batch_steps, end_s=args.end_s,
-                                         driver="limit"))
-            print(f"  run {k + 1}: bare {bare[-1].wall_s:6.2f} s, reading only {read[-1].wall_s:6.2f} s, "
-                  f"coupled ({driver}) {coupled[-1].wall_s:6.2f} s"
-                  + (f", coupled (limit) {limit[-1].wall_s:6.2f} s" if limit else ""), file=sys.stderr)
-    steps = coupled[0].steps
-    b = statistics.median(r.wall_s for r in bare)
-    rd = statistics.median(r.wall_s for r in read)
-    c = statistics.median(r.wall_s for r in coupled)
-    c_sumo = statistics.median(r.sumo_s for r in coupled)
-    c_plugin = statistics.median(r.kernel_s for r in coupled)
-    us = lambda s: s / steps * 1e6  # noqa: E731
-    print(f"{cfg.parent.name}: {buses} buses, {cars} cars, {steps:,} steps; median of {args.repeat} alternated runs")
-    print(f"baseline, libsumo stepping only: {b:7.2f} s ({us(b):6.1f} us a step)")
-    print(f"with the energy plugin ({driver}): {c:7.2f} s ({us(c):6.1f} us a step: SUMO's step {us(c_sumo):6.1f}, "
-          f"plugin {us(c_plugin):6.1f}; batch_steps {args.batch_steps})")
-    if limit:
-        lw = statistics.median(r.wall_s for r in limit)
-        l_sumo = statistics.median(r.sumo_s for r in limit)
-        l_plugin = statistics.median(r.kernel_s for r in limit)
-        print(f"with the energy plugin (limit):  {lw:7.2f} s ({us(lw):6.1f} us a step: SUMO's step {us(l_sumo):6.1f}, "
-              f"plugin {us(l_plugin):6.1f}); schedule - limit: plugin {us(c_plugin) - us(l_plugin):+.1f} us a step, "
-              f"SUMO's step {us(c_sumo) - us(l_sumo):+.1f} us a step (the run drives differently, so its steps differ too)")
-    print(f"reading only (SUMO values and stop events, no energy): {rd:7.2f} s ({us(rd):6.1f} us a step, "
-          f"+{100 * (rd / b - 1):.1f} %: the floor of any plugin on this network)")
-    overhead = c / b - 1
-    case = "target case" if buses >= 50 and cars >= 500 else "not the target case (needs >= 50 buses, >= 500 cars)"
-    verdict = "PASS" if overhead <= 0.10 else "MISS"
-    print(f"overhead: {100 * overhead:.1f} % ({case}; target <= 10 %: {verdict}); "
-          f"{c / steps * 1e3 / buses * 1e3:.1f} us per bus-step in all")
+    if args.repeat < 1:
+        ap.error("--repeat: give at least 1")
+    for s in args.scenario:
+        bench(scenario_config(s), repeat=args.repeat, batch_steps=args.batch_steps, end_s=args.end_s, driver=args.driver)
     return 0
 
 

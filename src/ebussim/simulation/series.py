@@ -119,7 +119,8 @@ class SeriesWriter:
         self._new_buffers()
         self.files: list[str] = []  # chunks on disk, in order (appended by the writer)
         self.n_chunks = 0  # chunks handed over (numbers the files)
-        self.write_s = 0.0  # wall time the writer spent on the chunks (thread time when threaded)
+        self.write_s = 0.0  # wall time the writer spent on the chunks (in its thread when threaded)
+        self.write_cpu_s = 0.0  # CPU time of that (the writing thread's)
         self._queue = None
         self._thread = None
         self._error: BaseException | None = None
@@ -192,7 +193,7 @@ class SeriesWriter:
     def _write(self, job) -> None:
         import time
 
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         number, time_s, shape, bus_codes, columns, sumo_power_w, on_rows = job
         m = np.concatenate([np.full(n, k, dtype=np.intp) for n, k in shape])
         codes = np.concatenate([np.tile(c, n) for (n, _), c in zip(shape, bus_codes)])
@@ -213,6 +214,7 @@ class SeriesWriter:
         os.replace(tmp, path)  # whole files only: a killed run leaves no half-written chunk
         self.files.append(str(path))
         self.write_s += time.perf_counter() - t0
+        self.write_cpu_s += time.thread_time() - c0
 
 
 def series_chunks(out_dir) -> list[Path]:

@@ -211,7 +211,11 @@ class SessionResult:
     stranded: object = None
     series: list = field(default_factory=list)
     sessions: object = None  # every charger session (ChargerBank.session_table)
+    sumo_cpu_s: float = 0.0  # CPU time of the step loop's thread inside simulationStep
+    plugin_cpu_s: float = 0.0  # CPU time of the step loop's thread in the plugin
+    vehicle_steps: int = 0  # vehicles on the road summed over the steps (SUMO's count, after each step)
     writer_s: float = 0.0  # the series writer thread's wall time (beside the step loop, not in plugin_s)
+    writer_cpu_s: float = 0.0  # the writer thread's CPU time
     bus_steps: int = 0  # steps booked, summed over the buses on the road (the plugin's count)
     peak_rss_mb: float = 0.0  # the child's peak resident memory [MB] (getrusage)
 
@@ -265,7 +269,10 @@ def _session_child(spec: SessionSpec, queue):
         left = len(bus_vehicles) if bus_vehicles else None  # None: until no vehicle is left
         end_s = spec.end_s
         teleports = steps = 0
-        plugin_s = sumo_s = 0.0
+        plugin_s = sumo_s = plugin_cpu_s = sumo_cpu_s = 0.0
+        vehicle_steps = 0
+        cpu = time.thread_time  # this thread's CPU time: what the step and the plugin cost, less the machine's load
+        count = ls.vehicle.getIDCount
         last_print = 0.0
         t = begin
         # Simulated time against the scenario's end (or the run's own, if earlier).
@@ -275,9 +282,12 @@ def _session_child(spec: SessionSpec, queue):
         bar.start()
         t0 = time.perf_counter()
         while (left is None or left > 0) and ls.simulation.getMinExpectedNumber() > 0 and (end_s is None or t < end_s):
+            c0 = cpu()
             s0 = time.perf_counter()
             ls.simulationStep()
             sumo_s += time.perf_counter() - s0
+            sumo_cpu_s += cpu() - c0
+            vehicle_steps += count()
             steps += 1
             t = ls.simulation.getTime()
             arrived = ls.simulation.getArrivedIDList() if left is not None else ()
@@ -292,6 +302,7 @@ def _session_child(spec: SessionSpec, queue):
                     queue.put(("warning", w))
             k0 = time.perf_counter()
             if plugin is not None:
+                c0 = cpu()
                 plugin.step(t, arrived)
                 if steps % plugin.chunk_steps == 0:
                     plugin.flush(wait=False)  # the writer thread writes it; the loop goes on
@@ -299,6 +310,7 @@ def _session_child(spec: SessionSpec, queue):
                     for w in plugin.notices:
                         queue.put(("warning", w))
                     plugin.notices.clear()
+                plugin_cpu_s += cpu() - c0
             if spec.progress and k0 - last_print > 0.1:
                 last_print = k0
                 bar.update(t, note=_note(ls, plugin, teleports))
@@ -318,10 +330,11 @@ def _session_child(spec: SessionSpec, queue):
         bar.update(t, note=_note(ls, plugin, teleports))
         ls.close()
         result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
+        result.sumo_cpu_s, result.plugin_cpu_s, result.vehicle_steps = sumo_cpu_s, plugin_cpu_s, vehicle_steps
         if plugin is not None:
             result.buses, result.events, result.stranded, result.chargers, result.sessions = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
-            result.writer_s = plugin.series.write_s
+            result.writer_s, result.writer_cpu_s = plugin.series.write_s, plugin.series.write_cpu_s
             result.bus_steps = plugin.bus_steps
             for w in plugin.notices:
                 queue.put(("warning", w))
