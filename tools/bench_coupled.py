@@ -100,7 +100,7 @@ def bench(cfg: Path, *, repeat: int, batch_steps: int, end_s, driver: str) -> di
     bare, read, full = kinds["bare"], kinds["reading only"], kinds[f"full ({plugin_driver})"]
     steps = full[0].steps
     print(f"{cfg.parent.name}/{cfg.name}: {n_buses} buses; {steps:,} steps to {full[0].end_s:.0f} s; "
-          f"on the road (mean) {full[0].vehicle_steps / steps:.0f} vehicles, {full[0].bus_steps / steps:.1f} buses; "
+          f"on the road (mean) {full[0].vehicles_mean:.0f} vehicles, {full[0].bus_steps / steps:.1f} buses; "
           f"{repeat} alternated runs of each, median [min-max]; batch_steps {batch_steps}")
     for name, runs in kinds.items():
         print(_row(name, runs))

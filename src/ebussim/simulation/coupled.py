@@ -60,7 +60,7 @@ class CoupledRun:
     sessions: pd.DataFrame | None = None  # every stop-charger session (ChargerBank.session_table)
     sumo_cpu_s: float = 0.0  # CPU time inside SUMO's step (the step loop's thread)
     plugin_cpu_s: float = 0.0  # CPU time in the plugin (the step loop's thread; the writer thread's is writer_s)
-    vehicle_steps: int = 0  # vehicles on the road summed over the steps
+    vehicles_mean: float = 0.0  # vehicles on the road (mean over every 10th step)
     writer_s: float = 0.0  # the series writer thread's time, beside the step loop (not in kernel_s)
     writer_cpu_s: float = 0.0  # the series writer thread's CPU time
     bus_steps: int = 0  # steps booked, summed over the buses on the road
@@ -193,7 +193,7 @@ def run_coupled(sumocfg, out_dir, *, vehicle_id: str | None = None, params=None,
         r.buses.insert(1, "soc_start", float(soc_start))
     return CoupledRun(out, r.buses, r.events, r.chargers, r.stranded, [Path(s) for s in r.series], r.steps, r.begin_s,
                       r.end_s, r.wall_s, r.plugin_s, bool(sumo_energy), r.dt_s, r.sumo_s, params, r.sessions,
-                      r.sumo_cpu_s, r.plugin_cpu_s, r.vehicle_steps, r.writer_s, r.writer_cpu_s, r.bus_steps, r.peak_rss_mb)
+                      r.sumo_cpu_s, r.plugin_cpu_s, r.vehicles_mean, r.writer_s, r.writer_cpu_s, r.bus_steps, r.peak_rss_mb)
 
 
 def _trip_stops(scen) -> dict:

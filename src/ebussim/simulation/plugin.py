@@ -385,8 +385,9 @@ class EnergyPlugin:
         invalid values of a teleporting bus are zeroed there, as here before); with heights, or
         SUMO's own energy, each step is an array, as the jump and height logic need it."""
         if self.moving_dirty:  # the buses on the road that are not standing at a stop
-            self.moving_j = np.array([j for j, v in enumerate(self.on_road) if v not in self.at_stop], dtype=np.intp)
-            self.moving_vehicles = [self.on_road[j] for j in self.moving_j]
+            at_stop = self.at_stop
+            self.moving_vehicles = [v for v in self.on_road if v not in at_stop]
+            self.moving_j = np.array([j for j, v in enumerate(self.on_road) if v not in at_stop], dtype=np.intp)
             self.moving_all = len(self.moving_j) == m
             self.moving_dirty = False
         sp = list(map(self.get_speed, self.moving_vehicles))

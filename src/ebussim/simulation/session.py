@@ -213,7 +213,7 @@ class SessionResult:
     sessions: object = None  # every charger session (ChargerBank.session_table)
     sumo_cpu_s: float = 0.0  # CPU time of the step loop's thread inside simulationStep
     plugin_cpu_s: float = 0.0  # CPU time of the step loop's thread in the plugin
-    vehicle_steps: int = 0  # vehicles on the road summed over the steps (SUMO's count, after each step)
+    vehicles_mean: float = 0.0  # vehicles on the road, mean over every 10th step (SUMO's count after the step)
     writer_s: float = 0.0  # the series writer thread's wall time (beside the step loop, not in plugin_s)
     writer_cpu_s: float = 0.0  # the writer thread's CPU time
     bus_steps: int = 0  # steps booked, summed over the buses on the road (the plugin's count)
@@ -270,7 +270,7 @@ def _session_child(spec: SessionSpec, queue):
         end_s = spec.end_s
         teleports = steps = 0
         plugin_s = sumo_s = plugin_cpu_s = sumo_cpu_s = 0.0
-        vehicle_steps = 0
+        vehicle_steps = vehicle_samples = 0
         cpu = time.thread_time  # this thread's CPU time: what the step and the plugin cost, less the machine's load
         count = ls.vehicle.getIDCount
         last_print = 0.0
@@ -287,7 +287,9 @@ def _session_child(spec: SessionSpec, queue):
             ls.simulationStep()
             sumo_s += time.perf_counter() - s0
             sumo_cpu_s += cpu() - c0
-            vehicle_steps += count()
+            if steps % 10 == 0:  # getIDCount costs ~3 us (Cairns): a sample every 10 steps
+                vehicle_steps += count()
+                vehicle_samples += 1
             steps += 1
             t = ls.simulation.getTime()
             arrived = ls.simulation.getArrivedIDList() if left is not None else ()
@@ -330,7 +332,8 @@ def _session_child(spec: SessionSpec, queue):
         bar.update(t, note=_note(ls, plugin, teleports))
         ls.close()
         result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
-        result.sumo_cpu_s, result.plugin_cpu_s, result.vehicle_steps = sumo_cpu_s, plugin_cpu_s, vehicle_steps
+        result.sumo_cpu_s, result.plugin_cpu_s = sumo_cpu_s, plugin_cpu_s
+        result.vehicles_mean = vehicle_steps / vehicle_samples if vehicle_samples else 0.0
         if plugin is not None:
             result.buses, result.events, result.stranded, result.chargers, result.sessions = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
