@@ -132,11 +132,12 @@ class EnergyPlugin:
         self.run_trace = run_trace
         self.refused_regen_to_friction = refused_regen_to_friction
         # buffered steps of the current set on the road (one kernel block): speeds, times, height changes, SUMO's power.
-        # Speeds are kept as SUMO gave them, plain lists (one a step) of the buses read, with the selection they
-        # were read for (``buf_sel``: the moving_j array, None: every bus on the road); the block's array is built
-        # once in _evaluate (a numpy array a step cost more than reading the buses).
+        # Speeds are kept as SUMO gave them, plain lists (one a step) of the buses read; a step that read only
+        # some (the others stand at stops) has its selection in ``buf_sel`` {step in the block: the moving_j
+        # array}, a step not in it is a whole row. The block's array is built once in _evaluate (a numpy array
+        # a step cost more than reading the buses).
         self.buf_speed_mps: list = []
-        self.buf_sel: list = []
+        self.buf_sel: dict = {}
         self.buf_time_s: list = []
         self.buf_dz_m: list = []
         self.buf_sumo_power_w: list = []
@@ -394,8 +395,9 @@ class EnergyPlugin:
         sel = None if self.moving_all else self.moving_j
         pace = self.pacer is not None and t >= self.pacer.next_check_s
         if not (self.elevation or self.sumo_energy):
+            if sel is not None:
+                self.buf_sel[len(self.buf_time_s)] = sel
             self.buf_speed_mps.append(sp)
-            self.buf_sel.append(sel)
             self.buf_time_s.append(t)
             if pace:  # buses moving off after a halt between stops
                 self.pacer.starts(self._speed_row(sp, sel, m), self.road_bus, self.on_road, t)
@@ -420,7 +422,6 @@ class EnergyPlugin:
         if pace:
             self.pacer.starts(v1, self.road_bus, self.on_road, t)
         self.buf_speed_mps.append(v1)
-        self.buf_sel.append(None)
         self.buf_time_s.append(t)
         if self.elevation:
             self.buf_dz_m.append(z1 - self.road_height_m)
@@ -461,11 +462,15 @@ class EnergyPlugin:
         speed = np.zeros((n_steps + 1, m))
         speed[0] = self.road_speed_mps
         sels, rows = self.buf_sel, self.buf_speed_mps
-        k = 0
-        while k < n_steps:  # runs of steps read for the same selection of buses
-            sel = sels[k]
+        if not sels:
+            speed[1:] = rows
+            k = n_steps
+        else:
+            k = 0
+        while k < n_steps:  # runs of steps read for the same selection of buses (None: all of them)
+            sel = sels.get(k)
             e = k + 1
-            while e < n_steps and sels[e] is sel:
+            while e < n_steps and sels.get(e) is sel:
                 e += 1
             if sel is None:
                 speed[k + 1:e + 1] = rows[k:e]
@@ -489,7 +494,7 @@ class EnergyPlugin:
             return
         m = len(self.road_bus)
         if self.read_only:  # the benchmark's floor: read, book nothing
-            self.road_speed_mps = self._speed_row(self.buf_speed_mps[-1], self.buf_sel[-1], m)
+            self.road_speed_mps = self._speed_row(self.buf_speed_mps[-1], self.buf_sel.get(n_steps - 1), m)
             for buf in (self.buf_speed_mps, self.buf_sel, self.buf_time_s, self.buf_dz_m, self.buf_sumo_power_w):
                 buf.clear()
             return
