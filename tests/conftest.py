@@ -71,6 +71,7 @@ SUMO_USES = {
     "test_passenger_load.py": {"counted"},
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early", "test_the_limit_driver_is_todays_sumo"},
+    "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},
 }
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
@@ -124,6 +125,7 @@ SLOW = {
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},  # 7 s (two builds, two one-bus days)
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
+    "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},  # 3.7 s (loaded machine)
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.

@@ -78,3 +78,42 @@ def test_a_bus_whose_vehicles_follow_each_other_is_unchanged_and_not_warned(tmp_
     assert drop == pytest.approx(booked, rel=1e-9)
     assert p.notices == []
     assert np.isfinite(buses["soc_end"]).all()
+
+
+def test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery(tmp_path):
+    """The shipped Cairns network with bus C003's first vehicle twice, the copy departing 120 s
+    later: a libsumo run warns once for the bus (the overlap still open when the run ends) and
+    the bus's SOC drop is the charge both vehicles drew."""
+    import copy
+    import shutil
+    from pathlib import Path
+
+    from lxml import etree
+
+    from ebussim.simulation.coupled import run_coupled
+
+    src = Path(__file__).resolve().parents[1] / "sumo_networks" / "cairns_shapes"
+    for f in ("scenario.net.xml", "stops.add.xml"):
+        shutil.copy(src / f, tmp_path / f)
+    root = etree.parse(str(src / "buses.rou.xml")).getroot()
+    veh = root.find("vehicle[@id='bus_C003']")
+    out = etree.Element("routes")
+    out.append(copy.deepcopy(root.find("vType")))
+    depart_s = float(veh.get("depart"))
+    for k, later_s in enumerate((0.0, 120.0)):
+        v = copy.deepcopy(veh)
+        v.set("id", f"bus_C003.{k}")
+        v.set("depart", f"{depart_s + later_s:.0f}")
+        out.append(v)
+    etree.ElementTree(out).write(str(tmp_path / "buses.rou.xml"), xml_declaration=True, encoding="UTF-8")
+    cfg = tmp_path / "scenario.sumocfg"
+    cfg.write_text((src / "scenario.sumocfg").read_text().replace("buses.rou.xml,traffic.rou.xml", "buses.rou.xml"))
+    with pytest.warns(UserWarning, match=r"bus C003: vehicle bus_C003\.1 departed at .* while vehicle bus_C003\.0 "
+                                         r"of the same bus was still on the road .* for \d+ s, until the run ended") as got:
+        r = run_coupled(cfg, tmp_path / "run", end_s=depart_s + 400.0)
+    assert sum("of the same bus" in str(w.message) for w in got) == 1
+    bus = r.buses.set_index("bus").loc["C003"]
+    capacity_as = float(r.params.battery_capacity_as[0])
+    assert 1.0 - bus["soc_end"] == pytest.approx(bus["charge_ah"] * 3600.0 / capacity_as, rel=1e-9)
+    series = read_series(tmp_path / "run")
+    assert series.groupby("time_s").size().max() == 2  # both vehicles booked on the bus
