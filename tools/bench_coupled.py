@@ -25,7 +25,9 @@ SUMO's step with and without the plugin is the same simulation; ``schedule`` (th
 run under the limit driver and prints the schedule driver's cost per step against it.
 
 Scenarios: an ebussim scenario folder (its ``*.sumocfg``, not ``run.sumocfg``), or a ``.sumocfg``
-file ebussim can read (:func:`ebussim.schedule.folder.read_scenario`).
+file. A SUMO scenario ebussim did not build (no vehicle has a ``bus`` parameter) is imported first
+with :func:`ebussim.schedule.foreign.import_scenario` (its buses chosen by ``--buses``, default
+``vclass=bus``) into a temporary folder, and that folder is what the runs step.
 
 Run: ``python tools/bench_coupled.py [--scenario DIR|FILE ...] [--repeat 3] [--end-s 32400] [--driver limit]``
 """
@@ -55,6 +57,22 @@ def scenario_config(arg: str) -> Path:
     return found[0]
 
 
+def runnable(cfg: Path, tmp: Path, buses: str) -> Path:
+    """``cfg`` itself if it has ebussim buses, else the scenario folder the importer makes of it."""
+    if not read_scenario(cfg).buses.empty:
+        return cfg
+    try:
+        from ebussim.schedule.foreign import import_scenario
+    except ImportError:
+        raise SystemExit(f"{cfg}: no vehicle has a 'bus' parameter and this ebussim has no importer "
+                         "(ebussim.schedule.foreign); give a scenario built by ebussim") from None
+    scen = import_scenario(cfg, tmp / "imported", buses=buses)
+    for note in getattr(scen, "notes", ()) or ():
+        print(f"  import: {note}", file=sys.stderr)
+    print(f"  imported {cfg} into {scen.sumocfg} (buses: {buses})", file=sys.stderr)
+    return Path(scen.sumocfg)
+
+
 def spread(xs) -> str:
     """median [min-max] of a few numbers."""
     return f"{statistics.median(xs):.2f} [{min(xs):.2f}-{max(xs):.2f}]"
@@ -77,14 +95,15 @@ def _row(name: str, runs: list) -> str:
     return out
 
 
-def bench(cfg: Path, *, repeat: int, batch_steps: int, end_s, driver: str) -> dict:
-    """Alternated bare / reading-only / full runs of ``cfg``; prints the table and returns the medians."""
-    n_buses = read_scenario(cfg).buses["bus"].nunique()
+def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, buses: str = "vclass=bus") -> dict:
+    """Alternated bare / reading-only / full runs of ``source``; prints the table and returns the medians."""
     plugin_driver = "schedule" if driver == "both" else driver
     kinds = {"bare": [], "reading only": [], f"full ({plugin_driver})": []}
     if driver == "both":
         kinds["full (limit)"] = []
     with tempfile.TemporaryDirectory() as tmp:
+        cfg = runnable(source, Path(tmp), buses)
+        n_buses = read_scenario(cfg).buses["bus"].nunique()
         for k in range(repeat):
             for name, runs in kinds.items():
                 kw = dict(end_s=end_s, batch_steps=batch_steps)
@@ -99,7 +118,7 @@ def bench(cfg: Path, *, repeat: int, batch_steps: int, end_s, driver: str) -> di
                   file=sys.stderr, flush=True)
     bare, read, full = kinds["bare"], kinds["reading only"], kinds[f"full ({plugin_driver})"]
     steps = full[0].steps
-    print(f"{cfg.parent.name}/{cfg.name}: {n_buses} buses; {steps:,} steps to {full[0].end_s:.0f} s; "
+    print(f"{source.parent.name}/{source.name}: {n_buses} buses; {steps:,} steps to {full[0].end_s:.0f} s; "
           f"on the road (mean) {full[0].vehicles_mean:.0f} vehicles, {full[0].bus_steps / steps:.1f} buses; "
           f"{repeat} alternated runs of each, median [min-max]; batch_steps {batch_steps}")
     for name, runs in kinds.items():
@@ -115,7 +134,7 @@ def bench(cfg: Path, *, repeat: int, batch_steps: int, end_s, driver: str) -> di
           f"(paired {100 * min(ratio_read):+.1f} to {100 * max(ratio_read):+.1f} %)")
     plugin_us = statistics.median(r.kernel_s / r.bus_steps * 1e6 for r in full)
     plugin_cpu_us = statistics.median(r.plugin_cpu_s / r.bus_steps * 1e6 for r in full)
-    print(f"WHOLE OVERHEAD {cfg.parent.name}: {100 * overhead:+.1f} % (paired runs {100 * min(ratio):+.1f} to "
+    print(f"WHOLE OVERHEAD {source.parent.name}: {100 * overhead:+.1f} % (paired runs {100 * min(ratio):+.1f} to "
           f"{100 * max(ratio):+.1f} %); the plugin's own time {plugin_us:.2f} us a bus-step (CPU {plugin_cpu_us:.2f})")
     return {"overhead": overhead, "plugin_us_per_bus_step": plugin_us, "plugin_cpu_us_per_bus_step": plugin_cpu_us}
 
@@ -129,11 +148,14 @@ def main(argv=None):
     ap.add_argument("--end-s", type=float, default=None, help="stop at this simulation time (default: all buses home)")
     ap.add_argument("--driver", choices=("schedule", "limit", "both"), default="schedule",
                     help="how the buses drive in the plugin runs (default schedule, the simulation's default)")
+    ap.add_argument("--buses", default="vclass=bus",
+                    help="which vehicles are buses when a foreign SUMO scenario is imported (the importer's selector)")
     args = ap.parse_args(argv)
     if args.repeat < 1:
         ap.error("--repeat: give at least 1")
     for s in args.scenario:
-        bench(scenario_config(s), repeat=args.repeat, batch_steps=args.batch_steps, end_s=args.end_s, driver=args.driver)
+        bench(scenario_config(s), repeat=args.repeat, batch_steps=args.batch_steps, end_s=args.end_s, driver=args.driver,
+              buses=args.buses)
     return 0
 
 
