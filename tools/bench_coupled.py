@@ -51,26 +51,27 @@ def scenario_config(arg: str) -> Path:
     p = Path(arg)
     if p.is_file():
         return p
-    found = [c for c in sorted(p.glob("*.sumocfg")) if c.name != "run.sumocfg"]
+    every = sorted(p.glob("*.sumocfg"))
+    found = [c for c in every if c.name != "run.sumocfg"] or every  # run.sumocfg: a run folder's, or a foreign scenario's own
     if not found:
         raise SystemExit(f"{p}: no .sumocfg in it (give a scenario folder or a .sumocfg file)")
     return found[0]
 
 
-def runnable(cfg: Path, tmp: Path, buses: str) -> Path:
-    """``cfg`` itself if it has ebussim buses, else the scenario folder the importer makes of it."""
+def runnable(cfg: Path, tmp: Path, buses: str, line_pattern: str | None) -> tuple:
+    """(``cfg`` itself, False) if it has ebussim buses, else (the scenario the importer makes of it, True)."""
     if not read_scenario(cfg).buses.empty:
-        return cfg
+        return cfg, False
     try:
         from ebussim.schedule.foreign import import_scenario
     except ImportError:
         raise SystemExit(f"{cfg}: no vehicle has a 'bus' parameter and this ebussim has no importer "
                          "(ebussim.schedule.foreign); give a scenario built by ebussim") from None
-    scen = import_scenario(cfg, tmp / "imported", buses=buses)
+    scen = import_scenario(cfg, tmp / "imported", buses=buses, line_pattern=line_pattern)
     for note in getattr(scen, "notes", ()) or ():
         print(f"  import: {note}", file=sys.stderr)
-    print(f"  imported {cfg} into {scen.sumocfg} (buses: {buses})", file=sys.stderr)
-    return Path(scen.sumocfg)
+    print(f"  imported {cfg} into {scen.sumocfg} (buses: {buses}, line_pattern: {line_pattern})", file=sys.stderr)
+    return Path(scen.sumocfg), True
 
 
 def spread(xs) -> str:
@@ -95,18 +96,26 @@ def _row(name: str, runs: list) -> str:
     return out
 
 
-def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, buses: str = "vclass=bus") -> dict:
+#: The catalogue bus a foreign scenario's buses run as unless --vehicle names one (chosen: the reference
+#: document's Table 2 bus, as the shipped city examples use).
+DEFAULT_FOREIGN_VEHICLE = "solaris_urbino12_platon"
+
+
+def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, buses: str = "vclass=bus",
+          line_pattern: str | None = None, vehicle: str | None = None) -> dict:
     """Alternated bare / reading-only / full runs of ``source``; prints the table and returns the medians."""
     plugin_driver = "schedule" if driver == "both" else driver
     kinds = {"bare": [], "reading only": [], f"full ({plugin_driver})": []}
     if driver == "both":
         kinds["full (limit)"] = []
     with tempfile.TemporaryDirectory() as tmp:
-        cfg = runnable(source, Path(tmp), buses)
+        cfg, imported = runnable(source, Path(tmp), buses, line_pattern)
+        if imported and vehicle is None:
+            vehicle = DEFAULT_FOREIGN_VEHICLE
         n_buses = read_scenario(cfg).buses["bus"].nunique()
         for k in range(repeat):
             for name, runs in kinds.items():
-                kw = dict(end_s=end_s, batch_steps=batch_steps)
+                kw = dict(end_s=end_s, batch_steps=batch_steps, vehicle_id=vehicle)
                 if name == "bare":
                     kw["plugin"] = False
                 elif name == "reading only":
@@ -120,7 +129,8 @@ def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, bu
     steps = full[0].steps
     print(f"{source.parent.name}/{source.name}: {n_buses} buses; {steps:,} steps to {full[0].end_s:.0f} s; "
           f"on the road (mean) {full[0].vehicles_mean:.0f} vehicles, {full[0].bus_steps / steps:.1f} buses; "
-          f"{repeat} alternated runs of each, median [min-max]; batch_steps {batch_steps}")
+          f"{repeat} alternated runs of each, median [min-max]; batch_steps {batch_steps}"
+          + (f"; buses as {vehicle}" if vehicle else ""))
     for name, runs in kinds.items():
         print(_row(name, runs))
     ratio = [f.wall_s / b.wall_s - 1 for f, b in zip(full, bare)]
@@ -150,12 +160,15 @@ def main(argv=None):
                     help="how the buses drive in the plugin runs (default schedule, the simulation's default)")
     ap.add_argument("--buses", default="vclass=bus",
                     help="which vehicles are buses when a foreign SUMO scenario is imported (the importer's selector)")
+    ap.add_argument("--line-pattern", default=None, help="the importer's line_pattern (a foreign scenario)")
+    ap.add_argument("--vehicle", default=None,
+                    help=f"catalogue bus for every bus (default: its vType; a foreign scenario: {DEFAULT_FOREIGN_VEHICLE})")
     args = ap.parse_args(argv)
     if args.repeat < 1:
         ap.error("--repeat: give at least 1")
     for s in args.scenario:
         bench(scenario_config(s), repeat=args.repeat, batch_steps=args.batch_steps, end_s=args.end_s, driver=args.driver,
-              buses=args.buses)
+              buses=args.buses, line_pattern=args.line_pattern, vehicle=args.vehicle)
     return 0
 
 
