@@ -210,6 +210,11 @@ class EnergyPlugin:
         self.bus_trip: list = [None] * n
         self.bus_trip_stops = np.zeros(n, dtype=int)
         self._gather()
+        if n and not self.read_only:
+            # The kernel's one-time start (a compiled kernel loads its machine code on the first call of a
+            # process) belongs to the run's start, not to its first block: one two-step call on two buses.
+            two = self.params.select(np.zeros(2, dtype=np.intp))
+            self.run_trace(two, np.zeros((2, 2)), self.dt_s, options=self.options)
 
     @property
     def series_files(self) -> list:
