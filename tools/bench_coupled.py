@@ -137,9 +137,15 @@ def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, bu
     ratio_read = [r.wall_s / b.wall_s - 1 for r, b in zip(read, bare)]
     b_med = statistics.median(r.wall_s for r in bare)
     overhead = statistics.median(r.wall_s for r in full) / b_med - 1
-    sumo_delta = [(f.sumo_cpu_s - b.sumo_cpu_s) / steps * 1e6 for f, b in zip(full, bare)]
-    print(f"  SUMO's own step with the plugin - without (CPU, paired runs): {spread(sumo_delta)} us a step"
-          + ("" if plugin_driver == "limit" else " (the schedule driver paces the buses: not quite the same simulation)"))
+    loop_cpu = lambda r: r.sumo_cpu_s + r.plugin_cpu_s  # noqa: E731  (the step loop's thread: SUMO's step and the plugin)
+    for name, runs in kinds.items():
+        if name.startswith("full"):
+            d = [(f.sumo_cpu_s - b.sumo_cpu_s) / steps * 1e6 for f, b in zip(runs, bare)]
+            cpu = [loop_cpu(f) / b.sumo_cpu_s - 1 for f, b in zip(runs, bare)]
+            print(f"  {name}: SUMO's own step with the plugin - without (CPU, paired runs) {spread(d)} us a step"
+                  + ("" if "limit" in name else " (paced buses: not quite the same simulation)")
+                  + f"; overhead in CPU of the step loop {100 * statistics.median(cpu):+.1f} % "
+                  f"[{100 * min(cpu):+.1f} to {100 * max(cpu):+.1f}]")
     print(f"  reading only: +{100 * (statistics.median(r.wall_s for r in read) / b_med - 1):.1f} % "
           f"(paired {100 * min(ratio_read):+.1f} to {100 * max(ratio_read):+.1f} %)")
     plugin_us = statistics.median(r.kernel_s / r.bus_steps * 1e6 for r in full)
