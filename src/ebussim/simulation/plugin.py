@@ -29,8 +29,13 @@ writes them; everything else is background traffic and costs the plugin nothing.
    without it SUMO drives the buses at the limit.
 
 SOC and the energy counters are per *bus*, so a bus that continues as a second SUMO vehicle
-keeps its battery. The evaluated steps go to a :class:`~ebussim.simulation.series.SeriesWriter`
-(flushed every ``chunk_steps`` steps); per-bus totals are summed per chunk.
+keeps its battery. If its next vehicle departs while the previous one is still on the road (the
+previous trip ran late), both draw from the one battery: each starts from the bus's SOC when the
+set on the road last changed and the bus's SOC then goes down by the sum of their drops (charger
+energy likewise); one warning per bus (:attr:`EnergyPlugin.notices`, which the session passes on)
+names the bus, both vehicles, when and for how long. The evaluated steps go to a
+:class:`~ebussim.simulation.series.SeriesWriter` (handed over every ``chunk_steps`` steps to its
+writer thread); per-bus totals are summed per chunk there.
 
 Sign convention (as everywhere in ebussim): battery power and current > 0 is discharge.
 """
