@@ -151,3 +151,18 @@ def test_a_missing_tool_script_is_a_sumo_error():
 
     with pytest.raises(SumoError, match=r"SUMO tool .*noSuchTool\.py not found; reinstall with pip install eclipse-sumo"):
         run_tool("noSuchTool.py", [])
+
+
+def test_the_series_writer_thread_s_error_is_raised_in_the_caller(tmp_path):
+    """A chunk the writer thread cannot write (here: its folder is a file) is an error at the next
+    flush in the step loop's thread, not a silent loss."""
+    from ebussim.simulation.series import SERIES_DIR
+
+    (tmp_path / SERIES_DIR).write_text("not a folder")
+    rng = np.random.default_rng(3)
+    w = SeriesWriter(tmp_path, ["A"])
+    w.add([1.0], np.array([0]), _block(rng, 1, [0]))
+    w.flush(wait=False)
+    w.add([2.0], np.array([0]), _block(rng, 1, [0]))
+    with pytest.raises((FileExistsError, NotADirectoryError, OSError)):
+        w.flush(wait=True)

@@ -147,7 +147,10 @@ class SeriesWriter:
 
     def flush(self, on_rows=None, *, wait: bool = True) -> None:
         """Hand what was added since the last flush over as the next chunk (nothing if empty);
-        ``wait``: return once every chunk so far is on disk (and ``on_rows`` has run for it)."""
+        ``wait``: return once every chunk so far is on disk (and ``on_rows`` has run for it). An
+        error the writer thread met is raised at the next flush."""
+        if self._error is not None:
+            self.close()
         if self.time_s:
             job = (self.n_chunks, self.time_s, self.buses_per_step, self.bus_codes, self.columns, self.sumo_power_w, on_rows)
             self.n_chunks += 1
