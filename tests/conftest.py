@@ -74,6 +74,8 @@ SUMO_USES = {
     "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},
     "test_foreign_scenario.py": {"test_sumo_runs_the_imported_folder_as_it_runs_the_source",
                                  "test_a_battery_carries_across_two_chained_trips"},
+    "test_city_examples.py": {"test_a_broken_route_is_reconnected_through_its_known_edges",  # duarouter
+                              "test_a_short_libsumo_run_completes_bus_trips"},
 }
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
@@ -128,6 +130,9 @@ SLOW = {
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
     "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},  # 3.7 s (loaded machine)
+    "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 2.1 s (the import)
+                              "test_most_imports_960_trips_into_80_buses",  # 3.7 s (the import)
+                              "test_a_short_libsumo_run_completes_bus_trips"},  # 12-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)
 }
 
 #: Appended to the reason of a skip that a missing ../shared caused.
