@@ -102,7 +102,7 @@ DEFAULT_FOREIGN_VEHICLE = "solaris_urbino12_platon"
 
 
 def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, buses: str = "vclass=bus",
-          line_pattern: str | None = None, vehicle: str | None = None) -> dict:
+          line_pattern: str | None = None, vehicle: str | None = None, begin_s: float | None = None) -> dict:
     """Alternated bare / reading-only / full runs of ``source``; prints the table and returns the medians."""
     plugin_driver = "schedule" if driver == "both" else driver
     kinds = {"bare": [], "reading only": [], f"full ({plugin_driver})": []}
@@ -115,7 +115,8 @@ def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, bu
         n_buses = read_scenario(cfg).buses["bus"].nunique()
         for k in range(repeat):
             for name, runs in kinds.items():
-                kw = dict(end_s=end_s, batch_steps=batch_steps, vehicle_id=vehicle)
+                kw = dict(end_s=end_s, batch_steps=batch_steps, vehicle_id=vehicle,
+                          sumo_options=None if begin_s is None else {"begin": f"{begin_s:g}"})
                 if name == "bare":
                     kw["plugin"] = False
                 elif name == "reading only":
@@ -162,6 +163,9 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--batch-steps", type=int, default=60)
     ap.add_argument("--end-s", type=float, default=None, help="stop at this simulation time (default: all buses home)")
+    ap.add_argument("--begin-s", type=float, default=None,
+                    help="start SUMO at this time (its --begin: vehicles departing earlier are not loaded; a window "
+                         "of a long day, e.g. MoST's morning traffic, without simulating the hours before)")
     ap.add_argument("--driver", choices=("schedule", "limit", "both"), default="schedule",
                     help="how the buses drive in the plugin runs (default schedule, the simulation's default)")
     ap.add_argument("--buses", default="vclass=bus",
@@ -174,7 +178,7 @@ def main(argv=None):
         ap.error("--repeat: give at least 1")
     for s in args.scenario:
         bench(scenario_config(s), repeat=args.repeat, batch_steps=args.batch_steps, end_s=args.end_s, driver=args.driver,
-              buses=args.buses, line_pattern=args.line_pattern, vehicle=args.vehicle)
+              buses=args.buses, line_pattern=args.line_pattern, vehicle=args.vehicle, begin_s=args.begin_s)
     return 0
 
 
