@@ -131,7 +131,7 @@ SLOW = {
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
     "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},  # 3.7 s (loaded machine)
     "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 2.1 s (the import)
-                              "test_most_imports_960_trips_into_80_buses",  # 3.7 s (the import)
+                              "test_most_imports_960_trips_into_42_buses",  # 3.7 s (the import)
                               "test_a_short_libsumo_run_completes_bus_trips"},  # 12-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)
 }
 

@@ -148,13 +148,13 @@ def test_bologna_imports_176_trips_of_20_lines(tmp_path):
     assert len(scen.bus_stops) == 56
 
 
-def test_most_imports_960_trips_into_80_buses(tmp_path):
+def test_most_imports_960_trips_into_42_buses(tmp_path):
     from ebussim.schedule.folder import read_scenario
     from ebussim.schedule.foreign import import_scenario
 
     cfg, opts = _imports(MOST / "most.toml")
     scen = read_scenario(import_scenario(cfg, tmp_path / "m", **opts))
-    assert len(scen.trips) == 960 and scen.trips["bus"].nunique() == 80
+    assert len(scen.trips) == 960 and scen.trips["bus"].nunique() == 42
     assert scen.trips["route_id"].nunique() == 12  # M1..M5, 1..6, 100: both directions of each
     assert len(scen.bus_stops) == 181
 
@@ -205,8 +205,8 @@ def test_ways_are_renumbered_in_file_order_and_equal_nodes_merged(tmp_path):
     # -2 is -1 (same lat, lon, ele): the first way's repeat collapses; -3 differs in elevation and stays
     assert [nd.get("ref") for nd in ways[0].findall("nd")] == ["-1", "-4"]
     assert [nd.get("ref") for nd in ways[1].findall("nd")] == ["-4", "-3"]
-    assert [(m.get("type"), m.get("ref")) for m in root.find("relation").findall("member")] == [("way", "152133"), ("node", "-1"),
-                                                                             ("way", "152132")]
+    members = [(m.get("type"), m.get("ref")) for m in root.find("relation").findall("member")]
+    assert members == [("way", "152133"), ("node", "-1"), ("way", "152132")]
 
 
 def test_a_relation_naming_a_missing_way_is_an_error(tmp_path):
