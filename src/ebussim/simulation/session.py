@@ -211,6 +211,21 @@ class SessionResult:
     stranded: object = None
     series: list = field(default_factory=list)
     sessions: object = None  # every charger session (ChargerBank.session_table)
+    sumo_cpu_s: float = 0.0  # CPU time of the step loop's thread inside simulationStep
+    plugin_cpu_s: float = 0.0  # CPU time of the step loop's thread in the plugin
+    vehicles_mean: float = 0.0  # vehicles on the road, mean over every 10th step (SUMO's count after the step)
+    writer_s: float = 0.0  # the series writer thread's wall time (beside the step loop, not in plugin_s)
+    writer_cpu_s: float = 0.0  # the writer thread's CPU time
+    bus_steps: int = 0  # steps booked, summed over the buses on the road (the plugin's count)
+    peak_rss_mb: float = 0.0  # the child's peak resident memory [MB] (getrusage)
+
+
+def peak_rss_mb() -> float:
+    """This process's peak resident set size [MB] (``getrusage``: kB on Linux, bytes on macOS)."""
+    import resource
+
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return rss / (1024.0 * 1024.0) if sys.platform == "darwin" else rss / 1024.0
 
 
 def _note(ls, plugin, teleports: int) -> str:
@@ -254,7 +269,10 @@ def _session_child(spec: SessionSpec, queue):
         left = len(bus_vehicles) if bus_vehicles else None  # None: until no vehicle is left
         end_s = spec.end_s
         teleports = steps = 0
-        plugin_s = sumo_s = 0.0
+        plugin_s = sumo_s = plugin_cpu_s = sumo_cpu_s = 0.0
+        vehicle_steps = vehicle_samples = 0
+        cpu = time.thread_time  # this thread's CPU time: what the step and the plugin cost, less the machine's load
+        count = ls.vehicle.getIDCount
         last_print = 0.0
         t = begin
         # Simulated time against the scenario's end (or the run's own, if earlier).
@@ -264,9 +282,14 @@ def _session_child(spec: SessionSpec, queue):
         bar.start()
         t0 = time.perf_counter()
         while (left is None or left > 0) and ls.simulation.getMinExpectedNumber() > 0 and (end_s is None or t < end_s):
+            c0 = cpu()
             s0 = time.perf_counter()
             ls.simulationStep()
             sumo_s += time.perf_counter() - s0
+            sumo_cpu_s += cpu() - c0
+            if steps % 10 == 0:  # getIDCount costs ~3 us (Cairns): a sample every 10 steps
+                vehicle_steps += count()
+                vehicle_samples += 1
             steps += 1
             t = ls.simulation.getTime()
             arrived = ls.simulation.getArrivedIDList() if left is not None else ()
@@ -281,9 +304,15 @@ def _session_child(spec: SessionSpec, queue):
                     queue.put(("warning", w))
             k0 = time.perf_counter()
             if plugin is not None:
+                c0 = cpu()
                 plugin.step(t, arrived)
                 if steps % plugin.chunk_steps == 0:
-                    plugin.flush()
+                    plugin.flush(wait=False)  # the writer thread writes it; the loop goes on
+                if plugin.notices:
+                    for w in plugin.notices:
+                        queue.put(("warning", w))
+                    plugin.notices.clear()
+                plugin_cpu_s += cpu() - c0
             if spec.progress and k0 - last_print > 0.1:
                 last_print = k0
                 bar.update(t, note=_note(ls, plugin, teleports))
@@ -303,9 +332,16 @@ def _session_child(spec: SessionSpec, queue):
         bar.update(t, note=_note(ls, plugin, teleports))
         ls.close()
         result = SessionResult(begin, t, steps, dt_s, teleports, wall, start_s, sumo_s, plugin_s)
+        result.sumo_cpu_s, result.plugin_cpu_s = sumo_cpu_s, plugin_cpu_s
+        result.vehicles_mean = vehicle_steps / vehicle_samples if vehicle_samples else 0.0
         if plugin is not None:
             result.buses, result.events, result.stranded, result.chargers, result.sessions = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
+            result.writer_s, result.writer_cpu_s = plugin.series.write_s, plugin.series.write_cpu_s
+            result.bus_steps = plugin.bus_steps
+            for w in plugin.notices:
+                queue.put(("warning", w))
+        result.peak_rss_mb = peak_rss_mb()
         bar.close()
         queue.put(("ok", result))
     except Exception as e:  # handed to the parent: the same input error, or an InternalError with the traceback
