@@ -32,6 +32,7 @@ SUMO_USES = {
     "test_batch.py": {"test_pool_and_dask_give_the_same_table", "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",
                       "test_a_failing_job_is_a_row_and_the_others_run", "test_a_stopped_batch_keeps_its_finished_runs_and_resumes",
                       "test_a_dask_job_stops_when_the_batch_stops"},
+    "test_batch_retry.py": {"test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree"},
     "test_cairns_example.py": {"test_sumo_loads_the_config"},
     "test_case_study_scenario.py": {"test_tool_reproduces_the_shipped_trips", "test_without_the_depot_road_the_depot_is_off_the_network"},
     "test_cli.py": {"test_demo_runs", "test_gtfs_build_and_run", "test_gtfs_build_network_overrides"},
@@ -66,11 +67,12 @@ SUMO_USES = {
     "test_simulate_options.py": {"runs", "test_rerun_uses_the_copied_vehicle_file"},
     "test_sumo_crosscheck.py": {"*"},
     "test_run_spec.py": {"*"},
-    "test_traffic.py": {"grid"},
+    "test_traffic.py": {"grid", "test_a_number_stays_vehicles_per_hour_and_warns_over_capacity"},
     "test_weather.py": {"test_a_day_with_an_hourly_profile_heats_in_its_cold_hours_only"},
     "test_passenger_load.py": {"counted"},
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early", "test_the_limit_driver_is_todays_sumo"},
+    "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},
     "test_foreign_scenario.py": {"test_sumo_runs_the_imported_folder_as_it_runs_the_source",
                                  "test_a_battery_carries_across_two_chained_trips"},
     "test_city_examples.py": {"test_a_broken_route_is_reconnected_through_its_known_edges",  # duarouter
@@ -79,11 +81,14 @@ SUMO_USES = {
 
 #: module -> tests and module fixtures over ~3 s (pytest --durations=0, 2 cores, 2026-12-17).
 SLOW = {
+    # 10 s with numba's cache cold (the machine code of the SOC recursion compiled on first use), 0.1 s warm
+    "test_kernel_parity.py": {"test_efficiency_map_runs_the_compiled_soc_recursion"},
     "test_batch.py": {"dask_client",  # 3 s (a two-worker LocalCluster)
                       "test_pool_and_dask_give_the_same_table",  # 24-42 s (8 days on the pool, 8 on Dask)
                       "test_a_dask_job_stops_when_the_batch_stops",  # 2.7 s (+ the cluster)
                       "test_a_killed_batch_resumes_with_exactly_the_remaining_runs",  # 14-23 s
                       "test_a_stopped_batch_keeps_its_finished_runs_and_resumes"},  # 11-30 s
+    "test_batch_retry.py": {"test_a_killed_worker_s_jobs_run_again_and_the_pool_and_the_cluster_agree"},  # 46-67 s at load 5-7 (pool and a LocalCluster, a worker killed in each)
     "test_closed_loop.py": {"case_base",  # 6 s (the case study's day)
                             "test_verification_finds_a_failing_plan_failing_and_a_passing_plan_passing",  # ~10-30 s (2 days)
                             "test_the_loop_feeds_the_shortfall_back_and_a_later_round_passes",  # ~30 s (2 rounds)
@@ -105,7 +110,7 @@ SLOW = {
     "test_gtfs_fuzz.py": {"test_corrupted_feeds_give_a_feed_or_a_typed_error"},  # 25-33 s (150 hypothesis cases)
     "test_install.py": {"test_wheel_and_sdist_ship_the_examples"},  # 8-10 s (builds an sdist and a wheel)
     "test_network_osm.py": {"build_and_progress",  # 11.8 s
-                            "test_osm_net_is_cropped_bus_only_and_loads_in_sumo",  # 6.5 s
+                            "test_osm_net_is_cropped_keeps_car_roads_and_loads_in_sumo",  # 6.5 s
                             "test_elevation_reaches_the_osm_nodes"},  # 4.3-4.6 s
     "test_optimise.py": {"test_exact_optimum_is_never_worse_than_monte_carlo"},  # 4.0 s
     "test_optimise_day_input.py": {"case_run",  # 8.2 s
@@ -121,6 +126,7 @@ SLOW = {
     "test_scenario_build.py": {"terre_haute",  # 14.6 s
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
+    "test_traffic.py": {"test_light_and_heavy_meet_their_target_vc_seeded"},  # 17 s (3 sizings, 2-3 routings each)
     "test_simulate_options.py": {"runs",  # three Israel days, 9-14 s
                                  "test_rerun_uses_the_copied_vehicle_file"},  # one Israel day, ~3 s
     "test_weather.py": {"test_a_day_with_an_hourly_profile_heats_in_its_cold_hours_only"},  # the case study to 09:30, ~8 s
@@ -128,6 +134,7 @@ SLOW = {
     "test_terminal_links.py": {"test_two_lines_meeting_at_terminals_are_one_vehicle_per_bus"},  # 7 s (two builds, two one-bus days)
     "test_pacing.py": {"test_a_schedule_bus_arrives_near_its_until_and_a_limit_bus_early",  # 3 short case-study runs
                        "test_the_limit_driver_is_todays_sumo"},  # the case study's day
+    "test_plugin_overlap.py": {"test_in_sumo_two_vehicles_of_one_bus_on_the_road_at_once_warn_and_share_the_battery"},  # 3.7 s (loaded machine)
     "test_city_examples.py": {"test_bologna_imports_176_trips_of_20_lines",  # 0.4-2.1 s (the import)
                               "test_most_imports_960_trips_into_42_buses",  # 1.4-3.7 s (the import)
                               "test_a_short_libsumo_run_completes_bus_trips"},  # 5-24 s each (import, libsumo: Bologna to 600 s, MoST 04:00-04:40)

@@ -45,19 +45,30 @@ EXAMPLES = {
         how="network from the feed's 12 GTFS shapes (no map data); depot at 39.4667 N, 87.4139 W",
         kwargs=dict(depot_lonlat=(-87.4139, 39.4667)),
     ),
+    # All routes of the day on the OSM roads buses and cars use (edges open to buses or cars, the
+    # crop is all routes' bounding box + 500 m). No traffic file is shipped: `--traffic light`
+    # sizes it at simulate time (41,938 cars over the day, 4 min 19 s of routing, measured), and
+    # its routes would add 3.3 MB gzipped to the 4.6 MB network.
     "terre_haute_osm": dict(
         feed="gtfs/terre_haute/terre-haute-gtfs.zip", date="2017-06-07",
         source="Terre Haute Transit GTFS + the OpenStreetMap extract terre-haute.osm.xml.gz (data (c) OpenStreetMap contributors, ODbL)",
-        how="network from OpenStreetMap cropped around routes 1952, 1958, 1995, GTFS map-matched onto it; depot at 39.4667 N, 87.4139 W",
-        kwargs=dict(osm="gtfs/terre_haute/terre-haute.osm.xml.gz", routes=["1952", "1958", "1995"], depot_lonlat=(-87.4139, 39.4667)),
+        how="network from OpenStreetMap (the roads open to buses or cars) cropped around all routes of the day, GTFS "
+            "map-matched onto the bus roads; depot at 39.4667 N, 87.4139 W",
+        kwargs=dict(osm="gtfs/terre_haute/terre-haute.osm.xml.gz", depot_lonlat=(-87.4139, 39.4667)),
     ),
     # The benchmark network of the coupled run: >= 50 buses and >= 500 cars. Depot on the two-way
     # road past The Pier, ~150 m from the city terminus (The Pier Cairns - Terminus, stops A-E,
     # where most trips start); the terminus's own edges are the shapes' dead ends. Traffic: a
-    # fixed 200 cars/h, not "light" (2 per lane-km and hour = 733 cars/h on these 366 lane-km):
-    # on a network of only the bus roads, light traffic gridlocked (seed 0: 409 teleports,
-    # 2,479 cars still on the road at the end, 2,639 bus stops missed); 400/h ran clean but
-    # with waiting times rising (seed 1: 1 teleport), 550/h gridlocked (36 teleports).
+    # fixed 200 cars/h, not "light". Light is sized to v/c 0.3 on the most loaded edge, which
+    # on these 366 lane-km is 734 cars/h (bottleneck e299, 163 of 570 veh/h), the same as the
+    # old 2 per lane-km and hour; it gridlocks this network of bus roads only although no edge
+    # is near its capacity: `sumo -c` with it (seed 0) had 90 teleports by 21:00 (the first at
+    # 08:32, at the signals n2327 and n1972 where edge v/c is 0.2-0.25) and the cars on the road
+    # grew steadily, 201 at 05:43 to 2,061 at 20:43 (1,293 standing); `ebussim simulate
+    # sumo_networks/cairns_shapes --traffic light` (733 cars/h, the cap) warns from 07:15 (buses
+    # late) and stops at 08:11 (bus C020 61 min behind). Before, with the lane-km
+    # level: seed 0 409 teleports; 400/h ran clean but with waiting times rising (seed 1: 1
+    # teleport), 550/h gridlocked (36 teleports).
     "cairns_shapes": dict(
         feed="gtfs/cairns_gtfs.zip", date="2014-06-10",
         source="Sunbus Cairns (TransLink Queensland feed via mrcagney/gtfs_kit, MIT)",
