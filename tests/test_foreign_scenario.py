@@ -54,6 +54,28 @@ def test_per_trip_vehicles_chain_by_line_and_terminal(tmp_path):
     assert (scen.folder / "line.net.xml").read_bytes() == (DATA / "line.net.xml").read_bytes()
 
 
+def test_gzipped_route_additional_and_net_files_import_like_plain_ones(tmp_path):
+    """SUMO reads ``.rou.xml.gz``/``.add.xml.gz``/``.net.xml.gz``; so does the import (MoST's 2 MB demand
+    gzipped failed before with lxml's "Start tag expected"), and a rewritten gzipped file stays gzipped."""
+    import gzip
+
+    src = tmp_path / "src"
+    shutil.copytree(DATA, src)
+    for name in ("pertrip.rou.xml", "stops.add.xml", "line.net.xml"):
+        (src / f"{name}.gz").write_bytes(gzip.compress((src / name).read_bytes()))
+        (src / name).unlink()
+    cfg = src / "pertrip.sumocfg"
+    cfg.write_text(re.sub(r'(pertrip\.rou\.xml|stops\.add\.xml|line\.net\.xml)', r"\1.gz", cfg.read_text()))
+    plain = _import(tmp_path, "pertrip", line_pattern=r"bus_(\d+)_")
+    gz = import_scenario(cfg, tmp_path / "imp_gz", line_pattern=r"bus_(\d+)_")
+    assert gz.notes[0] == plain.notes[0]
+    pd.testing.assert_frame_equal(gz.trips, plain.trips)
+    pd.testing.assert_frame_equal(gz.bus_stops, plain.bus_stops)
+    rewritten = [p for p in gz.route_files if p.name.endswith(".gz")]
+    assert rewritten and all(p.read_bytes()[:2] == b"\x1f\x8b" for p in rewritten)
+    assert set(gz.buses["vehicle"]) == set(plain.buses["vehicle"])
+
+
 def test_without_a_line_pattern_a_per_trip_vehicle_s_stops_are_its_line(tmp_path):
     scen = _import(tmp_path, "pertrip")  # no line attribute: the line is the busStops; out and back are two lines
     assert scen.trips["route_id"].nunique() == 3

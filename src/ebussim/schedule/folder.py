@@ -328,7 +328,7 @@ def _read_routes(route_files, cfg_path):
     named = {}  # top-level <route id=...>: edges, stops
     for path in route_files:
         try:
-            for _, el in etree.iterparse(str(path), events=("end",), tag=("vehicle", "route")):
+            for _, el in etree.iterparse(_xml_source(path), events=("end",), tag=("vehicle", "route")):
                 if el.tag == "route":
                     if el.getparent() is not None and el.getparent().tag != "vehicle" and el.get("id"):
                         named[el.get("id")] = ((el.get("edges") or "").split(), _stops(el))
@@ -382,8 +382,21 @@ def _stops(el) -> list:
     return out
 
 
+def _gzipped(path: Path) -> bool:
+    """Whether a file is gzipped, told by its first bytes as SUMO tells it (not by its name)."""
+    with open(path, "rb") as f:
+        return f.read(2) == b"\x1f\x8b"
+
+
 def _open_net(net_file: Path):
-    return gzip.open(net_file, "rb") if net_file.suffix == ".gz" else open(net_file, "rb")
+    return gzip.open(net_file, "rb") if _gzipped(net_file) else open(net_file, "rb")
+
+
+def _xml_source(path: Path):
+    """What lxml's iterparse reads for a SUMO XML file: its name when plain (libxml2 reads it), a
+    decompressing file object when gzipped (iterparse of a ``.rou.xml.gz``'s name does not decompress;
+    SUMO reads both)."""
+    return gzip.open(path, "rb") if _gzipped(path) else str(path)
 
 
 def _net_has_elevation(net_file: Path) -> bool:
@@ -405,7 +418,7 @@ def _read_bus_stops(additional_files, net_file: Path) -> pd.DataFrame:
     rows = []
     for path in additional_files:
         try:
-            for _, el in etree.iterparse(str(path), events=("end",), tag="busStop"):
+            for _, el in etree.iterparse(_xml_source(path), events=("end",), tag="busStop"):
                 rows.append({"bus_stop": el.get("id"), "lane_id": el.get("lane"), "start": el.get("startPos"),
                              "end": el.get("endPos"), "name": el.get("name", ""), "file": path})
                 el.clear()

@@ -79,7 +79,7 @@ import pandas as pd
 from lxml import etree
 
 from ebussim.errors import ParameterError, ScenarioError
-from ebussim.schedule.folder import Scenario, _open_net, _seconds, find_sumocfg, read_scenario
+from ebussim.schedule.folder import Scenario, _gzipped, _open_net, _seconds, _xml_source, find_sumocfg, read_scenario
 
 __all__ = ["ImportConfig", "ImportInfo", "cached_import", "chain_vehicles", "import_scenario", "FREE_FLOW_FACTOR"]
 
@@ -198,7 +198,7 @@ def _vtypes(files) -> tuple[dict, dict]:
     vclass, dists = dict(BUILTIN_VTYPES), {}
     for path in files:
         try:
-            for _, el in etree.iterparse(str(path), events=("end",), tag=("vType", "vTypeDistribution")):
+            for _, el in etree.iterparse(_xml_source(path), events=("end",), tag=("vType", "vTypeDistribution")):
                 if el.tag == "vType" and el.get("id"):
                     vclass[el.get("id")] = el.get("vClass", DEFAULT_VCLASS)
                 elif el.tag == "vTypeDistribution" and el.get("id"):
@@ -276,7 +276,7 @@ def _named_routes(files) -> dict:
     out = {}
     for path in files:
         try:
-            for _, el in etree.iterparse(str(path), events=("end",), tag="route"):
+            for _, el in etree.iterparse(_xml_source(path), events=("end",), tag="route"):
                 parent = el.getparent()
                 if el.get("id") and parent is not None and parent.getparent() is None:
                     out[el.get("id")] = copy.deepcopy(el)
@@ -740,7 +740,7 @@ def _write(src: Scenario, out: Path, found, trees, bus_of, unroaded_of, trip_of_
             shutil.copyfile(p, dest)
             continue
         _rewrite(trees[fi], by_file.get(fi, []), bus_of, unroaded_of, trip_of_stop, dropped).write(
-            str(dest), xml_declaration=True, encoding="UTF-8")
+            str(dest), xml_declaration=True, encoding="UTF-8", compression=9 if _gzipped(p) else 0)  # gzipped stays gzipped
     root = src.config()
     for tag, paths in (("net-file", [src.net_file]), ("route-files", src.route_files),
                        ("additional-files", src.additional_files)):
