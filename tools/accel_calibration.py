@@ -1,0 +1,195 @@
+"""Calibrate the ``schedule`` driver's vType ``accel`` on the realised P95 of acceleration (issue 14).
+
+The SUMO parameter is not observable in measured driving; the realised acceleration is. Krauss dawdling
+(``sigma * accel * dt * U(0, 1)`` off the speed every step, ``MSCFModel_Krauss::dawdle2``) and the partial
+last step to the cruise speed put the realised 95th percentile of positive acceleration below the vType's
+``accel``. So: run the ``schedule`` driver on a calibration network for a few ``accel`` values (``sigma``
+and the rest of :class:`~ebussim.simulation.pacing.PacingConfig` at their defaults), measure the realised
+P95 of the complete trips (``ebussim.dutycycle.trace_statistics`` on the traces that
+``tools/profile_stats.py --run`` reads), interpolate the ``accel`` whose realised P95 equals the target
+(the measured cycles' median P95, 1.24 m/s^2, Manhattan's), then check that one against held-out
+networks with the default ``accel`` beside it. Each row: median over the run's complete trips of the
+realised P95 acceleration, mean running speed, stops per km, and the run's own needed kWh/km.
+
+A measurement only: no default changes. DayConfig has no pacing field, so this tool hands the
+PacingConfig to ``run_coupled`` by wrapping ``ebussim.day.run.run_coupled`` (and makes the run folder's
+``run.json`` record the pacing actually used by wrapping ``ebussim.day.record.driver_used``): a tool's
+measurement hook, not an API (a ``DayConfig.pacing`` field would be the proper one).
+
+    python tools/accel_calibration.py --out /tmp/accel            # calibration + held-out (about 15 SUMO runs)
+    python tools/accel_calibration.py --out /tmp/accel --reuse    # tables again from the run folders
+
+One SUMO run at a time (sequential). The ``limit`` driver is also run on every held-out network, for
+stops/km with both drivers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import dataclasses
+import functools
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from profile_stats import run_energy, run_trip_traces  # noqa: E402  (the same trip path as profile_stats --run)
+
+REPO = Path(__file__).resolve().parents[1]
+TARGET_P95_MPS2 = 1.24  # Manhattan bus cycle's P95, the middle of the three measured (README "Profiles against measured driving")
+CALIBRATION = ("case", REPO / "sumo_networks" / "platon_case_study", {})
+#: Held-out networks: label -> (scenario, DayConfig keywords). Bologna: a foreign SUMO scenario (README
+#: "Your own SUMO scenario"), its published hour cut at 1800 s as in the brief; the rest are whole days.
+HELD_OUT = {
+    "israel": (REPO / "sumo_networks" / "israel_2126_shapes", {}),
+    "th": (REPO / "sumo_networks" / "terre_haute_shapes", {}),
+    "bologna": (REPO / "sumo_networks" / "bologna" / "run.sumocfg",
+                {"line_pattern": r"bus_(\d+)_", "buses": "vclass=bus", "vehicle_id": "solaris_urbino12_platon",
+                 "end_s": 1800.0}),
+}
+
+
+@contextlib.contextmanager
+def pacing_used(pacing):
+    """Within: every day run hands ``pacing`` to run_coupled and records it in run.json."""
+    import ebussim.day.record as record
+    import ebussim.day.run as day_run
+
+    orig_run, orig_rec = day_run.run_coupled, record.driver_used
+
+    def rec(driver):
+        out = orig_rec(driver)
+        if "pacing" in out:
+            out["pacing"] = dataclasses.asdict(pacing)
+        return out
+
+    day_run.run_coupled = functools.partial(orig_run, pacing=pacing)
+    record.driver_used = rec
+    try:
+        yield
+    finally:
+        day_run.run_coupled, record.driver_used = orig_run, orig_rec
+
+
+def run_day(scenario, out: Path, driver: str, accel_mps2: float | None, kw: dict) -> float:
+    """One day run into ``out``; wall seconds."""
+    from ebussim.day.config import DayConfig
+    from ebussim.day.run import simulate_day
+    from ebussim.simulation.pacing import PacingConfig
+
+    cfg = DayConfig(driver=driver, **kw)
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        if driver == "schedule":
+            with pacing_used(PacingConfig(accel_mps2=accel_mps2)):
+                simulate_day(scenario, out, cfg, overwrite=True)
+        else:
+            simulate_day(scenario, out, cfg, overwrite=True)
+    return time.perf_counter() - t0
+
+
+def run_row(label: str, run: Path) -> dict:
+    """Medians over the run's complete trips."""
+    from ebussim.dutycycle import trace_statistics
+
+    own = run_energy(run)
+    rows = []
+    for tid, tr in run_trip_traces(run):
+        s = trace_statistics(tr)
+        rows.append({"p95": s["p95_accel_mps2"], "v_run": s["mean_running_speed_mps"],
+                     "stops_km": s["stops_per_km"], "km": s["distance_km"], "kwh_km": own.get(tid, np.nan)})
+    df = pd.DataFrame(rows)
+    if df.empty:
+        return {"row": label, "n": 0, **{k: np.nan for k in ("p95", "p95_q25", "p95_q75", "v_run", "stops_km", "kwh_km")}}
+    return {"row": label, "n": len(df), "p95": float(df["p95"].median()), "p95_q25": float(df["p95"].quantile(0.25)),
+            "p95_q75": float(df["p95"].quantile(0.75)), "v_run": float(df["v_run"].median()),
+            "stops_km": float(df["stops_km"].median()), "kwh_km": float(df["kwh_km"].median())}
+
+
+def calibrated_accel(accels, p95s, target: float) -> float:
+    """The accel whose realised P95 is ``target``, linear between the bracketing runs (NaN if not bracketed).
+
+    >>> calibrated_accel([1.0, 2.0], [0.8, 1.6], 1.2)
+    1.5
+    """
+    a, p = np.asarray(accels, float), np.asarray(p95s, float)
+    order = np.argsort(a)
+    a, p = a[order], p[order]
+    if not np.all(np.diff(p) > 0) or not p[0] <= target <= p[-1]:
+        return float("nan")
+    return float(np.interp(target, p, a))
+
+
+def table(rows) -> str:
+    head = ["run", "driver", "accel m/s2", "trips", "P95 a m/s2 (median)", "P95 a q25-q75", "v run m/s", "stops/km",
+            "kWh/km (run)", "wall s"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        acc = f"{r['accel']:.3f}" if np.isfinite(r["accel"]) else "-"
+        lines.append("| " + " | ".join([
+            r["row"], r["driver"], acc, str(r["n"]), f"{r['p95']:.2f}", f"{r['p95_q25']:.2f}-{r['p95_q75']:.2f}",
+            f"{r['v_run']:.2f}", f"{r['stops_km']:.2f}", f"{r['kwh_km']:.3f}",
+            "" if r.get("wall_s") is None else f"{r['wall_s']:.0f}"]) + " |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    from ebussim.simulation.pacing import PacingConfig
+
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--out", type=Path, required=True, help="folder for the run folders")
+    p.add_argument("--accel", type=float, nargs="+", default=[1.25, 1.5, 1.75, 2.0], help="vType accel values [m/s2]")
+    p.add_argument("--target", type=float, default=TARGET_P95_MPS2, help="realised P95 to match [m/s2]")
+    p.add_argument("--calib-end-s", type=float, default=None, help="cut the calibration day here (default whole day)")
+    p.add_argument("--held-out", nargs="*", default=list(HELD_OUT), choices=list(HELD_OUT))
+    p.add_argument("--calibrated", type=float, default=None, help="skip interpolation and check this accel")
+    p.add_argument("--reuse", action="store_true", help="use run folders already in --out (no SUMO)")
+    args = p.parse_args(argv)
+
+    default_accel = PacingConfig().accel_mps2
+
+    def one(label, scenario, driver, accel, kw):
+        name = f"{label}_{driver}" + ("" if driver == "limit" else f"_a{accel:.3f}")
+        out = args.out / name
+        wall = None
+        if not (args.reuse and (out / "trips.csv").is_file()):
+            print(f"running {name} ...", file=sys.stderr, flush=True)
+            wall = run_day(scenario, out, driver, accel, kw)
+        r = run_row(label, out)
+        r.update(driver=driver, accel=accel if driver == "schedule" else float("nan"), wall_s=wall)
+        print(table([r]).splitlines()[-1], file=sys.stderr, flush=True)
+        return r
+
+    label, scen, kw = CALIBRATION
+    kw = dict(kw, **({"end_s": args.calib_end_s} if args.calib_end_s else {}))
+    calib = [one(label, scen, "schedule", a, kw) for a in sorted(set(args.accel) | {default_accel})]
+    a_cal = args.calibrated if args.calibrated is not None else calibrated_accel(
+        [r["accel"] for r in calib], [r["p95"] for r in calib], args.target)
+    if args.calibrated is None and np.isfinite(a_cal):
+        calib.append(one(label, scen, "schedule", a_cal, kw))  # the calibrated value checked on its own network
+    print(f"\n## Calibration on {scen.name} (sigma {PacingConfig().sigma}, target realised P95 {args.target} m/s2)\n")
+    print(table(calib))
+    print(f"\ncalibrated accel: {a_cal:.3f} m/s2 (linear interpolation of the realised P95 between the bracketing runs)")
+    if not np.isfinite(a_cal):
+        print("the target is not bracketed by the calibration runs (or the P95 is not increasing): give more --accel")
+        return 1
+    held = []
+    for label in args.held_out:
+        scen, kw = HELD_OUT[label]
+        held.append(one(label, scen, "limit", None, kw))
+        for a in (default_accel, a_cal):
+            held.append(one(label, scen, "schedule", a, kw))
+    if held:
+        print("\n## Held-out networks (limit; schedule with the default and the calibrated accel)\n")
+        print(table(held))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
