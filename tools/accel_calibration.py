@@ -76,7 +76,7 @@ def pacing_used(pacing):
         day_run.run_coupled, record.driver_used = orig_run, orig_rec
 
 
-def run_day(scenario, out: Path, driver: str, accel_mps2: float | None, kw: dict) -> float:
+def run_day(scenario, out: Path, driver: str, accel_mps2: float | None, kw: dict, sigma: float) -> float:
     """One day run into ``out``; wall seconds."""
     from ebussim.day.config import DayConfig
     from ebussim.day.run import simulate_day
@@ -87,11 +87,36 @@ def run_day(scenario, out: Path, driver: str, accel_mps2: float | None, kw: dict
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         if driver == "schedule":
-            with pacing_used(PacingConfig(accel_mps2=accel_mps2)):
+            with pacing_used(PacingConfig(accel_mps2=accel_mps2, sigma=sigma)):
                 simulate_day(scenario, out, cfg, overwrite=True)
         else:
             simulate_day(scenario, out, cfg, overwrite=True)
     return time.perf_counter() - t0
+
+
+SMALL_ACCEL_MPS2 = 0.3  # chosen: a positive step below this is cruise noise (dawdling, speed holding), not a start
+
+
+def small_positive_share(trace) -> float:
+    """Share of the positive accelerations (between samples) below :data:`SMALL_ACCEL_MPS2`: how much of the
+    P95's population is cruise noise rather than accelerating away. The SUMO traces are at 1 s, as are the
+    measured cycles, so no resampling (``trace_statistics`` resamples at 1 Hz: the same samples)."""
+    a = np.diff(np.asarray(trace.speed_mps, float)) / np.diff(np.asarray(trace.time_s, float))
+    pos = a[a > 0]
+    return float(np.mean(pos < SMALL_ACCEL_MPS2)) if pos.size else float("nan")
+
+
+def cycle_row(name: str) -> dict:
+    """A measured cycle's statistics, the same columns as a run's."""
+    from ebussim.dutycycle import trace_statistics
+    from ebussim.trace import load_cycle
+
+    tr = load_cycle(name)
+    s = trace_statistics(tr)
+    p95 = s["p95_accel_mps2"]
+    return {"row": name, "driver": "measured", "accel": float("nan"), "n": 1, "p95": p95, "p95_q25": p95,
+            "p95_q75": p95, "v_run": s["mean_running_speed_mps"], "stops_km": s["stops_per_km"], "kwh_km": float("nan"),
+            "small": small_positive_share(tr), "wall_s": None}
 
 
 def run_row(label: str, run: Path) -> dict:
@@ -103,13 +128,14 @@ def run_row(label: str, run: Path) -> dict:
     for tid, tr in run_trip_traces(run):
         s = trace_statistics(tr)
         rows.append({"p95": s["p95_accel_mps2"], "v_run": s["mean_running_speed_mps"],
-                     "stops_km": s["stops_per_km"], "km": s["distance_km"], "kwh_km": own.get(tid, np.nan)})
+                     "stops_km": s["stops_per_km"], "small": small_positive_share(tr), "kwh_km": own.get(tid, np.nan)})
     df = pd.DataFrame(rows)
     if df.empty:
-        return {"row": label, "n": 0, **{k: np.nan for k in ("p95", "p95_q25", "p95_q75", "v_run", "stops_km", "kwh_km")}}
+        return {"row": label, "n": 0, **{k: np.nan for k in ("p95", "p95_q25", "p95_q75", "v_run", "stops_km", "kwh_km", "small")}}
     return {"row": label, "n": len(df), "p95": float(df["p95"].median()), "p95_q25": float(df["p95"].quantile(0.25)),
             "p95_q75": float(df["p95"].quantile(0.75)), "v_run": float(df["v_run"].median()),
-            "stops_km": float(df["stops_km"].median()), "kwh_km": float(df["kwh_km"].median())}
+            "stops_km": float(df["stops_km"].median()), "kwh_km": float(df["kwh_km"].median()),
+            "small": float(df["small"].median())}
 
 
 def calibrated_accel(accels, p95s, target: float) -> float:
@@ -128,13 +154,14 @@ def calibrated_accel(accels, p95s, target: float) -> float:
 
 def table(rows) -> str:
     head = ["run", "driver", "accel m/s2", "trips", "P95 a m/s2 (median)", "P95 a q25-q75", "v run m/s", "stops/km",
-            "kWh/km (run)", "wall s"]
+            "kWh/km (run)", f"a+ < {SMALL_ACCEL_MPS2}", "wall s"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         acc = f"{r['accel']:.3f}" if np.isfinite(r["accel"]) else "-"
         lines.append("| " + " | ".join([
             r["row"], r["driver"], acc, str(r["n"]), f"{r['p95']:.2f}", f"{r['p95_q25']:.2f}-{r['p95_q75']:.2f}",
-            f"{r['v_run']:.2f}", f"{r['stops_km']:.2f}", f"{r['kwh_km']:.3f}",
+            f"{r['v_run']:.2f}", f"{r['stops_km']:.2f}", "" if not np.isfinite(r["kwh_km"]) else f"{r['kwh_km']:.3f}",
+            f"{r['small']:.2f}",
             "" if r.get("wall_s") is None else f"{r['wall_s']:.0f}"]) + " |")
     return "\n".join(lines)
 
@@ -149,23 +176,34 @@ def main(argv=None) -> int:
     p.add_argument("--calib-end-s", type=float, default=None, help="cut the calibration day here (default whole day)")
     p.add_argument("--held-out", nargs="*", default=list(HELD_OUT), choices=list(HELD_OUT))
     p.add_argument("--calibrated", type=float, default=None, help="skip interpolation and check this accel")
+    p.add_argument("--seed", type=int, default=None, help="SUMO's seed for every run (default DayConfig's, 42)")
+    p.add_argument("--sigma", type=float, default=None,
+                   help="Krauss sigma of the schedule runs (default PacingConfig's 0.5; another value is a diagnosis)")
     p.add_argument("--reuse", action="store_true", help="use run folders already in --out (no SUMO)")
     args = p.parse_args(argv)
 
     default_accel = PacingConfig().accel_mps2
+    sigma = PacingConfig().sigma if args.sigma is None else args.sigma
+    tag = ("" if args.seed is None else f"_seed{args.seed}") + ("" if args.sigma is None else f"_sigma{sigma:g}")
+    seed_kw = {} if args.seed is None else {"seed": args.seed}
 
     def one(label, scenario, driver, accel, kw):
-        name = f"{label}_{driver}" + ("" if driver == "limit" else f"_a{accel:.3f}")
+        name = f"{label}_{driver}" + ("" if driver == "limit" else f"_a{accel:.3f}") + tag
         out = args.out / name
         wall = None
         if not (args.reuse and (out / "trips.csv").is_file()):
             print(f"running {name} ...", file=sys.stderr, flush=True)
-            wall = run_day(scenario, out, driver, accel, kw)
+            wall = run_day(scenario, out, driver, accel, dict(kw, **seed_kw), sigma)
         r = run_row(label, out)
         r.update(driver=driver, accel=accel if driver == "schedule" else float("nan"), wall_s=wall)
         print(table([r]).splitlines()[-1], file=sys.stderr, flush=True)
         return r
 
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        measured = [cycle_row(n) for n in ("MANHATTAN", "NEWYORKBUS", "OCC")]
+    print("## Measured bus cycles (the band: min-max of the three)\n")
+    print(table(measured))
     label, scen, kw = CALIBRATION
     kw = dict(kw, **({"end_s": args.calib_end_s} if args.calib_end_s else {}))
     calib = [one(label, scen, "schedule", a, kw) for a in sorted(set(args.accel) | {default_accel})]
@@ -173,7 +211,7 @@ def main(argv=None) -> int:
         [r["accel"] for r in calib], [r["p95"] for r in calib], args.target)
     if args.calibrated is None and np.isfinite(a_cal):
         calib.append(one(label, scen, "schedule", a_cal, kw))  # the calibrated value checked on its own network
-    print(f"\n## Calibration on {scen.name} (sigma {PacingConfig().sigma}, target realised P95 {args.target} m/s2)\n")
+    print(f"\n## Calibration on {scen.name} (sigma {sigma:g}, seed {args.seed or 'default 42'}, target realised P95 {args.target} m/s2)\n")
     print(table(calib))
     print(f"\ncalibrated accel: {a_cal:.3f} m/s2 (linear interpolation of the realised P95 between the bracketing runs)")
     if not np.isfinite(a_cal):
