@@ -14,6 +14,8 @@ its edges and lines that cross share a junction:
    ``--junctions.join`` does not merge crossing lines that share no node). Step 2 is repeated
    for the new nodes.
 4. Short spikes (a -> b -> a with ``|ab| < 2 snap_m``, snapping noise) are removed.
+   Then junctions closer than ``join_m`` along the road are joined into one
+   (:func:`join_close_junctions`), so that no road between two junctions is shorter than a car.
 5. Every consecutive node pair driven by a shape is a directed link; a road is two-way where
    shapes drive it both ways. Chains of pass-through nodes are joined into one edge (the
    criterion of netconvert's ``--geometry.remove``: one in and one out, or two in and two out
@@ -77,6 +79,18 @@ _CELL_M = 100.0
 #: shapes the dead ends where a bus's next trip starts lie 10-90 m from that start (measured with
 #: the blocks of ``tools/build_sumo_networks.py``; 319 of its 566 deadheads had no road).
 TERMINAL_LINK_M = 150.0
+#: Junctions closer than this along the road are one junction [m] (:func:`join_close_junctions`).
+#: Chosen from SUMO's geometry: netconvert cuts a single-lane junction's shape about 5-8 m into
+#: each road, so a road between two junctions under about 20 m keeps less than one car's 7.5 m
+#: (SUMO's default passenger car, 5 m long with a 2.5 m minGap). Measured on Cairns' shapes
+#: before the joining: 23 of 332 roads between two junctions were under 7.5 m long in the net
+#: (0.1-4.9 m at node distances of 8.2-22.0 m), and ``light`` traffic queued without end at two
+#: clusters of such junctions (n2217/n2123/n2215/n2216, n3286/n3232/n3288). Netconvert's own
+#: ``--junctions.join-dist`` is 10 m, for OSM nodes drawn where the roads cross.
+JUNCTION_JOIN_M = 20.0
+#: A road between two junctions shorter than this in the built net holds no car: its junctions are
+#: joined and the net built again [m]. SUMO's default passenger car: 5 m long + 2.5 m minGap.
+MIN_ROAD_M = 7.5
 #: Speed limit of a terminal link [m/s]. Chosen: a bus manoeuvring in a terminal (20 km/h).
 TERMINAL_LINK_SPEED_MPS = 20.0 / 3.6
 
@@ -283,6 +297,96 @@ def planar_graph(polylines_xy, snap_m: float):
         lines, _ = _crossings(lines, nodes, snap_m)
     lines = _remove_spikes(lines, nodes, 2.0 * snap_m)
     return nodes, lines
+
+
+def join_close_junctions(lines, nodes: _Nodes, join_m: float = JUNCTION_JOIN_M, *, chains=()):
+    """Join junctions closer than ``join_m`` along the road into one node (step 4b).
+
+    A road crossing drawn by several shapes becomes a few junctions metres apart (each crossing
+    or merge of two shapes gets its own node), joined by links shorter than a car. SUMO then
+    builds a junction at each, with its own signal where it has four neighbours, and the road
+    between two of them holds less than one car: a car waiting at the second stands on the
+    first's internal lanes and blocks every movement there (what jammed Cairns under ``light``
+    traffic, :data:`JUNCTION_JOIN_M`). This is netconvert's ``--junctions.join`` done on the
+    graph, so that edge ids stay known: a junction (roads to three or more neighbours) is joined
+    with every junction it reaches within ``join_m`` of road through pass-through nodes
+    (transitively), the pass-through nodes between them included; the joined node sits at their
+    centroid. ``chains``: node lists to join as well (each into one node; the roads
+    :func:`short_junction_roads` finds in a built net). Returns ``(lines, n_joined)``: the node sequences with each cluster's nodes
+    replaced by its node (repeats removed), and how many nodes were joined away.
+    """
+    nb = defaultdict(set)
+    for seq in lines:
+        for a, b in zip(seq[:-1], seq[1:]):
+            nb[a].add(b)
+            nb[b].add(a)
+    junction = {n for n, s in nb.items() if len(s) >= 3}
+    parent = {}
+
+    def find(n):
+        while parent.get(n, n) != n:
+            parent[n] = parent.get(parent[n], parent[n])
+            n = parent[n]
+        return n
+
+    def union(a, b):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+
+    def d(a, b):
+        return math.hypot(nodes.x[a] - nodes.x[b], nodes.y[a] - nodes.y[b])
+
+    for j in sorted(junction):
+        for first in sorted(nb[j]):
+            path, prev, cur, length = [j], j, first, d(j, first)
+            while length < join_m:
+                path.append(cur)
+                if cur in junction:
+                    for n in path[1:]:
+                        union(j, n)
+                    break
+                nxt = [m for m in nb[cur] if m != prev]
+                if len(nxt) != 1:
+                    break  # a dead end or a ring
+                prev, cur = cur, nxt[0]
+                length += d(prev, cur)
+    for ch in chains:
+        for n in ch[1:]:
+            union(ch[0], n)
+    clusters = defaultdict(list)
+    for n in set(parent) | set(parent.values()):  # the roots too
+        clusters[find(n)].append(n)
+    new_of = {}
+    for members in clusters.values():
+        if len(members) < 2:
+            continue
+        m = nodes.add(float(np.mean([nodes.x[n] for n in members])), float(np.mean([nodes.y[n] for n in members])))
+        for n in members:
+            new_of[n] = m
+    if not new_of:
+        return lines, 0
+    out = [_dedupe([new_of.get(n, n) for n in seq]) for seq in lines]
+    return out, len(new_of) - len(set(new_of.values()))
+
+
+def short_junction_roads(net_file, edges: dict, min_road_m: float = MIN_ROAD_M) -> list:
+    """The node lists (``edges[eid]``) of the roads between two junctions (three or more
+    neighbours each) that are shorter than ``min_road_m`` in the built net ``net_file``, after
+    netconvert cut the junction shapes out of them: a car waiting at the far junction stands on
+    the near one (:func:`join_close_junctions`)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file))
+    out = []
+    for eid, ch in edges.items():
+        if not net.hasEdge(eid):
+            continue
+        e = net.getEdge(eid)
+        if (e.getLength() < min_road_m and len(e.getFromNode().getNeighboringNodes()) >= 3
+                and len(e.getToNode().getNeighboringNodes()) >= 3):
+            out.append(list(ch))
+    return out
 
 
 def terminal_links(lines, nodes: _Nodes, radius_m: float = TERMINAL_LINK_M):
@@ -528,6 +632,7 @@ def network_from_shapes(
     tls_nodes=None,
     tls_guess: bool = True,
     snap_m: float = 8.0,
+    join_m: float = JUNCTION_JOIN_M,
     extra_roads=None,
 ) -> NetworkBuild:
     """Build a SUMO network from a feed's shapes and map its trips onto it.
@@ -544,6 +649,7 @@ def network_from_shapes(
         30 m) or node ids ``"n<k>"``.
     tls_guess : traffic lights at every crossing (junction with four or more neighbours; module doc).
     snap_m : points and lines closer than this are one.
+    join_m : junctions closer than this along the road are one (:func:`join_close_junctions`; 0 keeps them apart).
     extra_roads : roads that no trip of the feed drives but buses need, e.g. a depot's access
         road (a network from shapes has only the roads of the shapes): a list of polylines, each
         a sequence of ``(lon, lat)`` points [deg]. Each is built as a two-way road and joins the
@@ -567,6 +673,8 @@ def network_from_shapes(
         raise ParameterError(f"speed_kmh={speed_kmh!r}: give a speed limit of 5..150 km/h")
     if not (np.isfinite(snap_m) and 0.5 <= snap_m <= 50.0):
         raise ParameterError(f"snap_m={snap_m!r}: give a snapping distance of 0.5..50 m")
+    if not (np.isfinite(join_m) and 0.0 <= join_m <= 100.0):
+        raise ParameterError(f"join_m={join_m!r}: give a junction joining distance of 0..100 m (0: no joining)")
     elevation = elevation_or_flat(elevation)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -590,6 +698,7 @@ def network_from_shapes(
         polylines_xy.append((x[::-1], y[::-1]))
 
     nodes, lines = planar_graph(polylines_xy, snap_m)
+    lines, n_joined = join_close_junctions(lines, nodes, join_m)
     labels = [f"{k[0]} {k[1] if k[0] == 'shape' else ''}" for k in keys]
     labels += [f"extra_roads[{i}]" for i in range(len(roads))] * 2
     for label, seq in zip(labels, lines):
@@ -600,68 +709,81 @@ def network_from_shapes(
         if on_bus_roads.isdisjoint(seq):  # (extra roads joined only to each other are not looked for)
             raise ParameterError(f"extra_roads[{i}]: meets no bus road; let it start or end on a shape "
                                  f"(within snap_m={snap_m} m), e.g. at a terminal")
-    ends = {seq[0] for seq in lines} | {seq[-1] for seq in lines}
-    # junction candidates for traffic lights: nodes where lines meet or part
-    deg = defaultdict(set)
-    for seq in lines:
-        for a, b in zip(seq[:-1], seq[1:]):
-            deg[a].add(b)
-            deg[b].add(a)
-    junctions = sorted(n for n, nb in deg.items() if len(nb) >= 3)
-    tls = _tls_node_ids(tls_nodes, nodes, junctions, utm, offset, notes)
-    if tls_guess:
-        tls |= {n for n in junctions if len(deg[n]) >= 4}
-    links, turn_back = terminal_links(lines, nodes)
-    edges, link_edge, keep = join_chains(lines, ends | tls | {n for pair in links for n in pair})
-    bus_only = _add_terminal_roads(edges, links, turn_back)
-    if links or turn_back:
-        notes.add(f"{len(links)} terminal links (straight, bus only, at most {TERMINAL_LINK_M:.0f} m) from line ends with "
-                  f"no way on to nearby line starts, and {len(turn_back)} dead ends made two-way to turn at")
-    used_nodes = sorted({n for ch in edges.values() for n in ch})
+    # Build, then join the junctions whose road in the built net holds no car (netconvert's junction
+    # shapes decide that; JUNCTION_JOIN_M is the first guess), and build again: at most twice (chosen).
+    for join_round in range(3):
+        round_notes = Notes()
+        ends = {seq[0] for seq in lines} | {seq[-1] for seq in lines}
+        # junction candidates for traffic lights: nodes where lines meet or part
+        deg = defaultdict(set)
+        for seq in lines:
+            for a, b in zip(seq[:-1], seq[1:]):
+                deg[a].add(b)
+                deg[b].add(a)
+        junctions = sorted(n for n, nb in deg.items() if len(nb) >= 3)
+        tls = _tls_node_ids(tls_nodes, nodes, junctions, utm, offset, round_notes)
+        if tls_guess:
+            tls |= {n for n in junctions if len(deg[n]) >= 4}
+        links, turn_back = terminal_links(lines, nodes)
+        edges, link_edge, keep = join_chains(lines, ends | tls | {n for pair in links for n in pair})
+        bus_only = _add_terminal_roads(edges, links, turn_back)
+        if links or turn_back:
+            round_notes.add(f"{len(links)} terminal links (straight, bus only, at most {TERMINAL_LINK_M:.0f} m) from line ends with "
+                      f"no way on to nearby line starts, and {len(turn_back)} dead ends made two-way to turn at")
+        used_nodes = sorted({n for ch in edges.values() for n in ch})
 
-    # elevation of every node (junctions and geometry points alike)
-    nx_all, ny_all = nodes.xy()
-    ids = np.array(used_nodes)
-    lon_n, lat_n = utm.inverse(nx_all[ids] - offset[0], ny_all[ids] - offset[1])
-    if elevation.is_flat:
-        z, z_notes = elevation.sample(lon_n, lat_n)
-    else:  # a DEM or many GPS points: seconds on a city
-        with Progress("elevation", note=f"{len(ids):,} nodes, {getattr(elevation, 'description', type(elevation).__name__)}"):
+        # elevation of every node (junctions and geometry points alike)
+        nx_all, ny_all = nodes.xy()
+        ids = np.array(used_nodes)
+        lon_n, lat_n = utm.inverse(nx_all[ids] - offset[0], ny_all[ids] - offset[1])
+        if elevation.is_flat:
             z, z_notes = elevation.sample(lon_n, lat_n)
-    notes.extend(z_notes)
-    z_of = dict(zip(used_nodes, np.asarray(z, float)))
+        else:  # a DEM or many GPS points: seconds on a city
+            with Progress("elevation", note=f"{len(ids):,} nodes, {getattr(elevation, 'description', type(elevation).__name__)}"):
+                z, z_notes = elevation.sample(lon_n, lat_n)
+        round_notes.extend(z_notes)
+        z_of = dict(zip(used_nodes, np.asarray(z, float)))
 
-    # plain XML
-    speed = speed_kmh / 3.6
-    lon_min, lat_min = float(all_lon.min()), float(all_lat.min())
-    lon_max, lat_max = float(all_lon.max()), float(all_lat.max())
-    root = etree.Element("nodes")
-    etree.SubElement(root, "location", netOffset=f"{offset[0]:.2f},{offset[1]:.2f}",
-                     convBoundary=f"{nx_all[ids].min():.2f},{ny_all[ids].min():.2f},{nx_all[ids].max():.2f},{ny_all[ids].max():.2f}",
-                     origBoundary=f"{lon_min:.6f},{lat_min:.6f},{lon_max:.6f},{lat_max:.6f}",
-                     projParameter=utm.proj_parameter)
-    for n in sorted(keep & set(used_nodes)):
-        attrs = dict(id=f"n{n}", x=_fmt(nodes.x[n]), y=_fmt(nodes.y[n]), z=_fmt(z_of[n]))
-        if n in tls:
-            attrs["type"] = "traffic_light"
-        etree.SubElement(root, "node", **attrs)
-    nod_file = out_dir / f"{name}.nod.xml"
-    _xml(nod_file, root)
-    root = etree.Element("edges")
-    for eid, ch in edges.items():
-        two_way = ("-" + eid if not eid.startswith("-") else eid[1:]) in edges
-        shape = " ".join(f"{nodes.x[n]:.2f},{nodes.y[n]:.2f},{z_of[n]:.2f}" for n in ch)
-        extra = {"allow": "bus", "speed": f"{min(speed, TERMINAL_LINK_SPEED_MPS):.2f}"} if eid in bus_only else {}
-        etree.SubElement(root, "edge", id=eid, **{"from": f"n{ch[0]}"}, to=f"n{ch[-1]}", numLanes=str(int(lanes)),
-                         **{"speed": f"{speed:.2f}", **extra}, shape=shape, spreadType="right" if two_way else "center")
-    edg_file = out_dir / f"{name}.edg.xml"
-    _xml(edg_file, root)
+        # plain XML
+        speed = speed_kmh / 3.6
+        lon_min, lat_min = float(all_lon.min()), float(all_lat.min())
+        lon_max, lat_max = float(all_lon.max()), float(all_lat.max())
+        root = etree.Element("nodes")
+        etree.SubElement(root, "location", netOffset=f"{offset[0]:.2f},{offset[1]:.2f}",
+                         convBoundary=f"{nx_all[ids].min():.2f},{ny_all[ids].min():.2f},{nx_all[ids].max():.2f},{ny_all[ids].max():.2f}",
+                         origBoundary=f"{lon_min:.6f},{lat_min:.6f},{lon_max:.6f},{lat_max:.6f}",
+                         projParameter=utm.proj_parameter)
+        for n in sorted(keep & set(used_nodes)):
+            attrs = dict(id=f"n{n}", x=_fmt(nodes.x[n]), y=_fmt(nodes.y[n]), z=_fmt(z_of[n]))
+            if n in tls:
+                attrs["type"] = "traffic_light"
+            etree.SubElement(root, "node", **attrs)
+        nod_file = out_dir / f"{name}.nod.xml"
+        _xml(nod_file, root)
+        root = etree.Element("edges")
+        for eid, ch in edges.items():
+            two_way = ("-" + eid if not eid.startswith("-") else eid[1:]) in edges
+            shape = " ".join(f"{nodes.x[n]:.2f},{nodes.y[n]:.2f},{z_of[n]:.2f}" for n in ch)
+            extra = {"allow": "bus", "speed": f"{min(speed, TERMINAL_LINK_SPEED_MPS):.2f}"} if eid in bus_only else {}
+            etree.SubElement(root, "edge", id=eid, **{"from": f"n{ch[0]}"}, to=f"n{ch[-1]}", numLanes=str(int(lanes)),
+                             **{"speed": f"{speed:.2f}", **extra}, shape=shape, spreadType="right" if two_way else "center")
+        edg_file = out_dir / f"{name}.edg.xml"
+        _xml(edg_file, root)
 
-    net_file = out_dir / f"{name}.net.xml"
-    args = ["--node-files", nod_file.name, "--edge-files", edg_file.name, "--output-file", net_file.name,
-            "--offset.disable-normalization", "--no-turnarounds.geometry", "false",
-            "--geometry.remove", "false", "--no-warnings", "--xml-validation", "never"]
-    netconvert_s = run_netconvert(args, cwd=out_dir, what="network from shapes")
+        net_file = out_dir / f"{name}.net.xml"
+        args = ["--node-files", nod_file.name, "--edge-files", edg_file.name, "--output-file", net_file.name,
+                "--offset.disable-normalization", "--no-turnarounds.geometry", "false",
+                "--geometry.remove", "false", "--no-warnings", "--xml-validation", "never"]
+        netconvert_s = run_netconvert(args, cwd=out_dir, what="network from shapes")
+        short = short_junction_roads(net_file, edges) if join_m > 0 and join_round < 2 else []
+        if not short:
+            break
+        lines, n_more = join_close_junctions(lines, nodes, 0.0, chains=short)
+        n_joined += n_more
+    notes.extend(round_notes.items)
+    if n_joined:
+        notes.add(f"{n_joined} junctions joined into a neighbour closer than join_m={join_m:g} m along the road or with "
+                  f"less than {MIN_ROAD_M:g} m of road between them in the net")
 
     # routes and stops on the built net
     net = load_net(net_file)
