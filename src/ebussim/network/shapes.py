@@ -91,6 +91,14 @@ JUNCTION_JOIN_M = 20.0
 #: A road between two junctions shorter than this in the built net holds no car: its junctions are
 #: joined and the net built again [m]. SUMO's default passenger car: 5 m long + 2.5 m minGap.
 MIN_ROAD_M = 7.5
+#: A road between two traffic lights shorter than this in the built net makes them one junction [m].
+#: Netconvert gives each signal its own programme, all with offset 0, and picks each one's first
+#: phase from its own geometry, so neighbours can run in counter-phase; a road that holds fewer
+#: than two cars then passes about one car a cycle. Measured on Cairns' shapes: n3286 -> n3232,
+#: 13.4 m, green at one while red at the other (42 s of each in a 90 s cycle); under ``light``
+#: traffic 155 cars/h used the road before it (-e318, 988 m), its queue grew to the whole road
+#: by 07:30 and the buses on it fell an hour behind. Two cars: 2 x 7.5 m (chosen).
+MIN_SIGNAL_ROAD_M = 15.0
 #: Speed limit of a terminal link [m/s]. Chosen: a bus manoeuvring in a terminal (20 km/h).
 TERMINAL_LINK_SPEED_MPS = 20.0 / 3.6
 
@@ -370,11 +378,13 @@ def join_close_junctions(lines, nodes: _Nodes, join_m: float = JUNCTION_JOIN_M, 
     return out, len(new_of) - len(set(new_of.values()))
 
 
-def short_junction_roads(net_file, edges: dict, min_road_m: float = MIN_ROAD_M) -> list:
+def short_junction_roads(net_file, edges: dict, min_road_m: float = MIN_ROAD_M,
+                         min_signal_road_m: float = MIN_SIGNAL_ROAD_M) -> list:
     """The node lists (``edges[eid]``) of the roads between two junctions (three or more
     neighbours each) that are shorter than ``min_road_m`` in the built net ``net_file``, after
-    netconvert cut the junction shapes out of them: a car waiting at the far junction stands on
-    the near one (:func:`join_close_junctions`)."""
+    netconvert cut the junction shapes out of them (a car waiting at the far junction stands on
+    the near one), or shorter than ``min_signal_road_m`` between two traffic lights (whose
+    programmes netconvert makes independently: :data:`MIN_SIGNAL_ROAD_M`)."""
     import sumolib
 
     net = sumolib.net.readNet(str(net_file))
@@ -383,8 +393,11 @@ def short_junction_roads(net_file, edges: dict, min_road_m: float = MIN_ROAD_M) 
         if not net.hasEdge(eid):
             continue
         e = net.getEdge(eid)
-        if (e.getLength() < min_road_m and len(e.getFromNode().getNeighboringNodes()) >= 3
-                and len(e.getToNode().getNeighboringNodes()) >= 3):
+        a, b = e.getFromNode(), e.getToNode()
+        if len(a.getNeighboringNodes()) < 3 or len(b.getNeighboringNodes()) < 3:
+            continue
+        signals = a.getType() == "traffic_light" and b.getType() == "traffic_light"
+        if e.getLength() < (max(min_road_m, min_signal_road_m) if signals else min_road_m):
             out.append(list(ch))
     return out
 
