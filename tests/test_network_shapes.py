@@ -292,3 +292,69 @@ def test_traffic_lights_at_chosen_positions_only(cross, tmp_path):
     assert any("no junction within 30 m" in w for w in build.warnings)
     with pytest.raises(ParameterError, match="not a junction"):
         network_from_shapes(feed, tmp_path, tls_nodes=["n999999"])
+
+
+# --- junctions closer than a car -----------------------------------------------------------------
+
+
+def _graph(points):
+    from ebussim.network.shapes import _Nodes
+
+    nodes = _Nodes(cell=8.0)
+    for x, y in points:
+        nodes.add(x, y)
+    return nodes
+
+
+def test_junctions_closer_than_join_m_along_the_road_become_one():
+    from ebussim.network.shapes import join_close_junctions
+
+    # a main road 0-1-2-3-4 (x = 0, 100, 112, 142, 300), side roads north at 1, south at 2 (12 m
+    # apart: a staggered crossing) and north at 3 (30 m from 2: a junction of its own)
+    nodes = _graph([(0, 0), (100, 0), (112, 0), (142, 0), (300, 0), (100, 200), (112, -200), (142, 200)])
+    lines = [[0, 1, 2, 3, 4], [5, 1], [2, 6], [7, 3]]
+    joined, n = join_close_junctions(lines, nodes, 20.0)
+    assert n == 1
+    m = joined[0][1]
+    assert joined[0] == [0, m, 3, 4] and joined[1] == [5, m] and joined[2] == [m, 6] and joined[3] == [7, 3]
+    assert (nodes.x[m], nodes.y[m]) == (106.0, 0.0)  # the centroid
+    same, n0 = join_close_junctions(lines, nodes, 0.0)
+    assert n0 == 0 and same == lines
+    # a pass-through point between two junctions is joined with them; a chain given is joined too
+    nodes = _graph([(0, 0), (100, 0), (106, 0), (112, 0), (300, 0), (100, 200), (112, -200)])
+    joined, n = join_close_junctions([[0, 1, 2, 3, 4], [5, 1], [3, 6]], nodes, 20.0)
+    assert n == 2 and len(joined[0]) == 3
+    joined, n = join_close_junctions([[0, 1, 2, 3, 4], [5, 1], [3, 6]], nodes, 0.0, chains=[[1, 2, 3]])
+    assert n == 2 and len(joined[0]) == 3
+
+
+@pytest.fixture(scope="module")
+def staggered(tmp_path_factory):
+    """A main road crossed by two roads 13 m apart (each drawn by its own shape)."""
+    main = [(x, 0.0) for x in np.arange(0.0, 1201.0, 50.0)]
+    north = [(600.0, y) for y in np.arange(600.0, -601.0, -50.0)]
+    south = [(613.0, y) for y in np.arange(-600.0, 601.0, 50.0)]
+    folder = write_feed(tmp_path_factory.mktemp("staggered") / "feed", {
+        "M": (main, [0, 10, len(main) - 1]), "N": (north, [0, 5, len(north) - 1]), "S": (south, [0, 5, len(south) - 1]),
+    })
+    return read_feed(folder)
+
+
+def _short_roads(net, limit_m):
+    return [e.getID() for e in net.getEdges()
+            if e.getFunction() != "internal" and e.getLength() < limit_m and len(e.getFromNode().getNeighboringNodes()) >= 3
+            and len(e.getToNode().getNeighboringNodes()) >= 3]
+
+
+def test_no_road_between_junctions_shorter_than_a_car(staggered, tmp_path):
+    from ebussim.network.shapes import MIN_ROAD_M
+
+    apart = quiet(network_from_shapes, staggered, tmp_path / "apart", join_m=0.0)
+    assert _short_roads(apart.net(), 2 * MIN_ROAD_M)  # two signals 13 m apart: a road of a car or less
+    build = quiet(network_from_shapes, staggered, tmp_path / "joined")
+    assert _short_roads(build.net(), 2 * MIN_ROAD_M) == []
+    assert any("junctions joined" in w for w in build.warnings)
+    for t in ("tM", "tN", "tS"):
+        check_route(build, t)
+    with pytest.raises(ParameterError, match="join_m"):
+        network_from_shapes(staggered, tmp_path / "bad", join_m=-1.0)
