@@ -59,22 +59,20 @@ EXAMPLES = {
     # The benchmark network of the coupled run: >= 50 buses and >= 500 cars. Depot on the two-way
     # road past The Pier, ~150 m from the city terminus (The Pier Cairns - Terminus, stops A-E,
     # where most trips start); the terminus's own edges are the shapes' dead ends. Traffic: a
-    # fixed 200 cars/h, not "light". Light is sized to v/c 0.3 on the most loaded edge, which
-    # on these 366 lane-km is 734 cars/h (bottleneck e299, 163 of 570 veh/h), the same as the
-    # old 2 per lane-km and hour; it gridlocks this network of bus roads only although no edge
-    # is near its capacity: `sumo -c` with it (seed 0) had 90 teleports by 21:00 (the first at
-    # 08:32, at the signals n2327 and n1972 where edge v/c is 0.2-0.25) and the cars on the road
-    # grew steadily, 201 at 05:43 to 2,061 at 20:43 (1,293 standing); `ebussim simulate
-    # sumo_networks/cairns_shapes --traffic light` (733 cars/h, the cap) warns from 07:15 (buses
-    # late) and stops at 08:11 (bus C020 61 min behind). Before, with the lane-km
-    # level: seed 0 409 teleports; 400/h ran clean but with waiting times rising (seed 1: 1
-    # teleport), 550/h gridlocked (36 teleports).
+    # fixed 200 cars/h, not "light" (the benchmark's load). Light is sized to v/c 0.3 on the most
+    # loaded edge, capped at the old 2 cars/h per lane-km (732 cars/h on these 366 lane-km). On
+    # main's network before the junction joining (network/shapes.py, join_close_junctions) light
+    # jammed it at junctions a few metres apart (roads of 0.1-4.9 m between them, a 13.4 m road
+    # between two signals in counter-phase; sumo_networks/README.md, "Junctions closer than a
+    # car"): `ebussim simulate sumo_networks/cairns_shapes --traffic light` stopped at 08:11 (bus
+    # C020 61 min behind). On this network it runs the day: 622 of 622 trips complete, 0 teleports,
+    # no jam warning, 1.044 kWh/km on revenue trips (seed 42, 178 s of simulation).
     "cairns_shapes": dict(
         feed="gtfs/cairns_gtfs.zip", date="2014-06-10",
         source="Sunbus Cairns (TransLink Queensland feed via mrcagney/gtfs_kit, MIT)",
         how="network from the feed's GTFS shapes (no map data); depot at 16.9215 S, 145.7801 E (by The Pier city terminus)",
         kwargs=dict(depot_lonlat=(145.7801, -16.9215), traffic=200.0, seed=0),
-        traffic_how="200 cars/h, seed 0; about a quarter of `--traffic light`, which gridlocks this network of bus roads only",
+        traffic_how="200 cars/h, seed 0; `--traffic light` sizes 732 cars/h on this network, and runs the day without a jam",
     ),
 }
 

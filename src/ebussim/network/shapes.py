@@ -99,6 +99,8 @@ MIN_ROAD_M = 7.5
 #: traffic 155 cars/h used the road before it (-e318, 988 m), its queue grew to the whole road
 #: by 07:30 and the buses on it fell an hour behind. Two cars: 2 x 7.5 m (chosen).
 MIN_SIGNAL_ROAD_M = 15.0
+#: Rebuilds after joining, at most (chosen; netconvert takes 0.2 s on Cairns, which needed 3).
+JOIN_ROUNDS = 5
 #: Speed limit of a terminal link [m/s]. Chosen: a bus manoeuvring in a terminal (20 km/h).
 TERMINAL_LINK_SPEED_MPS = 20.0 / 3.6
 
@@ -723,8 +725,9 @@ def network_from_shapes(
             raise ParameterError(f"extra_roads[{i}]: meets no bus road; let it start or end on a shape "
                                  f"(within snap_m={snap_m} m), e.g. at a terminal")
     # Build, then join the junctions whose road in the built net holds no car (netconvert's junction
-    # shapes decide that; JUNCTION_JOIN_M is the first guess), and build again: at most twice (chosen).
-    for join_round in range(3):
+    # shapes decide that; JUNCTION_JOIN_M is the first guess), and build again, until none is left
+    # (a joined junction's larger shape can shorten the next road) or JOIN_ROUNDS rebuilds.
+    for join_round in range(JOIN_ROUNDS + 1):
         round_notes = Notes()
         ends = {seq[0] for seq in lines} | {seq[-1] for seq in lines}
         # junction candidates for traffic lights: nodes where lines meet or part
@@ -788,7 +791,11 @@ def network_from_shapes(
                 "--offset.disable-normalization", "--no-turnarounds.geometry", "false",
                 "--geometry.remove", "false", "--no-warnings", "--xml-validation", "never"]
         netconvert_s = run_netconvert(args, cwd=out_dir, what="network from shapes")
-        short = short_junction_roads(net_file, edges) if join_m > 0 and join_round < 2 else []
+        short = short_junction_roads(net_file, edges) if join_m > 0 else []
+        if short and join_round == JOIN_ROUNDS:
+            round_notes.add(f"{len(short)} roads between two junctions are still shorter than {MIN_ROAD_M:g} m (or "
+                            f"{MIN_SIGNAL_ROAD_M:g} m between signals) after {JOIN_ROUNDS} rebuilds: expect jams there")
+            break
         if not short:
             break
         lines, n_more = join_close_junctions(lines, nodes, 0.0, chains=short)
@@ -796,7 +803,7 @@ def network_from_shapes(
     notes.extend(round_notes.items)
     if n_joined:
         notes.add(f"{n_joined} junctions joined into a neighbour closer than join_m={join_m:g} m along the road or with "
-                  f"less than {MIN_ROAD_M:g} m of road between them in the net")
+                  f"less than {MIN_ROAD_M:g} m of road between them in the net ({MIN_SIGNAL_ROAD_M:g} m between signals)")
 
     # routes and stops on the built net
     net = load_net(net_file)
