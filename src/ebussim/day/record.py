@@ -37,38 +37,25 @@ def copy_inputs(scen, out: Path, chargers) -> tuple:
     and the chargers file to ``out/inputs/chargers.json``; returns (the copy as a Scenario, the
     copied chargers file or None, the chargers' content as parsed)."""
     from ebussim.day.config import charger_record
-    from ebussim.schedule.folder import TABLES, read_scenario
+    from ebussim.schedule.folder import TABLES, config_for_copy, copy_places, read_scenario
 
     dest = out / SCENARIO_COPY
     dest.mkdir(parents=True)
     folder = scen.folder.resolve()
-    moved = {}
-    named = [scen.net_file, *scen.route_files, *scen.additional_files]
-    for i, p in enumerate(named):
-        p = Path(p).resolve()
-        try:
-            rel = p.relative_to(folder)
-        except ValueError:
-            rel = Path("external") / f"{i}_{p.name}"
-            moved[p] = rel
+    places = copy_places(scen)
+    for p, rel in places.items():
         (dest / rel).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(p, dest / rel)
     # the reader's tables, as it names them, and an imported folder's record (ebussim.schedule.foreign)
     for name in (*(file for file, *_ in TABLES.values()), "import.json"):
         if (folder / name).is_file():
             shutil.copyfile(folder / name, dest / name)
-    if moved:  # the copy's sumocfg names the files where they now are
-        root = scen.config()
-        for tag, paths in (("net-file", [scen.net_file]), ("route-files", scen.route_files),
-                           ("additional-files", scen.additional_files)):
-            el = root.find(f"input/{tag}")
-            if el is not None:
-                el.set("value", ",".join(str(moved.get(Path(p).resolve()) or Path(p).resolve().relative_to(folder))
-                                         for p in paths))
+    if not all(p.is_relative_to(folder) for p in places):
+        # files from outside the folder: the copy's sumocfg names them where they now are
         from lxml import etree
 
-        etree.ElementTree(root).write(str(dest / scen.sumocfg.name), pretty_print=True, xml_declaration=True,
-                                      encoding="UTF-8")
+        etree.ElementTree(config_for_copy(scen, places)).write(str(dest / scen.sumocfg.name), pretty_print=True,
+                                                               xml_declaration=True, encoding="UTF-8")
     else:
         shutil.copyfile(scen.sumocfg, dest / scen.sumocfg.name)
     local = read_scenario(dest / scen.sumocfg.name)

@@ -181,6 +181,34 @@ class Scenario:
                                 f"{REBUILD_HINT}") from None
 
 
+def copy_places(scen: Scenario) -> dict:
+    """Where each file the sumocfg names goes in a copy of the scenario folder: {resolved source path:
+    path relative to the copy} (its place relative to the folder; a file outside it goes to
+    ``external/<k>_<name>``, ``k`` its position among the net, route and additional files). The run
+    record's copy and the import of a foreign scenario both lay their copies out so."""
+    folder = scen.folder.resolve()
+    places = {}
+    for i, p in enumerate([scen.net_file, *scen.route_files, *scen.additional_files]):
+        p = Path(p).resolve()
+        try:
+            rel = p.relative_to(folder)
+        except ValueError:
+            rel = Path("external") / f"{i}_{p.name}"
+        places.setdefault(p, rel)
+    return places
+
+
+def config_for_copy(scen: Scenario, places: dict):
+    """The sumocfg (a fresh lxml root) naming its input files where :func:`copy_places` put them."""
+    root = scen.config()
+    for tag, paths in (("net-file", [scen.net_file]), ("route-files", scen.route_files),
+                       ("additional-files", scen.additional_files)):
+        el = root.find(f"input/{tag}")
+        if el is not None:
+            el.set("value", ",".join(places[Path(q).resolve()].as_posix() for q in paths))
+    return root
+
+
 def find_sumocfg(path) -> Path:
     """The ``.sumocfg`` of a scenario folder (or the file itself); a folder's ``run.sumocfg``
     (a run's copy) counts only when it is the only one."""

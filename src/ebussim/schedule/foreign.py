@@ -79,7 +79,8 @@ import pandas as pd
 from lxml import etree
 
 from ebussim.errors import ParameterError, ScenarioError
-from ebussim.schedule.folder import Scenario, _gzipped, _open_net, _seconds, _xml_source, find_sumocfg, read_scenario
+from ebussim.schedule.folder import (Scenario, _gzipped, _open_net, _seconds, _xml_source, config_for_copy, copy_places,
+                                     find_sumocfg, read_scenario)
 
 __all__ = ["ImportConfig", "ImportInfo", "cached_import", "chain_vehicles", "import_scenario", "FREE_FLOW_FACTOR"]
 
@@ -715,38 +716,26 @@ def _safe(line: str) -> str:
 
 def _write(src: Scenario, out: Path, found, trees, bus_of, unroaded_of, trip_of_stop, dropped=frozenset()) -> None:
     """Copy the source's files into ``out`` and rewrite the route files that hold buses."""
-    folder = src.folder.resolve()
-    names = {}
+    places = copy_places(src)
 
-    def place(i, p) -> Path:
-        p = Path(p).resolve()
-        try:
-            rel = p.relative_to(folder)
-        except ValueError:
-            rel = Path("external") / f"{i}_{p.name}"
-        names[p] = rel
-        (out / rel).parent.mkdir(parents=True, exist_ok=True)
-        return out / rel
+    def place(p) -> Path:
+        dest = out / places[Path(p).resolve()]
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        return dest
 
-    shutil.copyfile(src.net_file, place(0, src.net_file))
-    for i, p in enumerate(src.additional_files, start=1):
-        shutil.copyfile(p, place(i, p))
+    for p in (src.net_file, *src.additional_files):
+        shutil.copyfile(p, place(p))
     by_file = {}
     for b in found:
         by_file.setdefault(b.file_index, []).append(b)
     for fi, p in enumerate(src.route_files):
-        dest = place(1000 + fi, p)
+        dest = place(p)
         if fi not in trees:
             shutil.copyfile(p, dest)
             continue
         _rewrite(trees[fi], by_file.get(fi, []), bus_of, unroaded_of, trip_of_stop, dropped).write(
             str(dest), xml_declaration=True, encoding="UTF-8", compression=9 if _gzipped(p) else 0)  # gzipped stays gzipped
-    root = src.config()
-    for tag, paths in (("net-file", [src.net_file]), ("route-files", src.route_files),
-                       ("additional-files", src.additional_files)):
-        el = root.find(f"input/{tag}")
-        if el is not None:
-            el.set("value", ",".join(names[Path(q).resolve()].as_posix() for q in paths))
+    root = config_for_copy(src, places)
     etree.ElementTree(root).write(str(out / SUMOCFG_NAME), pretty_print=True, xml_declaration=True, encoding="UTF-8")
 
 
