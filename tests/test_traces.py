@@ -107,3 +107,39 @@ def test_kinetic_intensity_orders_the_cycles():
     # Stop-and-go Manhattan is more kinetically intense than suburban SORT 3 and highway-like UDDS.
     ki = {n: duty_cycle_metrics(load_cycle(n).time_s, load_cycle(n).speed_mps)["kinetic_intensity_per_km"] for n in ("MANHATTAN", "SORT3", "UDDSHDV")}
     assert ki["MANHATTAN"] > ki["SORT3"] > ki["UDDSHDV"]
+
+
+def test_a_plain_numeric_csv_reads_through_numpy_as_through_the_rows(tmp_path, monkeypatch):
+    """The fast path (numpy's loadtxt on a comma-separated table of numbers) gives the same trace,
+    bit for bit, as the row-by-row reader; a blank inside is still refused, naming its sample."""
+    import numpy as np
+
+    import ebussim.trace as trace_mod
+    from ebussim.errors import TraceError
+
+    rng = np.random.default_rng(0)
+    t = np.arange(500.0)
+    v = np.round(rng.uniform(0, 15, 500), 6)
+    z = np.round(rng.uniform(0, 30, 500), 3)
+    path = tmp_path / "t.csv"
+    path.write_text("\n" + "time_s,speed_kmh,elevation_m\n"
+                    + "\n".join(f"{a:g},{float(b)!r}, {float(c)!r} " for a, b, c in zip(t, v, z)) + "\n\n")
+    fast = trace_mod.read_trace(path)
+    calls = []
+    real = trace_mod.np.loadtxt
+
+    def refused(*a, **k):
+        calls.append(a)
+        raise ValueError("off")
+
+    monkeypatch.setattr(trace_mod.np, "loadtxt", refused)
+    rows = trace_mod.read_trace(path)
+    monkeypatch.setattr(trace_mod.np, "loadtxt", real)
+    assert calls  # the second read took the rows
+    for name in ("time_s", "speed_mps", "elevation_m"):
+        assert np.array_equal(getattr(fast, name), getattr(rows, name)), name
+    assert np.allclose(fast.speed_mps, v / 3.6)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time_s,speed_mps\n0,1\n1,\n2,3\n")
+    with pytest.raises(TraceError, match=r"speed is nan at sample 1"):
+        trace_mod.read_trace(bad)

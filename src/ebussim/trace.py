@@ -169,6 +169,14 @@ def _read_table(path: Path):
     if not lines:
         raise TraceError(f"{path}: empty file; a trace needs a header (e.g. time_s,speed_mps) and rows")
     sep = ";" if ";" in lines[0] else ","  # VECTO headers hold commas ("Urban, 13m") inside ;-separated fields
+    if sep == "," and '"' not in text:  # a plain numeric table (every field a number): numpy's C parser, 6x the split below
+        header = [h.strip() for h in lines[0].split(sep)]
+        try:  # from the file itself (a third of the time of parsing the text again); it skips empty lines as below
+            data = np.loadtxt(path, delimiter=sep, comments=None, ndmin=2, skiprows=_header_row(text), encoding="utf-8-sig")
+        except (ValueError, UnicodeDecodeError):  # a blank or bad field, a short row: the rows below, whose errors name the line
+            data = None
+        if data is not None and data.shape[1] == len(header) and len(data) == len(lines) - 1:
+            return header, data
     if '"' in text:  # quoted fields: the csv module
         rows = list(csv.reader(lines, delimiter=sep))
     else:  # no quotes: splitting at the separator gives the csv module's fields, in a seventh of the time
@@ -182,8 +190,20 @@ def _read_table(path: Path):
     return header, body
 
 
+def _header_row(text: str) -> int:
+    """Lines up to and including the header (the first line with anything on it)."""
+    n = 0
+    for ln in text.splitlines():
+        n += 1
+        if ln.strip():
+            return n
+    return n
+
+
 def _column(path, header, body, name):
     j = header.index(name)
+    if isinstance(body, np.ndarray):  # the numeric table of _read_table's fast path
+        return body[:, j].copy()
     try:  # every field a number (float() strips blanks itself): one pass, 2x the loop below
         return np.array([float(r[j]) for r in body])
     except ValueError:
@@ -242,7 +262,7 @@ def read_trace(path, column: str | None = None, grade_file=None, name: str | Non
     # blank at the end: the cycle ends at its last filled row. Blanks inside stay errors.
     j = header.index(column)
     end = len(body)
-    while end > 0 and not body[end - 1][j].strip():
+    while isinstance(body, list) and end > 0 and not body[end - 1][j].strip():
         end -= 1
     body = body[:end]
     if vecto:
