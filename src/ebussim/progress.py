@@ -68,7 +68,7 @@ def format_duration(seconds: float) -> str:
     return f"{int(s // 3600)} h {int(s % 3600 // 60):02d} min"
 
 
-def _clock(seconds: float) -> str:
+def clock_hms(seconds: float) -> str:
     """Simulated time of day as hh:mm:ss (hours past 24 kept, like GTFS)."""
     s = int(round(seconds))
     return f"{s // 3600:02d}:{s % 3600 // 60:02d}:{s % 60:02d}"
@@ -76,7 +76,7 @@ def _clock(seconds: float) -> str:
 
 def _amount(value: float, unit: str) -> str:
     if unit == "s":  # simulated seconds read as a clock
-        return _clock(value)
+        return clock_hms(value)
     if float(value).is_integer():
         return f"{int(value):,}"
     return f"{value:,.1f}"

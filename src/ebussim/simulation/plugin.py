@@ -51,6 +51,7 @@ import pandas as pd
 
 from ebussim.constants import J_PER_KWH
 from ebussim.energy.auxiliary import ambient_at
+from ebussim.progress import clock_hms
 from ebussim.simulation.deadhead import deadhead_times, unroaded_steps
 from ebussim.simulation.series import ENERGY_TERMS, SERIES_FROM_KERNEL, SeriesWriter, step_amounts
 
@@ -58,12 +59,6 @@ from ebussim.simulation.series import ENERGY_TERMS, SERIES_FROM_KERNEL, SeriesWr
 EVENT_COLUMNS = ["bus", "vehicle", "bus_stop", "trip_id", "arrive_s", "depart_s", "until_s", "extended_s"]
 STRANDED_COLUMNS = ["bus", "vehicle", "time_s", "soc", "trip_id", "last_stop", "edge", "lane_pos_m", "x_m", "y_m", "lon",
                     "lat", "placed_s"]
-
-
-def _hms(t_s: float) -> str:
-    """A simulation time as HH:MM:SS."""
-    t = int(round(t_s))
-    return f"{t // 3600:02d}:{t % 3600 // 60:02d}:{t % 60:02d}"
 
 
 @dataclass(frozen=True)
@@ -639,9 +634,9 @@ class EnergyPlugin:
         (``arrived`` left the network; None: the run ended first): one warning for the bus."""
         earlier, later, since = self.overlap.pop(b)
         self.overlap_warned.add(b)
-        until = f"until {arrived} arrived at {_hms(t)}" if arrived else f"until the run ended at {_hms(t)}"
+        until = f"until {arrived} arrived at {clock_hms(t)}" if arrived else f"until the run ended at {clock_hms(t)}"
         self.notices.append(
-            f"bus {self.bus_names[b]}: vehicle {later} departed at {_hms(since)} while vehicle {earlier} of the same bus "
+            f"bus {self.bus_names[b]}: vehicle {later} departed at {clock_hms(since)} while vehicle {earlier} of the same bus "
             f"was still on the road (its trip ran late); both drew from the one battery for {t - since:.0f} s, {until}. "
             "Both vehicles' energy is booked on the bus (its series has two rows a step meanwhile); give the bus more "
             "layover or another bus for the later trip (further overlaps of this bus are not reported)")
