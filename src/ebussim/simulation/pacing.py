@@ -17,8 +17,8 @@ vehicle's route read once at departure (edge lengths and the internal lanes betw
 edges, cached per edge and per edge pair, summed as SUMO's ``MSRoute::getDistanceBetween`` sums
 them) from its route index and lane position, not ``getDrivingDistance`` (9.6 us CPU a call on
 Cairns against ~1 us for the three plain getters; on a junction lane, or off its route, the pacer
-asks ``getDrivingDistance``); the next stop is the one the plugin read when the bus reached its
-stop (``getStops(v, 2)``), so a leg costs one ``setMaxSpeed`` and three getters, none per step:
+asks ``getDrivingDistance``); the next stop is the plugin's :class:`~ebussim.simulation.stops.StopPlan`'s (the vehicle's stops
+read once at departure), so a leg costs one ``setMaxSpeed`` and three getters, none per step:
 the halts are found in the speeds the plugin reads anyway.
 
 ``setMaxSpeed``, not ``setSpeedFactor``: the solve gives an absolute cruise speed, and a speed
@@ -146,9 +146,10 @@ class Pacer:
     count what it did.
     """
 
-    def __init__(self, ls, config: PacingConfig):
+    def __init__(self, ls, config: PacingConfig, stops):
         self.ls = ls
         self.cfg = config
+        self.stops = stops  # the plugin's StopPlan (ebussim.simulation.stops): each vehicle's next stop
         self.types_set: set = set()  # the bus vTypes that have the driving parameters
         # vehicle -> its maxSpeed at departure (the limit a late bus gets back). Per vehicle, read
         # before the first setMaxSpeed: that gives the vehicle its own copy of the vType (a new id).
@@ -158,7 +159,6 @@ class Pacer:
         self.next_check_s = -math.inf  # the next look for buses moving off after a halt
         self.halted: set = set()  # the buses read (not at a stop) that stood at the last look
         self.key = None  # the set on the road at the last look (the plugin's road_bus array)
-        self.next_stop: dict = {}  # vehicle -> its next stop's StopData (None: no further stop), read at its stop's start
         # The leg's distance along the route (what getDrivingDistance sums, from the route read once):
         self.route: dict = {}  # vehicle -> (its route's edges, their lengths [m], the internal lanes' length to the next edge [m])
         self.edge_m: dict = {}  # edge -> its length [m] (its first lane's, as MSEdge::getLength)
@@ -196,13 +196,7 @@ class Pacer:
         self.paced_s.pop(v, None)
         self.leg.pop(v, None)
         self.route.pop(v, None)
-        self.next_stop.pop(v, None)
         self.halted.discard(v)
-
-    def stop_reached(self, v: str, stops) -> None:
-        """Bus vehicle ``v`` reached a stop; ``stops``: its ``getStops(v, 2)`` then (that stop and the
-        next), so :meth:`leave` knows the next stop without asking SUMO again."""
-        self.next_stop[v] = stops[1] if len(stops) > 1 else None
 
     def starts(self, speeds_mps: list, vehicles: list, t: float, key=None) -> None:
         """Every ``_CHECK_S`` seconds: re-pace the buses that moved off after a halt between stops
@@ -235,14 +229,11 @@ class Pacer:
         vmax = self.max_mps.get(v)
         if vmax is None:  # a vehicle whose departure the pacer did not see
             return self.depart(v, t)
-        sd = self.next_stop.pop(v, False)
-        if sd is False:  # its departure (or a stop the plugin did not see start): ask SUMO
-            stops = self.ls.vehicle.getStops(v, 1)
-            sd = stops[0] if stops else None
+        sd = self.stops.upcoming(v)
         leg = None
-        if sd is not None and sd.until > -1e9:  # a stop with only a duration has no time to pace to: the limit
+        if sd is not None and sd.until_s > -1e9:  # a stop with only a duration has no time to pace to: the limit
             edge, lane_index = sd.lane.rsplit("_", 1)
-            leg = (edge, sd.endPos, int(lane_index), sd.until - max(sd.duration, self.cfg.dwell_s))
+            leg = (edge, sd.end_pos_m, int(lane_index), sd.until_s - max(sd.duration_s, self.cfg.dwell_s))
         self._pace(v, t, vmax, leg)
 
     def _pace(self, v: str, t: float, vmax: float, leg) -> None:

@@ -42,6 +42,7 @@ Sign convention (as everywhere in ebussim): battery power and current > 0 is dis
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -54,6 +55,7 @@ from ebussim.energy.auxiliary import ambient_at
 from ebussim.progress import clock_hms
 from ebussim.simulation.deadhead import deadhead_times, unroaded_steps
 from ebussim.simulation.series import ENERGY_TERMS, SERIES_FROM_KERNEL, SeriesWriter, step_amounts
+from ebussim.simulation.stops import StopPlan
 
 #: Columns of the stop-event and stranded tables (:meth:`EnergyPlugin.result`).
 EVENT_COLUMNS = ["bus", "vehicle", "bus_stop", "trip_id", "arrive_s", "depart_s", "until_s", "extended_s"]
@@ -134,7 +136,7 @@ class EnergyPlugin:
         # buffered steps of the current set on the road (one kernel block): speeds, times, height changes, SUMO's power.
         # Speeds are kept as SUMO gave them, plain lists (one a step) of the buses read; a step that read only
         # some (the others stand at stops) has its selection in ``buf_sel`` {step in the block: the moving_j
-        # array}, a step not in it is a whole row. The block's array is built once in _evaluate (a numpy array
+        # list}, a step not in it is a whole row. The block's array is built once in _evaluate (a numpy array
         # a step cost more than reading the buses).
         self.buf_speed_mps: list = []
         self.buf_sel: dict = {}
@@ -178,8 +180,12 @@ class EnergyPlugin:
         self.bus_steps = 0  # steps booked, summed over the buses on the road
         self.skip_standing = not self.sumo_energy
         self.at_stop: set = set()  # vehicles standing at a stop (not read)
-        self.moving_dirty = True  # the moving_* selection needs rebuilding
-        self.moving_j = np.zeros(0, dtype=np.intp)
+        # The buses read each step: their slots in the road_* arrays (ascending, a plain list) and ids. A stop
+        # starting or ending edits them (a new list each time: ``buf_sel`` keeps the old one for the buffered
+        # steps); a change of the set on the road rebuilds them (``moving_dirty``). Rebuilding at every stop
+        # event (0.4 a step) cost 8 us a step on Cairns, a sixth of the reading-only floor.
+        self.moving_dirty = True
+        self.moving_j: list = []
         self.moving_vehicles: list = []
         self.moving_all = True
         self.open_stop: dict[str, dict] = {}
@@ -188,11 +194,12 @@ class EnergyPlugin:
         self.series = SeriesWriter(self.out_dir, self.bus_names, sumo_energy=self.sumo_energy)
         self.road_fresh = False  # some bus on the road has no valid last position (new, or teleported)
         self.bank = ChargerBank(list(cfg.chargers))
+        self.stops = StopPlan(ls)  # each bus vehicle's stops, read when it departs
         self.pacer = None
         if cfg.pacing is not None:
             from ebussim.simulation.pacing import Pacer
 
-            self.pacer = Pacer(ls, cfg.pacing)
+            self.pacer = Pacer(ls, cfg.pacing, self.stops)
         # the compact arrays of the buses on the road (set by _gather)
         self.road_bus = np.zeros(0, dtype=np.intp)
         self.road_soc = np.zeros(0)
@@ -350,6 +357,7 @@ class EnergyPlugin:
                 self.last_arrive_s[self.bus_of_vehicle[v]] = t
                 self.vehicles_left[self.bus_of_vehicle[v]] -= 1
                 self.last_state.pop(v, None)
+                self.stops.arrive(v)
                 if self.pacer is not None:
                     self.pacer.arrive(v)
             for v in dep:
@@ -363,6 +371,7 @@ class EnergyPlugin:
                 if math.isnan(self.first_depart_s[b]):
                     self.first_depart_s[b] = t
                 self.last_state[v] = (0.0, 0.0, False)
+                self.stops.depart(v)
                 if self.pacer is not None:
                     self.pacer.depart(v, t)
             self._gather()
@@ -395,8 +404,8 @@ class EnergyPlugin:
         SUMO's own energy, each step is an array, as the jump and height logic need it."""
         if self.moving_dirty:  # the buses on the road that are not standing at a stop
             at_stop = self.at_stop
-            self.moving_vehicles = [v for v in self.on_road if v not in at_stop]
-            self.moving_j = np.array([j for j, v in enumerate(self.on_road) if v not in at_stop], dtype=np.intp)
+            self.moving_j = [j for j, v in enumerate(self.on_road) if v not in at_stop]
+            self.moving_vehicles = [self.on_road[j] for j in self.moving_j]
             self.moving_all = len(self.moving_j) == m
             self.moving_dirty = False
         sp = list(map(self.get_speed, self.moving_vehicles))
@@ -539,34 +548,45 @@ class EnergyPlugin:
 
     def _stop_start(self, v: str, t: float):
         """Vehicle ``v`` started a stop: record the event, stop reading it, plug it in at a charger."""
-        # 1.3 us a call on Cairns: the stops cached from the route would save 0.1 %. Under the schedule
-        # driver this stop and the next in one call: the pacer paces the next leg from it when the stop ends.
-        stops = self.ls.vehicle.getStops(v, 1 if self.pacer is None else 2)
-        if self.pacer is not None:
-            self.pacer.stop_reached(v, stops)
-        if not stops:
+        sd = self.stops.reached(v)  # the stop from the plan read at departure (checked against SUMO's busStop id)
+        if sd is None:
             return
-        sd = stops[0]
         b = self.bus_of_vehicle[v]
-        ev = {"bus": self.bus_names[b], "vehicle": v, "bus_stop": sd.stoppingPlaceID, "trip_id": sd.tripId,
-              "arrive_s": t, "depart_s": np.nan, "until_s": sd.until if sd.until > -1e9 else np.nan}
+        ev = {"bus": self.bus_names[b], "vehicle": v, "bus_stop": sd.bus_stop, "trip_id": sd.trip_id,
+              "arrive_s": t, "depart_s": np.nan, "until_s": sd.until_s if sd.until_s > -1e9 else np.nan}
         self.open_stop[v] = ev
         self.events.append(ev)
         if self.trip_mass_kg:
-            self._trip_stop(b, sd.tripId)
+            self._trip_stop(b, sd.trip_id)
         if self.skip_standing:
             self.at_stop.add(v)
-            self.moving_dirty = True
-        if sd.stoppingPlaceID in self.bank.at_stop:
+            self._moving_edit(v, False)
+        if sd.bus_stop in self.bank.at_stop:
             self._evaluate()  # the charger books energy up to now
-            self._set_offer(self.bank.arrive(b, sd.stoppingPlaceID, t, self._charged(b)))
+            self._set_offer(self.bank.arrive(b, sd.bus_stop, t, self._charged(b)))
+
+    def _moving_edit(self, v: str, read: bool) -> None:
+        """Vehicle ``v`` (on the road) is read again (``read``) or no more: edit the moving selection."""
+        if self.moving_dirty:  # rebuilt at the next step anyway
+            return
+        j = self.road_slot[v]
+        mj = self.moving_j
+        i = bisect.bisect_left(mj, j)
+        there = i < len(mj) and mj[i] == j
+        if read and not there:
+            self.moving_j = mj[:i] + [j] + mj[i:]
+            self.moving_vehicles = self.moving_vehicles[:i] + [v] + self.moving_vehicles[i:]
+        elif there and not read:
+            self.moving_j = mj[:i] + mj[i + 1:]
+            self.moving_vehicles = self.moving_vehicles[:i] + self.moving_vehicles[i + 1:]
+        self.moving_all = len(self.moving_j) == len(self.on_road)
 
     def _stop_end(self, v: str, t: float):
         """Vehicle ``v`` left its stop: close the event, read it again, unplug it."""
         ev = self.open_stop.pop(v)
         if v in self.at_stop:
             self.at_stop.discard(v)
-            self.moving_dirty = True
+            self._moving_edit(v, True)
         ev["depart_s"] = t
         b = self.bus_of_vehicle[v]
         if b in self.bank.where:
