@@ -212,15 +212,53 @@ def test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded(small_grid,
     assert numbers(b["checks"]) == numbers(checks) and b["vehicles"] == a["vehicles"]  # deterministic with the seed
 
 
-def test_a_bus_later_than_without_cars_or_stops_not_made_is_a_jam():
+def test_bus_stops_later_than_without_cars_or_stops_not_made_is_a_jam():
     from ebussim.schedule import traffic as t
 
     base = {"bus_stops": 200, "bus_delay_max_s": 30.0}
-    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_max_s=150.0, bus_base=base)) == []  # 120 s more: the bound
-    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_max_s=151.0, bus_base=base)) == \
-        ["a bus 121 s later than without cars"]
-    assert t.judge_check(_check(1000, bus_stops=189, bus_delay_max_s=30.0, bus_base=base)) == \
+    # the 95th percentile of the stops' delay over the buses-alone run is judged, not the one worst stop
+    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_p95_s=120.0, bus_delay_increase_max_s=900.0,
+                                bus_base=base)) == []  # 120 s: the bound; one stop 15 min late alone is no jam
+    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_p95_s=121.0, bus_base=base)) == \
+        ["bus stops 121 s later than without cars (95th percentile)"]
+    assert t.judge_check(_check(1000, bus_stops=189, bus_delay_p95_s=0.0, bus_base=base)) == \
         ["buses made 189 of their 200 stops"]
+
+
+def test_vehicles_standing_still_at_once_as_the_day_s_watch_counts_them_are_a_jam():
+    from ebussim.schedule import traffic as t
+    from ebussim.simulation import jam
+
+    # the check looks as the watch does (every 60 s, standing over 180 s)
+    assert (t.CHECK_LOOK_S, t.CHECK_STUCK_S) == (jam.EVERY_S, jam.STUCK_S)
+    n = t.JAM_STUCK_VEHICLES
+    assert 1 < n < 25  # below the watch's 25 (the check sees hours of the day), above an odd deadlock
+    assert t.judge_check(_check(1000, stuck_max=n - 1, stuck_edge="e0")) == []
+    assert t.judge_check(_check(1000, stuck_max=n, stuck_edge="e0")) == \
+        [f"{n} vehicles stood still over 180 s at once (edge e0)"]
+
+
+def test_the_check_window_is_the_busiest_bus_window_and_loads_the_buses_on_the_road_then(tmp_path):
+    from ebussim.schedule.traffic import bus_window
+
+    def bus(vid, depart, trips):
+        stops = "".join(f'<stop busStop="s{i}" until="{u}" tripId="{trip}"/>' for trip, us in trips for i, u in enumerate(us))
+        return f'<vehicle id="{vid}" depart="{depart}"><route edges="a"/>{stops}</vehicle>'
+
+    f = tmp_path / "b.rou.xml"
+    f.write_text("<routes>" + bus("early", 0, [("t1", (100, 1000))])  # one trip early
+                 + bus("all_day", 50, [("t2", (7000, 9000)), ("t3", (9000, 10800))])  # 7000-10800
+                 + bus("late", 6500, [("t4", (7200, 10000))]) + bus("untimed", "triggered", [("t5", (0, 99999))])
+                 + "</routes>")
+    w = bus_window([f], earliest_s=0.0, latest_s=20000.0, length_s=3600.0)
+    # from 7000 s: 2000 + 1600 s of all_day's trips and 2800 s of late's; every start up to 7200 holds
+    # the same 6400 s (the earliest is taken), none more
+    assert w["start_s"] == 7000.0 and w["trip_s"] == 6400.0
+    assert w["load_s"] == 50.0  # all_day is on the road at 7200 and left at 50; "early" is home by then
+    assert bus_window([f], earliest_s=0.0, latest_s=8000.0, length_s=3600.0)["start_s"] == 4380.0  # latest start 4400
+    (tmp_path / "none.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="a"/></vehicle></routes>')
+    assert bus_window([tmp_path / "none.rou.xml"], earliest_s=30.0, latest_s=9000.0, length_s=3600.0) == \
+        {"start_s": 30.0, "load_s": None, "trip_s": 0.0}
 
 
 def test_a_level_s_routes_are_reused_from_the_build_cache_for_the_same_inputs(tmp_path, monkeypatch):

@@ -89,6 +89,9 @@ JAM_BUS_DELAY_S = 120.0
 JAM_BUS_STOPS_SHARE = 0.05
 #: The check loads buses departing up to this long before its window [s] (pull-outs). Chosen: 1 h.
 CHECK_BUS_LEAD_S = 3600.0
+#: At most this many runs of the confirmation over the whole service day (:func:`capacity_traffic`),
+#: each a lower sample than the last. Chosen: the kept sample and one below it.
+MAX_CONFIRMS = 2
 #: At most this many sumo runs per sizing. Chosen: the first, a halving or two and one
 #: bisection step between the last jam and the first pass.
 MAX_CHECKS = 4
@@ -109,6 +112,15 @@ JAM_DELAY_RATIO = 1.0
 #: hour over hour), when it also grew by more than :data:`JAM_GROWTH_MIN_S`.
 JAM_GROWTH_RATIO = 1.5
 JAM_GROWTH_MIN_S = 30.0
+#: The day's gridlock watch (:mod:`ebussim.simulation.jam`) warns when 25 vehicles have stood still
+#: for over 180 s at one of its looks every 60 s; the check looks the same way (SUMO's waiting time
+#: in an FCD output every :data:`CHECK_LOOK_S`) and counts the most at one look (``stuck_max``).
+#: The same values as the watch's ``EVERY_S`` and ``STUCK_S`` (a test keeps them equal; this
+#: module cannot import the simulation's).
+CHECK_LOOK_S = 60.0
+CHECK_STUCK_S = 180.0
+#: A check with this many vehicles standing still for over :data:`CHECK_STUCK_S` at one look is a jam.
+JAM_STUCK_VEHICLES = 10
 #: The statistic that meets the target: the maximum of edge v/c over the edges cars use, because a
 #: jam starts at the network's bottleneck and spills back (a percentile would let 5 % of edges jam).
 VC_STATISTIC = "max"
@@ -202,7 +214,8 @@ def _cached_level(net_file, out_file, level: str, *, begin_s: float, end_s: floa
                             VC_TOLERANCE, MAX_ITERATIONS, FIRST_GUESS_VPH_PER_LANE_KM, SAMPLE_S, CHECK_REPEATS,
                             CHECK_DRAIN_S, CHECK_TIME_TO_TELEPORT_S, CHECK_MAX_DEPART_DELAY_S, JAM_BUS_DELAY_S,
                             JAM_BUS_STOPS_SHARE, CHECK_BUS_LEAD_S, MAX_CHECKS, CHECK_THIN, JAM_TELEPORT_SHARE,
-                            JAM_UNFINISHED_SHARE, JAM_DELAY_RATIO, JAM_GROWTH_RATIO, JAM_GROWTH_MIN_S]}
+                            JAM_UNFINISHED_SHARE, JAM_DELAY_RATIO, JAM_GROWTH_RATIO, JAM_GROWTH_MIN_S, CHECK_LOOK_S,
+                            CHECK_STUCK_S, JAM_STUCK_VEHICLES, MAX_CONFIRMS]}
     key = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:24]
     entry = cache_root() / "traffic" / key
     out_file = Path(out_file)
@@ -426,7 +439,8 @@ def teleports_from_log(text: str) -> int:
 def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, end_s: float, seed: int = 0,
                      tolerance: float = VC_TOLERANCE, max_iterations: int = MAX_ITERATIONS,
                      sample_s: float = SAMPLE_S, max_vehicles_per_lane_km_h: float = math.inf, check: bool = False,
-                     max_checks: int = MAX_CHECKS, bus_routes=(), additional_files=(), **kw) -> dict:
+                     max_checks: int = MAX_CHECKS, bus_routes=(), additional_files=(), confirm: bool = True,
+                     **kw) -> dict:
     """Random car routes for ``[begin_s, end_s)`` whose most loaded edge has v/c ``target_vc``,
     at most ``max_vehicles_per_lane_km_h`` (thinned to it; ``capped`` in the summary says so).
 
@@ -524,20 +538,26 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
         if int(max_checks) < 1:
             raise ParameterError(f"max_checks = {max_checks!r}: give 1 or more")
         passed, jammed = None, None  # (fraction, keep, vc) of the highest passing and the lowest jamming check
+        passes = []  # every passing (fraction, keep, vc), for the confirmation over the service day
         f_try = fraction
         work = out_file.with_name(out_file.name + ".check")
         opts = dict(begin_s=begin_s, window_s=window_s, seed=seed, bus_routes=tuple(bus_routes),
                     additional_files=tuple(additional_files))
+        if bus_routes:  # the cars where the buses are busiest (module docstring)
+            w = bus_window(bus_routes, earliest_s=begin_s, latest_s=end_s, length_s=CHECK_REPEATS * window_s)
+            opts.update(start_s=w["start_s"], load_s=w["load_s"])
         base = jam_check(net_file, [], others, work, label="jam check, the buses alone", **opts) if bus_routes else None
         while True:
             c = jam_check(net_file, [v for v, _ in keep], others, work, label=f"jam check {len(checks) + 1}", bus_base=base,
                           **opts)
+            c.pop("_stop_delays", None), c.pop("_legs", None)  # each stop's delay: the base's are the reference, a check's only its numbers
             c.update({"cars_per_h": round(len(keep) / hours, 1), "vc_max": round(vc["vc_max"], 3)})
             checks.append(c)
             if c["jam"]:
                 jammed = (f_try, keep, vc)
             else:
                 passed = (f_try, keep, vc)
+                passes.append(passed)
             if passed is not None and (jammed is None or len(checks) >= int(max_checks)):
                 break
             if len(checks) >= int(max_checks):
@@ -547,6 +567,35 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             if not keep:
                 break
             vc = load(keep)
+        day_repeats = math.ceil((end_s - begin_s) / window_s - 1e-9)
+        if passed is not None and confirm and day_repeats > CHECK_REPEATS:
+            # The confirmation (module docstring): the kept sample over the whole service day, as the day runs it.
+            day_opts = dict(opts, start_s=begin_s, load_s=None, repeats=day_repeats)
+            day_base = (jam_check(net_file, [], others, work, label="jam check over the day, the buses alone", **day_opts)
+                        if bus_routes else None)
+            lower = sorted((p for p in passes if p[0] < passed[0]), key=lambda p: -p[0])
+            tried = passed
+            for k in range(MAX_CONFIRMS):
+                c = jam_check(net_file, [v for v, _ in tried[1]], others, work, bus_base=day_base,
+                              label=f"jam check over the day {k + 1}", **day_opts)
+                c.pop("_stop_delays", None), c.pop("_legs", None)
+                c.update({"cars_per_h": round(len(tried[1]) / hours, 1), "vc_max": round(tried[2]["vc_max"], 3),
+                          "over_the_day": True})
+                checks.append(c)
+                if not c["jam"]:
+                    passed = tried
+                    break
+                jammed, passed = tried, None
+                if lower:  # the next lower sample that passed its window
+                    tried = lower.pop(0)
+                else:
+                    f_next = tried[0] * CHECK_THIN
+                    nxt = [x for x, u in zip(cars, draw) if u < f_next]
+                    if not nxt:
+                        break
+                    tried = (f_next, nxt, load(nxt))
+            if passed is None:
+                f_try, keep, vc = tried
         best = passed if passed is not None else (f_try, keep, vc)
         fraction, keep, vc = best
         stat = vc[f"vc_{VC_STATISTIC}"]
@@ -574,10 +623,12 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     return s
 
 
-def _repeat_routes(vehicles, others, out_file, *, begin_s: float, end_s: float, every_s: float) -> int:
+def _repeat_routes(vehicles, others, out_file, *, begin_s: float, end_s: float, every_s: float,
+                   shift_s: float = 0.0) -> int:
     """Write ``vehicles`` (lxml elements, sorted by departure, from ``begin_s``) again every
     ``every_s`` up to ``end_s`` (ids suffixed ``.k`` for the k-th repeat), after ``others``
-    (vTypes, routes); returns the vehicles written."""
+    (vTypes, routes), every departure moved by ``shift_s`` (the jam check's window); returns the
+    vehicles written."""
     from lxml import etree
 
     out = etree.Element("routes")
@@ -585,9 +636,9 @@ def _repeat_routes(vehicles, others, out_file, *, begin_s: float, end_s: float, 
         out.append(o)
     n = 0
     k = 0
-    while begin_s + k * every_s < end_s:
+    while begin_s + shift_s + k * every_s < end_s:
         for v in vehicles:
-            t = float(v.get("depart")) + k * every_s
+            t = float(v.get("depart")) + shift_s + k * every_s
             if t >= end_s:
                 break
             c = etree.fromstring(etree.tostring(v))
@@ -604,9 +655,11 @@ def _repeat_routes(vehicles, others, out_file, *, begin_s: float, end_s: float, 
 def _checks_text(checks) -> str:
     return "; ".join(f"{c['cars_per_h']:,.0f} cars/h (v/c {c['vc_max']:.2f}): {'JAM' if c['jam'] else 'ok'}, "
                      f"{c['teleports']} teleports, {c['unfinished']} of {c['cars']} not arrived, delay ratio "
-                     f"{c['delay_ratio']:.2f}, mean delay {c['delay_first_s']:.0f} -> {c['delay_last_s']:.0f} s"
-                     + (f", buses {c['bus_stops']} stops, max stop delay {c['bus_delay_max_s']:.0f} s (alone "
-                        f"{c['bus_base']['bus_stops']}, {c['bus_base']['bus_delay_max_s']:.0f} s)" if c.get("bus_base") else "")
+                     f"{c['delay_ratio']:.2f}, mean delay {c['delay_first_s']:.0f} -> {c['delay_last_s']:.0f} s, "
+                     f"{c.get('stuck_max', 0)} stuck at once"
+                     + (f", buses {c['bus_stops']} stops, stop delay over alone P95 {c['bus_delay_p95_s']:.0f} s, max "
+                        f"{c['bus_delay_increase_max_s']:.0f} s (alone {c['bus_base']['bus_stops']} stops)"
+                        if c.get("bus_base") else "")
                      + (f" [{', '.join(c['reasons'])}]" if c["reasons"] else "") for c in checks)
 
 
@@ -625,29 +678,81 @@ def judge_check(c: dict) -> list[str]:
     first, last = c["delay_first_s"], c["delay_last_s"]
     if last > JAM_GROWTH_RATIO * first and last - first > JAM_GROWTH_MIN_S:
         why.append(f"delay grows {first:.0f} -> {last:.0f} s")
+    if c.get("stuck_max", 0) >= JAM_STUCK_VEHICLES:
+        why.append(f"{c['stuck_max']} vehicles stood still over {CHECK_STUCK_S:g} s at once (edge {c.get('stuck_edge')})")
     base = c.get("bus_base")
     if base:
-        late = c["bus_delay_max_s"] - base["bus_delay_max_s"]
+        late = c["bus_delay_p95_s"]
         if late > JAM_BUS_DELAY_S:
-            why.append(f"a bus {late:.0f} s later than without cars")
+            why.append(f"bus stops {late:.0f} s later than without cars (95th percentile)")
         if c["bus_stops"] < (1.0 - JAM_BUS_STOPS_SHARE) * base["bus_stops"]:
             why.append(f"buses made {c['bus_stops']} of their {base['bus_stops']} stops")
     return why
 
 
+def bus_window(bus_routes, *, earliest_s: float, latest_s: float, length_s: float, step_s: float = 60.0) -> dict:
+    """Where the jam check puts its cars: the ``length_s`` window in ``[earliest_s, latest_s]``
+    (its start on a ``step_s`` grid, the earliest of equals) with the most bus-trip time on the
+    road, a trip running from its first to its last stop's ``until`` (stops grouped by
+    ``tripId``, vehicle by vehicle, in the bus route files). Returns ``start_s`` and
+    ``load_s``: the earliest departure of a bus still on the road at ``start_s`` (the check loads
+    the buses from there, so each is where its timetable has it when the cars come), and
+    ``trip_s`` (the trip time inside the window). Without timed stops: ``earliest_s`` and no
+    ``load_s`` (None)."""
+    from lxml import etree
+
+    spans, buses = [], []  # (first, last until) per trip; (departure, last until) per bus vehicle
+    for f in bus_routes:
+        for _, v in etree.iterparse(str(f), tag="vehicle"):
+            try:
+                depart = float(v.get("depart"))
+            except (TypeError, ValueError):  # "triggered", "now", ...: no time to place it
+                v.clear()
+                continue
+            trips: dict = {}
+            for st in v.iter("stop"):
+                try:
+                    until = float(st.get("until"))
+                except (TypeError, ValueError):
+                    continue
+                lo, hi = trips.get(st.get("tripId"), (until, until))
+                trips[st.get("tripId")] = (min(lo, until), max(hi, until))
+            if trips:
+                spans += trips.values()
+                buses.append((depart, max(hi for _, hi in trips.values())))
+            v.clear()
+    if not spans:
+        return {"start_s": float(earliest_s), "load_s": None, "trip_s": 0.0}
+    lo_s, hi_s = np.array(spans, dtype=float).T
+    starts = np.arange(float(earliest_s), max(float(latest_s) - length_s, float(earliest_s)) + 1e-9, step_s)
+    inside = np.clip(np.minimum(hi_s[None, :], starts[:, None] + length_s) - np.maximum(lo_s[None, :], starts[:, None]),
+                     0.0, None).sum(axis=1)
+    k = int(np.argmax(inside))
+    start = float(starts[k])
+    on_road = [d for d, last in buses if last >= start]
+    return {"start_s": start, "load_s": min(min(on_road, default=start), start), "trip_s": float(inside[k])}
+
+
 def jam_check(net_file, vehicles, others, work_dir, *, begin_s: float, window_s: float, seed: int = 0,
-              repeats: int = CHECK_REPEATS, drain_s: float = CHECK_DRAIN_S, label: str = "jam check",
-              bus_routes=(), additional_files=(), bus_base: dict | None = None) -> dict:
+              repeats: int | None = None, drain_s: float = CHECK_DRAIN_S, label: str = "jam check",
+              bus_routes=(), additional_files=(), bus_base: dict | None = None, start_s: float | None = None,
+              load_s: float | None = None) -> dict:
     """Run the sample ``vehicles`` (lxml elements, departures in ``[begin_s, begin_s + window_s)``)
-    ``repeats`` times in a row through the ``sumo`` binary, no buses, ``drain_s`` more after the
-    last departure, and measure: ``cars`` loaded, ``teleports``, ``unfinished`` (not arrived),
+    ``repeats`` times in a row through the ``sumo`` binary from ``start_s`` (None: ``begin_s``;
+    :func:`bus_window` gives the busiest bus window), ``drain_s`` more after the last departure,
+    and measure: ``cars`` loaded, ``teleports``, ``unfinished`` (not arrived),
     ``delay_ratio`` (sum of time loss + insertion delay over sum of free-flow time, arrived cars),
     ``delay_first_s`` / ``delay_last_s`` (mean delay of the first and last repeat's cars, unarrived
-    cars counted with their delay until the end), ``jam`` and its ``reasons`` (:func:`judge_check`),
-    ``cpu_s`` (the sumo process's CPU time). With ``bus_routes`` (and the ``additional_files`` their
-    stops need) the buses run too: ``bus_stops`` ended and ``bus_delay_max_s`` (the largest stop
-    delay behind ``until``), judged against ``bus_base`` (the same of a run without cars).
-    ``work_dir`` is made and removed."""
+    cars counted with their delay until the end), ``stuck_max`` (the most vehicles, buses too,
+    standing still for over :data:`CHECK_STUCK_S` at one look every :data:`CHECK_LOOK_S`, as the
+    day's gridlock watch counts them; ``stuck_at_s`` and ``stuck_edge`` where), ``jam`` and its
+    ``reasons`` (:func:`judge_check`), ``cpu_s`` (the sumo process's CPU time). With
+    ``bus_routes`` (and the ``additional_files`` their stops need) the buses run too, loaded from
+    ``load_s`` (None: :data:`CHECK_BUS_LEAD_S` before ``start_s``): ``bus_stops`` ended from
+    ``start_s`` on, ``bus_delay_max_s`` (their largest delay behind ``until``) and, against
+    ``bus_base`` (the same run without cars), ``bus_delay_p95_s`` / ``bus_delay_increase_max_s``:
+    the 95th percentile and the maximum over those stops of each stop's delay less its delay
+    without cars. ``work_dir`` is made and removed."""
     import os
     import shutil
 
@@ -655,22 +760,33 @@ def jam_check(net_file, vehicles, others, work_dir, *, begin_s: float, window_s:
 
     from ebussim.sumo import run_tool
 
+    repeats = CHECK_REPEATS if repeats is None else int(repeats)
     work = Path(work_dir)
     work.mkdir(parents=True, exist_ok=True)
     routes, tripinfo, stats = work / "check.rou.xml", work / "tripinfo.xml", work / "stats.xml"
-    end_s = begin_s + repeats * window_s
-    n = _repeat_routes(vehicles, others, routes, begin_s=begin_s, end_s=end_s, every_s=window_s)
+    fcd = work / "fcd.xml"
+    start = float(begin_s if start_s is None else start_s)
+    end_s = start + repeats * window_s
+    n = _repeat_routes(vehicles, others, routes, begin_s=begin_s, end_s=end_s, every_s=window_s, shift_s=start - begin_s)
     stopinfo = work / "stops.xml"
     route_arg = ",".join([str(routes), *(str(Path(r).resolve()) for r in bus_routes)])
-    # buses pull out before the first trip's departure (the case study's 775 s before the window):
-    # load them from :data:`CHECK_BUS_LEAD_S` earlier (empty steps cost nothing)
-    load_s = max(begin_s - CHECK_BUS_LEAD_S, 0.0) if bus_routes else begin_s
-    args = ["-n", str(net_file), "-r", route_arg, "-b", f"{load_s:g}", "-e", f"{end_s + drain_s:g}",
+    if bus_routes:
+        # Each bus from its departure (the case study's pull out 775 s before the first trip; a
+        # busiest window later in the day has buses on the road since the morning): before
+        # ``start`` the buses run alone (steps without cars cost little).
+        load = max(start - CHECK_BUS_LEAD_S, 0.0) if load_s is None else max(min(float(load_s), start), 0.0)
+    else:
+        load = start
+    args = ["-n", str(net_file), "-r", route_arg, "-b", f"{load:g}", "-e", f"{end_s + drain_s:g}",
             "--seed", str(int(seed)), "--time-to-teleport", f"{CHECK_TIME_TO_TELEPORT_S:g}",
             "--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true",
             "--statistic-output", str(stats), "--no-step-log", "true", "--no-warnings", "true",
             "--ignore-route-errors", "true", "--duration-log.statistics", "true",
-            "--max-depart-delay", f"{CHECK_MAX_DEPART_DELAY_S:g}"]
+            "--max-depart-delay", f"{CHECK_MAX_DEPART_DELAY_S:g}",
+            # SUMO's own waiting time (below 0.1 m/s since last moving, a planned stop not counted:
+            # what the watch reads with vehicle.getWaitingTime), every CHECK_LOOK_S from the window on
+            "--fcd-output", str(fcd), "--fcd-output.attributes", "id,lane,waiting",
+            "--device.fcd.period", f"{CHECK_LOOK_S:g}", "--device.fcd.begin", f"{start:g}"]
     if additional_files:
         args += ["-a", ",".join(str(Path(a).resolve()) for a in additional_files)]
     if bus_routes:
@@ -706,31 +822,60 @@ def jam_check(net_file, vehicles, others, work_dir, *, begin_s: float, window_s:
     # end (an hour + the drain later). The last repeat's cars on the road at the end are not counted:
     # a long random trip (Cairns': over 15 min) is still under way without a jam (measured: 11-12 % of
     # Cairns' cars at 364 and 734 cars/h, with the mean delay flat, 270-330 s).
-    last_s = begin_s + (repeats - 1) * window_s
+    last_s = start + (repeats - 1) * window_s
     unfinished = sum(1 for r in rows if not r[3] and (not r[4] or r[0] < last_s))
     free = sum(r[2] for r in arrived_rows)
     ratio = sum(r[1] for r in arrived_rows) / free if free > 0 else (math.inf if n else 0.0)
 
     def mean_delay(k):
-        lo, hi = begin_s + k * window_s, begin_s + (k + 1) * window_s
+        lo, hi = start + k * window_s, start + (k + 1) * window_s
         d = [r[1] for r in rows if lo <= r[0] < hi]
         return float(np.mean(d)) if d else 0.0
 
     first = mean_delay(0)
     last = mean_delay(repeats - 1)
+    stuck_max, stuck_at, stuck_edge, wait_max = 0, None, None, 0.0
+    for _, el in etree.iterparse(str(fcd), tag="timestep"):
+        waits = [(float(v.get("waiting", 0.0)), v.get("lane", "")) for v in el.iter("vehicle")]
+        wait_max = max([wait_max] + [w for w, _ in waits])
+        held = [lane for w, lane in waits if w > CHECK_STUCK_S]
+        if len(held) > stuck_max:
+            stuck_max, stuck_at = len(held), float(el.get("time"))
+            stuck_edge = Counter(lane.rsplit("_", 1)[0] for lane in held).most_common(1)[0][0]
+        el.clear()
     c = {"cars": n, "teleports": teleports, "unfinished": int(unfinished),
          "delay_ratio": round(float(ratio), 3), "delay_first_s": round(first, 1), "delay_last_s": round(last, 1),
+         "stuck_max": stuck_max, "stuck_at_s": stuck_at, "stuck_edge": stuck_edge, "wait_max_s": wait_max,
+         "window_start_s": start,
          "cpu_s": round((t1.children_user + t1.children_system) - (t0.children_user + t0.children_system), 1)}
     if bus_routes:
-        stops, late = 0, 0.0
+        delays = {}  # (bus vehicle, busStop, tripId, n-th such) -> delay behind until [s], stops ended from start on
+        legs = {}  # the same key -> the time from the bus's previous stop's end to this stop's start [s]
+        seen = Counter()
+        left = {}
         if stopinfo.is_file():
             for _, el in etree.iterparse(str(stopinfo), tag="stopinfo"):
-                stops += 1
-                late = max(late, float(el.get("delay", 0.0)))
+                key = (el.get("id"), el.get("busStop") or el.get("lane"), el.get("tripId"))
+                seen[key] += 1
+                if float(el.get("ended", -1.0)) >= start:
+                    delays[key + (seen[key],)] = float(el.get("delay", 0.0))
+                    if key[0] in left and float(el.get("started")) >= start:
+                        legs[key + (seen[key],)] = float(el.get("started")) - left[key[0]]
+                left[key[0]] = float(el.get("ended", -1.0))
                 el.clear()
-        c.update({"bus_stops": stops, "bus_delay_max_s": round(late, 1)})
+        c.update({"bus_stops": len(delays), "bus_delay_max_s": round(max(delays.values(), default=0.0), 1),
+                  "_stop_delays": delays, "_legs": legs})
         if bus_base is not None:
             c["bus_base"] = {k: bus_base[k] for k in ("bus_stops", "bus_delay_max_s")}
+            alone = bus_base.get("_stop_delays", {})
+            more = np.array([d - alone[k] for k, d in delays.items() if k in alone], dtype=float)
+            c["bus_delay_p95_s"] = round(float(np.percentile(more, 95)), 1) if more.size else 0.0
+            c["bus_delay_increase_max_s"] = round(float(more.max()), 1) if more.size else 0.0
+            alone_legs = bus_base.get("_legs", {})
+            longer = np.array([d - alone_legs[k] for k, d in legs.items() if k in alone_legs], dtype=float)
+            c["bus_leg_p95_s"] = round(float(np.percentile(longer, 95)), 1) if longer.size else 0.0
+            c["bus_leg_p99_s"] = round(float(np.percentile(longer, 99)), 1) if longer.size else 0.0
+            c["bus_leg_max_s"] = round(float(longer.max()), 1) if longer.size else 0.0
     c["reasons"] = judge_check(c)
     c["jam"] = bool(c["reasons"])
     shutil.rmtree(work, ignore_errors=True)
