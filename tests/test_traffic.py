@@ -212,6 +212,38 @@ def test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded(small_grid,
     assert numbers(b["checks"]) == numbers(checks) and b["vehicles"] == a["vehicles"]  # deterministic with the seed
 
 
+def test_the_kept_sample_is_confirmed_over_the_day_and_a_jam_there_keeps_the_next_lower_pass(small_grid, tmp_path,
+                                                                                             monkeypatch):
+    """The checks stand in (hand-made verdicts on the cars per hour): the short checks pass up to
+    600 cars/h, a check over the whole window only up to 400 (a rare block the short ones miss)."""
+    from ebussim.schedule import traffic as t
+
+    runs = []
+
+    def verdict(net_file, vehicles, others, work_dir, *, begin_s, window_s, repeats=None, **kw):
+        cars_per_h = len(vehicles) / (window_s / 3600.0)
+        day = (repeats or t.CHECK_REPEATS) > t.CHECK_REPEATS
+        runs.append((round(cars_per_h), day))
+        jam = cars_per_h > (400 if day else 600)
+        return {"cars": len(vehicles), "teleports": 0, "unfinished": 0, "delay_ratio": 0.1, "delay_first_s": 1.0,
+                "delay_last_s": 1.0, "stuck_max": 20 if jam else 0, "reasons": ["stand-in"] if jam else [], "jam": jam}
+
+    monkeypatch.setattr(t, "jam_check", verdict)
+    kw = dict(target_vc=1.0, begin_s=0, sample_s=300, check=True, max_checks=4, seed=5)
+    a = t.capacity_traffic(small_grid, tmp_path / "a.rou.xml", end_s=3000, **kw)  # 10 windows: confirmed
+    short = [r for r in runs if not r[1]]
+    day = [r for r in runs if r[1]]
+    passes = sorted(c for c, d in short if c <= 600)
+    assert len(short) == 4 and len(passes) >= 2, runs
+    # the highest short pass jams over the day, the next lower one is confirmed and kept
+    assert day[0][0] == passes[-1] > 400 and day[1][0] == passes[-2] <= 400 and len(day) == 2, runs
+    assert a["vehicles_per_hour"] == pytest.approx(passes[-2], abs=1) and a["limited_by"] == "jam check"
+    assert [c.get("over_the_day", False) for c in a["checks"]] == [False] * 4 + [True, True]
+    runs.clear()  # a window no longer than the checks' own hours: nothing to confirm
+    b = t.capacity_traffic(small_grid, tmp_path / "b.rou.xml", end_s=600, **kw)
+    assert runs and not any(d for _, d in runs) and b["vehicles_per_hour"] == pytest.approx(passes[-1], abs=1)
+
+
 def test_bus_stops_later_than_without_cars_or_stops_not_made_is_a_jam():
     from ebussim.schedule import traffic as t
 
@@ -252,8 +284,8 @@ def test_the_check_window_is_the_busiest_bus_window_and_loads_the_buses_on_the_r
                  + "</routes>")
     w = bus_window([f], earliest_s=0.0, latest_s=20000.0, length_s=3600.0)
     # from 7000 s: 2000 + 1600 s of all_day's trips and 2800 s of late's; every start up to 7200 holds
-    # the same 6400 s (the earliest is taken), none more
-    assert w["start_s"] == 7000.0 and w["trip_s"] == 6400.0
+    # the same 6400 s, none more; the earliest on the 60 s grid from 0 is taken (6960 holds 6360 s)
+    assert w["start_s"] == 7020.0 and w["trip_s"] == 6400.0
     assert w["load_s"] == 50.0  # all_day is on the road at 7200 and left at 50; "early" is home by then
     assert bus_window([f], earliest_s=0.0, latest_s=8000.0, length_s=3600.0)["start_s"] == 4380.0  # latest start 4400
     (tmp_path / "none.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="a"/></vehicle></routes>')

@@ -64,7 +64,8 @@ def scenario_config(scenario) -> Path:
     return find_sumocfg(scenario)
 
 
-def write_run_config(scen, out: Path, *, traffic=None, traffic_seed: int = 0, traffic_counts=None) -> tuple[Path, dict]:
+def write_run_config(scen, out: Path, *, traffic=None, traffic_seed: int = 0, traffic_counts=None,
+                     end_s: float | None = None) -> tuple[Path, dict]:
     """``out/run.sumocfg``: the scenario's files (a :class:`~ebussim.schedule.folder.Scenario`, or
     a folder or sumocfg to read) by paths relative to ``out``, outputs into ``out``, traffic as asked.
     Relative paths: a run folder holding its inputs (``inputs/``) runs the same wherever it is moved.
@@ -72,6 +73,7 @@ def write_run_config(scen, out: Path, *, traffic=None, traffic_seed: int = 0, tr
     traffic : None (as built), ``"none"``, ``"light"``, ``"heavy"`` or vehicles per hour.
     traffic_counts : a counts file: the traffic sampled to match it
         (:func:`ebussim.schedule.counts.day_counts_traffic`) in place of the built traffic.
+    end_s : the run ends then (``DayConfig.end_s``): a level's jam check confirms its traffic up to then.
     """
     from ebussim.schedule.folder import read_scenario
     from ebussim.schedule.traffic import day_traffic, traffic_level
@@ -117,7 +119,7 @@ def write_run_config(scen, out: Path, *, traffic=None, traffic_seed: int = 0, tr
         s = day_traffic(scen.net_file, tf, traffic, first_departure_s=trips["start_s"].min(),
                         last_arrival_s=trips["end_s"].max(), seed=traffic_seed,
                         bus_routes=[r for r in scen.route_files if not Path(r).name.startswith("traffic.rou")],
-                        additional_files=scen.additional_files)
+                        additional_files=scen.additional_files, run_end_s=end_s)
         if s is None:
             info = {"traffic": "none"}
         else:
@@ -228,7 +230,7 @@ def _simulate_day(scen, rf, c: DayConfig, progress: bool, *, source=None, import
     write_record(rf, folder if source is None else source, local, c, c.chargers, chargers_content, vehicle_sources)
     run_cfg, traffic_info = write_run_config(local, out, traffic=c.traffic,
                                              traffic_seed=c.seed if c.traffic_seed is None else c.traffic_seed,
-                                             traffic_counts=c.traffic_counts)
+                                             traffic_counts=c.traffic_counts, end_s=c.end_s)
     # The chargers as given: a list as it is, a file from where the user has it (its errors name
     # that file; inputs/chargers.json holds the same bytes).
     charger_list = _chargers(c.chargers, stops)

@@ -143,10 +143,15 @@ def build_gtfs_scenario(feed_path, out_dir, config: BuildConfig | None = None, *
         day_counts_traffic(nb.net_file, traffic_file, c.traffic_counts, first_departure_s=blocks["start_s"].min(),
                            last_arrival_s=blocks["end_s"].max(), seed=seed)
     elif traffic is not None:
-        traffic_file = out / "network" / "traffic.rou.xml"
-        if day_traffic(nb.net_file, traffic_file, traffic, first_departure_s=blocks["start_s"].min(),
-                       last_arrival_s=blocks["end_s"].max(), seed=seed) is None:
-            traffic_file = None
+        traffic_path = out / "network" / "traffic.rou.xml"
+
+        def traffic_file(buses_file, stops_file):
+            # Sized once the scenario's buses and stops are written: a level's jam check runs them with
+            # the cars, as `simulate` does (a bus pulling out of a stop into the car stream, a U-turn).
+            s = day_traffic(nb.net_file, traffic_path, traffic, first_departure_s=blocks["start_s"].min(),
+                            last_arrival_s=blocks["end_s"].max(), seed=seed, bus_routes=[buses_file],
+                            additional_files=[stops_file])
+            return None if s is None else traffic_path
     depot_xy = None
     if depot_lonlat is not None:
         from ebussim.network import NetProjection

@@ -208,6 +208,9 @@ def write_scenario(
         Energy model); default: a plain bus type ``vtype_id``.
     feed_stops : the feed's stops (stop_id, stop_name, lat_deg, lon_deg): stops.csv then names each
         stop as the feed does and gives its position (``gtfs_lat_deg``, ``gtfs_lon_deg``).
+    traffic_file : background traffic routes copied in as ``traffic.rou.xml``; or a callable
+        ``traffic_file(buses_file, stops_file)`` called once the buses and their stops are written
+        (so a level's jam check runs with them), returning the routes file or None (no traffic).
     """
     import sumolib
 
@@ -358,6 +361,8 @@ def write_scenario(
     begin = float(blocks_df["depart_s"].min())
     end = float(blocks_df["last_arrival_s"].max()) + 3600.0
     routes = ["buses.rou.xml"]
+    if callable(traffic_file):
+        traffic_file = traffic_file(out / "buses.rou.xml", out / "stops.add.xml")
     if traffic_file is not None:
         shutil.copyfile(traffic_file, out / "traffic.rou.xml")
         routes.append("traffic.rou.xml")

@@ -30,11 +30,23 @@ network of bus roads only SUMO congested far below the edges' nominal capacity (
 shapes network at v/c 0.3, 1,067 cars/h: a bus 60 min late by 08:10; the cars' median time loss
 155 s), at junctions metres apart, turns that block a lane, and signals in counter-phase. So after
 the sizing the kept sample hour is run :data:`CHECK_REPEATS` times in a row through the ``sumo``
-binary (no buses) and judged (:func:`judge_check`): teleports, cars not arrived by the end, the
-cars' delay against their free-flow time, and a delay that grows from the first hour to the
-last (a queue that does not clear). A jam thins the sample (the same nested subsets as the
-sizing) and checks again, at most :data:`MAX_CHECKS` runs; the summary says ``limited_by``
-(``"v/c target"`` or ``"jam check"``) and each check's numbers. Seeded and deterministic.
+binary, with the scenario's buses and stops when given (``bus_routes``), and judged
+(:func:`judge_check`): teleports, cars not arrived by the end, the cars' delay against their
+free-flow time, a delay that grows from the first hour to the last (a queue that does not clear),
+vehicles standing still for over 3 min at one look as the day's gridlock watch counts them
+(:data:`JAM_STUCK_VEHICLES`), bus stops later than without cars (the 95th percentile over the
+stops, :data:`JAM_BUS_DELAY_S`) and bus stops not made. With buses the cars run in the busiest
+bus window (:func:`bus_window`), not from the first departure. A jam thins the sample (the same
+nested subsets as the sizing) and checks again, at most :data:`MAX_CHECKS` runs. The highest
+sample that passed is then **confirmed over the whole service day**, the sample repeated as the
+day runs it (``confirm``); if that jams, the next lower sample that passed is confirmed, at most
+:data:`MAX_CONFIRMS` runs. Why: on the case study at 1,587 cars/h a bus U-turning at terminal 1
+must merge into the car stream that has priority; about 1 U-turn in 20 stood 3-5 min on the
+junction with the single lane behind it full (the day's watch warned at 08:13: 44 vehicles stuck),
+and two hours hold too few U-turns to see one (both two-hour checks at 1,587 passed with none
+standing 3 min, the one over the day found 17 at once). The summary says ``limited_by`` (``"v/c
+target"`` or ``"jam check"``) and each check's numbers (``over_the_day`` on the confirmations).
+Seeded and deterministic.
 
 **A number** (``--traffic 450``) stays vehicles per hour: no scaling, but the run's v/c is
 measured and a warning says when the most loaded edge is over capacity; it keeps the density
@@ -76,18 +88,25 @@ CHECK_TIME_TO_TELEPORT_S = 300.0
 #: a jam's insertion backlog made SUMO retry thousands of cars each step (a 4 x 4 grid at v/c 1.4:
 #: 78 s for 2 h); a car waiting 10 min to enter is a jam whatever comes after.
 CHECK_MAX_DEPART_DELAY_S = 600.0
-#: With the scenario's buses in the check (``bus_routes``): a bus stop that ends more than this much
-#: later behind its ``until`` than in the buses' own run without cars [s], or buses that finish
-#: fewer than (1 - :data:`JAM_BUS_STOPS_SHARE`) of the stops they finish without cars, is a jam.
+#: With the scenario's buses in the check (``bus_routes``): the 95th percentile over the bus stops
+#: ended in the check's window of each stop's delay behind its ``until`` less the same stop's delay
+#: in the buses' own run without cars [s] above this, or buses that finish fewer than
+#: (1 - :data:`JAM_BUS_STOPS_SHARE`) of the stops they finish without cars, is a jam.
 #: Chosen: 2 min. Measured on the case study: a cars-only check passed 2,202 cars/h on its
 #: single-lane road and the day then stopped at 08:19 (bus B2 stood 60 min on e0): its buses stop
 #: off the lane (parking) and need a gap to pull out. With the buses, 2,202 cars/h jammed the check
-#: (a stop 2,811 s late); 1,886 passed a 5 min bound (291 s, 1.1 % of cars not arrived) and the day
-#: still warned of a jam at 06:32 (11 teleports, 178 of 180 trips): two hours sample a day, so the
-#: bounds keep a margin (this one and :data:`JAM_UNFINISHED_SHARE` 1 %).
+#: (a stop 2,811 s late); 1,886 passed a 5 min bound on the largest stop delay (291 s, 1.1 % of cars
+#: not arrived) and the day still warned of a jam at 06:32 (11 teleports, 178 of 180 trips).
+#: The 95th percentile, not the largest stop's delay (the rule before): one stop is noisy, the
+#: largest turned Cairns' 1,365 cars/h down for one stop 123 s late. The percentile still rejects the
+#: case study's jams (``python tools/jam_check_table.py sumo_networks/platon_case_study
+#: --cars-per-h 1120 1323 1450 1587 1886 2202``, the busiest two hours): 25-34 s at 1,120-1,461
+#: cars/h, 48 s at 1,600, 652 s at 1,871 and 2,704 s at 2,187 (the largest stop: 104-109, 151,
+#: 1,284, 4,487 s).
 JAM_BUS_DELAY_S = 120.0
 JAM_BUS_STOPS_SHARE = 0.05
-#: The check loads buses departing up to this long before its window [s] (pull-outs). Chosen: 1 h.
+#: Where :func:`bus_window` gives no load time (the confirmation over the day, buses without timed
+#: stops) the check loads buses departing up to this long before its window [s] (pull-outs). Chosen: 1 h.
 CHECK_BUS_LEAD_S = 3600.0
 #: At most this many runs of the confirmation over the whole service day (:func:`capacity_traffic`),
 #: each a lower sample than the last. Chosen: the kept sample and one below it.
@@ -158,21 +177,22 @@ def traffic_level(traffic):
 
 
 def day_traffic(net_file, out_file, traffic, *, first_departure_s: float, last_arrival_s: float, seed: int = 0,
-                bus_routes=(), additional_files=()):
+                bus_routes=(), additional_files=(), run_end_s: float | None = None):
     """Background traffic for a service day, from 10 minutes before the first departure to the
     last arrival: a level of :data:`LEVELS` (a target v/c, :func:`capacity_traffic`, thinned
     where :func:`jam_check` finds that the network cannot carry it) or
     vehicles per hour (:func:`background_traffic`, its v/c measured and warned about over 1).
     ``bus_routes`` / ``additional_files``: the scenario's bus route files and the files their
     stops are in, run in the jam check with the cars (without them the check runs cars alone).
-    Returns the summary (vehicles, period, v/c statistic, bottleneck edge...), or None for no traffic."""
+    ``run_end_s``: the day is simulated only up to then (``DayConfig.end_s``), so the jam check's
+    confirmation runs up to then, not to ``last_arrival_s``. Returns the summary (vehicles, period, v/c statistic, bottleneck edge...), or None for no traffic."""
     level = traffic_level(traffic)
     begin_s, end_s = max(float(first_departure_s) - 600.0, 0.0), float(last_arrival_s)
     if isinstance(level, str):
         if LEVELS[level] == 0:
             return None
         return _cached_level(net_file, out_file, level, begin_s=begin_s, end_s=end_s, seed=seed, bus_routes=bus_routes,
-                             additional_files=additional_files)
+                             additional_files=additional_files, confirm_end_s=run_end_s)
     if level == 0:
         return None
     s = background_traffic(net_file, out_file, vehicles_per_hour=level, begin_s=begin_s, end_s=end_s, seed=seed)
@@ -195,7 +215,7 @@ def _sha256(path) -> str:
 
 
 def _cached_level(net_file, out_file, level: str, *, begin_s: float, end_s: float, seed: int, bus_routes=(),
-                  additional_files=()) -> dict:
+                  additional_files=(), confirm_end_s: float | None = None) -> dict:
     """:func:`capacity_traffic` with the jam check for a level, kept in the build cache
     (``cache_root()/traffic/<key>``, :mod:`ebussim.schedule.cache`): the key is the level, window,
     seed, the sizing's and the check's constants, this module's source (a changed check is not a
@@ -208,6 +228,7 @@ def _cached_level(net_file, out_file, level: str, *, begin_s: float, end_s: floa
     from ebussim.schedule.cache import cache_root
 
     inputs = {"format": 1, "code": _sha256(__file__), "level": level, "target_vc": LEVELS[level], "begin_s": begin_s, "end_s": end_s, "seed": int(seed),
+              "confirm_end_s": None if confirm_end_s is None else float(confirm_end_s),
               "net": _sha256(net_file), "buses": [_sha256(r) for r in bus_routes],
               "additional": [_sha256(a) for a in additional_files],
               "constants": [SATURATION_FLOW_VPH_PER_LANE, MINOR_LINK_SHARE, STOP_LINK_SHARE, PERMISSIVE_GREEN_SHARE,
@@ -227,7 +248,7 @@ def _cached_level(net_file, out_file, level: str, *, begin_s: float, end_s: floa
         s["traffic_cache"] = "reused"
         return s
     s = capacity_traffic(net_file, out_file, target_vc=LEVELS[level], begin_s=begin_s, end_s=end_s, seed=seed, check=True,
-                         bus_routes=bus_routes, additional_files=additional_files)
+                         bus_routes=bus_routes, additional_files=additional_files, confirm_end_s=confirm_end_s)
     tmp = entry.with_name(f"{key}.tmp{os.getpid()}")
     try:
         tmp.mkdir(parents=True, exist_ok=True)
@@ -440,7 +461,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
                      tolerance: float = VC_TOLERANCE, max_iterations: int = MAX_ITERATIONS,
                      sample_s: float = SAMPLE_S, max_vehicles_per_lane_km_h: float = math.inf, check: bool = False,
                      max_checks: int = MAX_CHECKS, bus_routes=(), additional_files=(), confirm: bool = True,
-                     **kw) -> dict:
+                     confirm_end_s: float | None = None, **kw) -> dict:
     """Random car routes for ``[begin_s, end_s)`` whose most loaded edge has v/c ``target_vc``,
     at most ``max_vehicles_per_lane_km_h`` (thinned to it; ``capped`` in the summary says so).
 
@@ -458,6 +479,8 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     most ``max_checks`` runs, see the module docstring); ``limited_by`` says which decided. With
     ``bus_routes`` (the scenario's bus route files, and the ``additional_files`` with their stops)
     the check runs the buses too and judges their delays against a run of the buses alone.
+    ``confirm``: the highest passing sample is then checked over the whole window (up to
+    ``confirm_end_s`` when given: the end of the simulated day), see the module docstring.
     Returns :func:`background_traffic`'s summary for the day with the v/c statistics, the
     target, the routings and each step's (veh/h, v/c), and with ``check`` each check's numbers
     (``checks``, and ``jam_checks`` as one line of text). ``kw`` goes to
@@ -543,8 +566,10 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
         work = out_file.with_name(out_file.name + ".check")
         opts = dict(begin_s=begin_s, window_s=window_s, seed=seed, bus_routes=tuple(bus_routes),
                     additional_files=tuple(additional_files))
+        # the simulated day: the whole window, or up to the run's end
+        day_end_s = end_s if confirm_end_s is None else min(end_s, float(confirm_end_s))
         if bus_routes:  # the cars where the buses are busiest (module docstring)
-            w = bus_window(bus_routes, earliest_s=begin_s, latest_s=end_s, length_s=CHECK_REPEATS * window_s)
+            w = bus_window(bus_routes, earliest_s=begin_s, latest_s=day_end_s, length_s=CHECK_REPEATS * window_s)
             opts.update(start_s=w["start_s"], load_s=w["load_s"])
         base = jam_check(net_file, [], others, work, label="jam check, the buses alone", **opts) if bus_routes else None
         while True:
@@ -567,7 +592,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             if not keep:
                 break
             vc = load(keep)
-        day_repeats = math.ceil((end_s - begin_s) / window_s - 1e-9)
+        day_repeats = math.ceil((day_end_s - begin_s) / window_s - 1e-9)
         if passed is not None and confirm and day_repeats > CHECK_REPEATS:
             # The confirmation (module docstring): the kept sample over the whole service day, as the day runs it.
             day_opts = dict(opts, start_s=begin_s, load_s=None, repeats=day_repeats)
