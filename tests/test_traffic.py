@@ -263,11 +263,19 @@ def test_vehicles_standing_still_at_once_as_the_day_s_watch_counts_them_are_a_ja
 
     # the check looks as the watch does (every 60 s, standing over 180 s)
     assert (t.CHECK_LOOK_S, t.CHECK_STUCK_S) == (jam.EVERY_S, jam.STUCK_S)
+    import inspect
+
+    watch = inspect.signature(jam.JamWatch).parameters
     n = t.JAM_STUCK_VEHICLES
-    assert 1 < n < 25  # below the watch's 25 (the check sees hours of the day), above an odd deadlock
+    assert 1 < n < watch["min_stuck"].default  # below the watch's (a margin), above an odd deadlock
     assert t.judge_check(_check(1000, stuck_max=n - 1, stuck_edge="e0")) == []
     assert t.judge_check(_check(1000, stuck_max=n, stuck_edge="e0")) == \
         [f"{n} vehicles stood still over 180 s at once (edge e0)"]
+    # teleports: a share of a short check's cars, and in all at the watch's own kind of count (its 25)
+    k = t.JAM_TELEPORTS
+    assert 1 < k < watch["min_teleports"].default and k - 1 < t.JAM_TELEPORT_SHARE * 30000
+    assert t.judge_check(_check(30000, teleports=k - 1)) == []  # a day's odd lane-change deadlocks
+    assert t.judge_check(_check(30000, teleports=k)) == [f"teleports {k} >= {k}"]
 
 
 def test_the_check_window_is_the_busiest_bus_window_and_loads_the_buses_on_the_road_then(tmp_path):

@@ -39,8 +39,8 @@ stops, :data:`JAM_BUS_DELAY_S`) and bus stops not made. With buses the cars run 
 bus window (:func:`bus_window`), not from the first departure. A jam thins the sample (the same
 nested subsets as the sizing) and checks again, at most :data:`MAX_CHECKS` runs. The highest
 sample that passed is then **confirmed over the whole service day**, the sample repeated as the
-day runs it (``confirm``); if that jams, the next lower sample that passed is confirmed, at most
-:data:`MAX_CONFIRMS` runs. Why: on the case study at 1,587 cars/h a bus U-turning at terminal 1
+day runs it (``confirm``); if that jams, the next lower sample that passed is confirmed (then a
+halved one), at most :data:`MAX_CONFIRMS` runs. Why: on the case study at 1,587 cars/h a bus U-turning at terminal 1
 must merge into the car stream that has priority; about 1 U-turn in 20 stood 3-5 min on the
 junction with the single lane behind it full (the day's watch warned at 08:13: 44 vehicles stuck),
 and two hours hold too few U-turns to see one (both two-hour checks at 1,587 passed with none
@@ -109,8 +109,8 @@ JAM_BUS_STOPS_SHARE = 0.05
 #: stops) the check loads buses departing up to this long before its window [s] (pull-outs). Chosen: 1 h.
 CHECK_BUS_LEAD_S = 3600.0
 #: At most this many runs of the confirmation over the whole service day (:func:`capacity_traffic`),
-#: each a lower sample than the last. Chosen: the kept sample and one below it.
-MAX_CONFIRMS = 2
+#: each a lower sample than the last (the next lower that passed its window, then halved). Chosen.
+MAX_CONFIRMS = 3
 #: At most this many sumo runs per sizing. Chosen: the first, a halving or two and one
 #: bisection step between the last jam and the first pass.
 MAX_CHECKS = 4
@@ -138,8 +138,14 @@ JAM_GROWTH_MIN_S = 30.0
 #: module cannot import the simulation's).
 CHECK_LOOK_S = 60.0
 CHECK_STUCK_S = 180.0
-#: A check with this many vehicles standing still for over :data:`CHECK_STUCK_S` at one look is a jam.
+#: A check with this many vehicles standing still for over :data:`CHECK_STUCK_S` at one look, or this
+#: many teleports in all, is a jam: the watch warns at 25 of either (``min_stuck``, ``min_teleports``).
+#: Chosen: 10, 40 % of the watch's, a margin for what the check does not run as the day does (the
+#: ``sumo`` binary without the ``schedule`` driver's pacing). Measured on Terre Haute's shapes
+#: network, heavy at 1,664 cars/h: the check over the day counted 20 teleports (0.07 % of the cars,
+#: under :data:`JAM_TELEPORT_SHARE`) and the day warned at 19:44 with 25.
 JAM_STUCK_VEHICLES = 10
+JAM_TELEPORTS = 10
 #: The statistic that meets the target: the maximum of edge v/c over the edges cars use, because a
 #: jam starts at the network's bottleneck and spills back (a percentile would let 5 % of edges jam).
 VC_STATISTIC = "max"
@@ -236,7 +242,7 @@ def _cached_level(net_file, out_file, level: str, *, begin_s: float, end_s: floa
                             CHECK_DRAIN_S, CHECK_TIME_TO_TELEPORT_S, CHECK_MAX_DEPART_DELAY_S, JAM_BUS_DELAY_S,
                             JAM_BUS_STOPS_SHARE, CHECK_BUS_LEAD_S, MAX_CHECKS, CHECK_THIN, JAM_TELEPORT_SHARE,
                             JAM_UNFINISHED_SHARE, JAM_DELAY_RATIO, JAM_GROWTH_RATIO, JAM_GROWTH_MIN_S, CHECK_LOOK_S,
-                            CHECK_STUCK_S, JAM_STUCK_VEHICLES, MAX_CONFIRMS]}
+                            CHECK_STUCK_S, JAM_STUCK_VEHICLES, JAM_TELEPORTS, MAX_CONFIRMS]}
     key = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:24]
     entry = cache_root() / "traffic" / key
     out_file = Path(out_file)
@@ -696,6 +702,8 @@ def judge_check(c: dict) -> list[str]:
     why = []
     if c["teleports"] > JAM_TELEPORT_SHARE * n:
         why.append(f"teleports {c['teleports']} > {JAM_TELEPORT_SHARE:.1%} of {n}")
+    elif c["teleports"] >= JAM_TELEPORTS:
+        why.append(f"teleports {c['teleports']} >= {JAM_TELEPORTS}")
     if c["unfinished"] > JAM_UNFINISHED_SHARE * n:
         why.append(f"not arrived {c['unfinished']} > {JAM_UNFINISHED_SHARE:.0%} of {n}")
     if c["delay_ratio"] > JAM_DELAY_RATIO:
