@@ -65,6 +65,7 @@ SUMO_USES = {
     "test_report_html.py": {"day", "queue_run", "test_a_run_stopped_before_any_trip_set_off_still_reports"},
     "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
+                               "test_a_level_is_sized_with_the_buses_and_stops_the_build_has_written",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
     "test_scenario_folder.py": {"built_007", "test_a_trip_id_007_survives_a_day"},
     "test_session.py": {"test_a_session_answers_with_a_typed_result_and_stops_at_its_end_time",

@@ -89,6 +89,26 @@ def test_background_traffic_and_bad_input(tmp_path):
         build("israel_route_2126", "4 March", tmp_path / "c")
 
 
+def test_a_level_is_sized_with_the_buses_and_stops_the_build_has_written(tmp_path, monkeypatch):
+    """gtfs build sizes a level after writing the buses, so its jam check runs them (a stand-in
+    for the sizing records what it was given and what existed then)."""
+    from ebussim.schedule import build as b
+
+    seen = {}
+
+    def sized(net_file, out_file, traffic, **kw):
+        seen.update(kw, traffic=traffic, buses_then=[Path(r).read_text() for r in kw["bus_routes"]],
+                    stops_then=[Path(a).read_text() for a in kw["additional_files"]])
+        Path(out_file).write_text('<routes><vehicle id="car0" depart="0"><route edges="x"/></vehicle></routes>')
+        return {"vehicles": 1}
+
+    monkeypatch.setattr(b, "day_traffic", sized)
+    scen, _ = build("israel_route_2126", "2018-03-04", tmp_path / "a", traffic="heavy", seed=1)
+    assert seen["traffic"] == "heavy" and [Path(r).name for r in seen["bus_routes"]] == ["buses.rou.xml"]
+    assert "<vehicle " in seen["buses_then"][0] and "<busStop " in seen["stops_then"][0]
+    assert "traffic.rou.xml" in scen.sumocfg.read_text() and "car0" in (scen.folder / "traffic.rou.xml").read_text()
+
+
 @pytest.mark.parametrize("name", ["israel_2126_shapes", "terre_haute_shapes"])
 def test_shipped_examples_open_and_run(name, tmp_path):
     import shutil
