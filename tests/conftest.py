@@ -135,7 +135,8 @@ SLOW = {
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
     "test_traffic.py": {"test_light_and_heavy_meet_their_target_vc_seeded",  # 17 s (3 sizings, 2-3 routings each)
-                        "test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded"},  # ~60 s under load (2 sizings, 3 sumo checks each)
+                        "test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded",  # 20 s (2 sizings, 3 sumo checks + 2 over the window each)
+                        "test_the_kept_sample_is_confirmed_over_the_day_and_a_jam_there_keeps_the_next_lower_pass"},  # 5 s (2 sizings, stand-in checks)
     "test_counts.py": {"test_round_trip_counts_of_known_routes_are_matched_and_seeded",  # 11-12 s (3 randomTrips + routeSampler runs)
                        "test_a_day_from_counts_records_them_and_reruns_the_same_traffic",  # 12.7 s (two case-study mornings)
                        "test_gtfs_build_samples_the_traffic_from_counts"},  # 7.8 s (the case study's build)

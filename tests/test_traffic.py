@@ -203,7 +203,10 @@ def test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded(small_grid,
     assert checks[1]["cars_per_h"] < checks[0]["cars_per_h"]  # thinned after the jam
     kept = [c for c in checks if not c["jam"]]
     assert kept, f"no check passed: {a['jam_checks']}"
-    assert a["vehicles_per_hour"] == pytest.approx(max(c["cars_per_h"] for c in kept), abs=0.1)  # the highest pass
+    short = [c for c in kept if not c.get("over_the_day")]
+    day = [c for c in checks if c.get("over_the_day")]  # the confirmations over the whole window (1,200 s here)
+    assert day and not day[-1]["jam"] and day[0]["cars_per_h"] == max(c["cars_per_h"] for c in short)
+    assert a["vehicles_per_hour"] == pytest.approx(day[-1]["cars_per_h"], abs=0.1)  # the highest confirmed pass
     assert a["vc_max"] < a["sized_vc"] and a["sized_vc"] == pytest.approx(1.4, rel=0.1)
     b = capacity_traffic(small_grid, tmp_path / "b.rou.xml", seed=5, **kw)
     def numbers(cs):  # all but the sumo process's CPU time
@@ -214,8 +217,9 @@ def test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded(small_grid,
 
 def test_the_kept_sample_is_confirmed_over_the_day_and_a_jam_there_keeps_the_next_lower_pass(small_grid, tmp_path,
                                                                                              monkeypatch):
-    """The checks stand in (hand-made verdicts on the cars per hour): the short checks pass up to
-    600 cars/h, a check over the whole window only up to 400 (a rare block the short ones miss)."""
+    """The checks stand in (hand-made verdicts on the cars per hour, relative to the first, sized
+    sample X): a short check passes up to 0.65 X, one over the whole window only up to 0.55 X (a
+    rare block the short ones miss). The short checks go X, X/2, 0.71 X, 0.59 X."""
     from ebussim.schedule import traffic as t
 
     runs = []
@@ -223,25 +227,27 @@ def test_the_kept_sample_is_confirmed_over_the_day_and_a_jam_there_keeps_the_nex
     def verdict(net_file, vehicles, others, work_dir, *, begin_s, window_s, repeats=None, **kw):
         cars_per_h = len(vehicles) / (window_s / 3600.0)
         day = (repeats or t.CHECK_REPEATS) > t.CHECK_REPEATS
-        runs.append((round(cars_per_h), day))
-        jam = cars_per_h > (400 if day else 600)
+        first = runs[0][0] if runs else cars_per_h
+        runs.append((cars_per_h, day))
+        jam = cars_per_h > (0.55 if day else 0.65) * first
         return {"cars": len(vehicles), "teleports": 0, "unfinished": 0, "delay_ratio": 0.1, "delay_first_s": 1.0,
                 "delay_last_s": 1.0, "stuck_max": 20 if jam else 0, "reasons": ["stand-in"] if jam else [], "jam": jam}
 
     monkeypatch.setattr(t, "jam_check", verdict)
     kw = dict(target_vc=1.0, begin_s=0, sample_s=300, check=True, max_checks=4, seed=5)
     a = t.capacity_traffic(small_grid, tmp_path / "a.rou.xml", end_s=3000, **kw)  # 10 windows: confirmed
-    short = [r for r in runs if not r[1]]
-    day = [r for r in runs if r[1]]
-    passes = sorted(c for c, d in short if c <= 600)
-    assert len(short) == 4 and len(passes) >= 2, runs
-    # the highest short pass jams over the day, the next lower one is confirmed and kept
-    assert day[0][0] == passes[-1] > 400 and day[1][0] == passes[-2] <= 400 and len(day) == 2, runs
-    assert a["vehicles_per_hour"] == pytest.approx(passes[-2], abs=1) and a["limited_by"] == "jam check"
+    x = runs[0][0]
+    short = [c for c, d in runs if not d]
+    day = [c for c, d in runs if d]
+    passes = sorted(c for c in short if c <= 0.65 * x)
+    assert len(short) == 4 and len(passes) == 2, runs
+    # the highest short pass jams over the day, the next lower one passes there and is kept
+    assert day == [passes[1], passes[0]] and passes[1] > 0.55 * x >= passes[0], runs
+    assert a["vehicles_per_hour"] == pytest.approx(passes[0]) and a["limited_by"] == "jam check"
     assert [c.get("over_the_day", False) for c in a["checks"]] == [False] * 4 + [True, True]
     runs.clear()  # a window no longer than the checks' own hours: nothing to confirm
     b = t.capacity_traffic(small_grid, tmp_path / "b.rou.xml", end_s=600, **kw)
-    assert runs and not any(d for _, d in runs) and b["vehicles_per_hour"] == pytest.approx(passes[-1], abs=1)
+    assert len(runs) == 4 and not any(d for _, d in runs) and b["vehicles_per_hour"] == pytest.approx(passes[1])
 
 
 def test_bus_stops_later_than_without_cars_or_stops_not_made_is_a_jam():
