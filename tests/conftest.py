@@ -65,6 +65,7 @@ SUMO_USES = {
     "test_report_html.py": {"day", "queue_run", "test_a_run_stopped_before_any_trip_set_off_still_reports"},
     "test_run_record.py": {"runs", "test_a_scenario_naming_files_outside_its_folder_is_copied_whole"},
     "test_scenario_build.py": {"terre_haute", "test_frequencies_and_no_shapes", "test_background_traffic_and_bad_input",
+                               "test_a_level_is_sized_with_the_buses_and_stops_the_build_has_written",
                                "test_shipped_examples_open_and_run", "test_cairns_whole_weekday_in_libsumo"},
     "test_scenario_folder.py": {"built_007", "test_a_trip_id_007_survives_a_day"},
     "test_session.py": {"test_a_session_answers_with_a_typed_result_and_stops_at_its_end_time",
@@ -134,7 +135,8 @@ SLOW = {
                                "test_cairns_whole_weekday_in_libsumo"},  # 17.4 s
     "test_scenario_folder.py": {"test_a_trip_id_007_survives_a_day"},  # 3.2 s (+1.6 s building its scenario)
     "test_traffic.py": {"test_light_and_heavy_meet_their_target_vc_seeded",  # 17 s (3 sizings, 2-3 routings each)
-                        "test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded"},  # ~60 s under load (2 sizings, 3 sumo checks each)
+                        "test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded",  # 20 s (2 sizings, 3 sumo checks + 2 over the window each)
+                        "test_the_kept_sample_is_confirmed_over_the_day_and_a_jam_there_keeps_the_next_lower_pass"},  # 5 s (2 sizings, stand-in checks)
     "test_counts.py": {"test_round_trip_counts_of_known_routes_are_matched_and_seeded",  # 11-12 s (3 randomTrips + routeSampler runs)
                        "test_a_day_from_counts_records_them_and_reruns_the_same_traffic",  # 12.7 s (two case-study mornings)
                        "test_gtfs_build_samples_the_traffic_from_counts"},  # 7.8 s (the case study's build)

@@ -203,7 +203,10 @@ def test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded(small_grid,
     assert checks[1]["cars_per_h"] < checks[0]["cars_per_h"]  # thinned after the jam
     kept = [c for c in checks if not c["jam"]]
     assert kept, f"no check passed: {a['jam_checks']}"
-    assert a["vehicles_per_hour"] == pytest.approx(max(c["cars_per_h"] for c in kept), abs=0.1)  # the highest pass
+    short = [c for c in kept if not c.get("over_the_day")]
+    day = [c for c in checks if c.get("over_the_day")]  # the confirmations over the whole window (1,200 s here)
+    assert day and not day[-1]["jam"] and day[0]["cars_per_h"] == max(c["cars_per_h"] for c in short)
+    assert a["vehicles_per_hour"] == pytest.approx(day[-1]["cars_per_h"], abs=0.1)  # the highest confirmed pass
     assert a["vc_max"] < a["sized_vc"] and a["sized_vc"] == pytest.approx(1.4, rel=0.1)
     b = capacity_traffic(small_grid, tmp_path / "b.rou.xml", seed=5, **kw)
     def numbers(cs):  # all but the sumo process's CPU time
@@ -212,15 +215,96 @@ def test_the_jam_check_thins_a_jamming_sample_until_it_passes_seeded(small_grid,
     assert numbers(b["checks"]) == numbers(checks) and b["vehicles"] == a["vehicles"]  # deterministic with the seed
 
 
-def test_a_bus_later_than_without_cars_or_stops_not_made_is_a_jam():
+def test_the_kept_sample_is_confirmed_over_the_day_and_a_jam_there_keeps_the_next_lower_pass(small_grid, tmp_path,
+                                                                                             monkeypatch):
+    """The checks stand in (hand-made verdicts on the cars per hour, relative to the first, sized
+    sample X): a short check passes up to 0.65 X, one over the whole window only up to 0.55 X (a
+    rare block the short ones miss). The short checks go X, X/2, 0.71 X, 0.59 X."""
+    from ebussim.schedule import traffic as t
+
+    runs = []
+
+    def verdict(net_file, vehicles, others, work_dir, *, begin_s, window_s, repeats=None, **kw):
+        cars_per_h = len(vehicles) / (window_s / 3600.0)
+        day = (repeats or t.CHECK_REPEATS) > t.CHECK_REPEATS
+        first = runs[0][0] if runs else cars_per_h
+        runs.append((cars_per_h, day))
+        jam = cars_per_h > (0.55 if day else 0.65) * first
+        return {"cars": len(vehicles), "teleports": 0, "unfinished": 0, "delay_ratio": 0.1, "delay_first_s": 1.0,
+                "delay_last_s": 1.0, "stuck_max": 20 if jam else 0, "reasons": ["stand-in"] if jam else [], "jam": jam}
+
+    monkeypatch.setattr(t, "jam_check", verdict)
+    kw = dict(target_vc=1.0, begin_s=0, sample_s=300, check=True, max_checks=4, seed=5)
+    a = t.capacity_traffic(small_grid, tmp_path / "a.rou.xml", end_s=3000, **kw)  # 10 windows: confirmed
+    x = runs[0][0]
+    short = [c for c, d in runs if not d]
+    day = [c for c, d in runs if d]
+    passes = sorted(c for c in short if c <= 0.65 * x)
+    assert len(short) == 4 and len(passes) == 2, runs
+    # the highest short pass jams over the day, the next lower one passes there and is kept
+    assert day == [passes[1], passes[0]] and passes[1] > 0.55 * x >= passes[0], runs
+    assert a["vehicles_per_hour"] == pytest.approx(passes[0]) and a["limited_by"] == "jam check"
+    assert [c.get("over_the_day", False) for c in a["checks"]] == [False] * 4 + [True, True]
+    runs.clear()  # a window no longer than the checks' own hours: nothing to confirm
+    b = t.capacity_traffic(small_grid, tmp_path / "b.rou.xml", end_s=600, **kw)
+    assert len(runs) == 4 and not any(d for _, d in runs) and b["vehicles_per_hour"] == pytest.approx(passes[1])
+
+
+def test_bus_stops_later_than_without_cars_or_stops_not_made_is_a_jam():
     from ebussim.schedule import traffic as t
 
     base = {"bus_stops": 200, "bus_delay_max_s": 30.0}
-    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_max_s=150.0, bus_base=base)) == []  # 120 s more: the bound
-    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_max_s=151.0, bus_base=base)) == \
-        ["a bus 121 s later than without cars"]
-    assert t.judge_check(_check(1000, bus_stops=189, bus_delay_max_s=30.0, bus_base=base)) == \
+    # the 95th percentile of the stops' delay over the buses-alone run is judged, not the one worst stop
+    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_p95_s=120.0, bus_delay_increase_max_s=900.0,
+                                bus_base=base)) == []  # 120 s: the bound; one stop 15 min late alone is no jam
+    assert t.judge_check(_check(1000, bus_stops=200, bus_delay_p95_s=121.0, bus_base=base)) == \
+        ["bus stops 121 s later than without cars (95th percentile)"]
+    assert t.judge_check(_check(1000, bus_stops=189, bus_delay_p95_s=0.0, bus_base=base)) == \
         ["buses made 189 of their 200 stops"]
+
+
+def test_vehicles_standing_still_at_once_as_the_day_s_watch_counts_them_are_a_jam():
+    from ebussim.schedule import traffic as t
+    from ebussim.simulation import jam
+
+    # the check looks as the watch does (every 60 s, standing over 180 s)
+    assert (t.CHECK_LOOK_S, t.CHECK_STUCK_S) == (jam.EVERY_S, jam.STUCK_S)
+    import inspect
+
+    watch = inspect.signature(jam.JamWatch).parameters
+    n = t.JAM_STUCK_VEHICLES
+    assert 1 < n < watch["min_stuck"].default  # below the watch's (a margin), above an odd deadlock
+    assert t.judge_check(_check(1000, stuck_max=n - 1, stuck_edge="e0")) == []
+    assert t.judge_check(_check(1000, stuck_max=n, stuck_edge="e0")) == \
+        [f"{n} vehicles stood still over 180 s at once (edge e0)"]
+    # teleports: a share of a short check's cars, and in all at the watch's own kind of count (its 25)
+    k = t.JAM_TELEPORTS
+    assert 1 < k < watch["min_teleports"].default and k - 1 < t.JAM_TELEPORT_SHARE * 30000
+    assert t.judge_check(_check(30000, teleports=k - 1)) == []  # a day's odd lane-change deadlocks
+    assert t.judge_check(_check(30000, teleports=k)) == [f"teleports {k} >= {k}"]
+
+
+def test_the_check_window_is_the_busiest_bus_window_and_loads_the_buses_on_the_road_then(tmp_path):
+    from ebussim.schedule.traffic import bus_window
+
+    def bus(vid, depart, trips):
+        stops = "".join(f'<stop busStop="s{i}" until="{u}" tripId="{trip}"/>' for trip, us in trips for i, u in enumerate(us))
+        return f'<vehicle id="{vid}" depart="{depart}"><route edges="a"/>{stops}</vehicle>'
+
+    f = tmp_path / "b.rou.xml"
+    f.write_text("<routes>" + bus("early", 0, [("t1", (100, 1000))])  # one trip early
+                 + bus("all_day", 50, [("t2", (7000, 9000)), ("t3", (9000, 10800))])  # 7000-10800
+                 + bus("late", 6500, [("t4", (7200, 10000))]) + bus("untimed", "triggered", [("t5", (0, 99999))])
+                 + "</routes>")
+    w = bus_window([f], earliest_s=0.0, latest_s=20000.0, length_s=3600.0)
+    # from 7000 s: 2000 + 1600 s of all_day's trips and 2800 s of late's; every start up to 7200 holds
+    # the same 6400 s, none more; the earliest on the 60 s grid from 0 is taken (6960 holds 6360 s)
+    assert w["start_s"] == 7020.0 and w["trip_s"] == 6400.0
+    assert w["load_s"] == 50.0  # all_day is on the road at 7200 and left at 50; "early" is home by then
+    assert bus_window([f], earliest_s=0.0, latest_s=8000.0, length_s=3600.0)["start_s"] == 4380.0  # latest start 4400
+    (tmp_path / "none.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="a"/></vehicle></routes>')
+    assert bus_window([tmp_path / "none.rou.xml"], earliest_s=30.0, latest_s=9000.0, length_s=3600.0) == \
+        {"start_s": 30.0, "load_s": None, "trip_s": 0.0}
 
 
 def test_a_level_s_routes_are_reused_from_the_build_cache_for_the_same_inputs(tmp_path, monkeypatch):
