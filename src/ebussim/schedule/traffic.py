@@ -526,6 +526,10 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
         flows = Counter({e: n / hours for e, n in uses.items()})
         return volume_to_capacity(flows, edge_capacities(shares, {"_by_edge": turns}))
 
+    def subset(f):
+        # the cars whose draw is below f: nested, so a smaller share keeps a subset of a larger one
+        return [c for c, u in zip(cars, draw) if u < f]
+
     while True:
         s = background_traffic(net_file, sample, vehicles_per_hour=vph, begin_s=begin_s, end_s=begin_s + window_s,
                                seed=seed, net_lane_km=km, max_vehicles_per_lane_km_h=math.inf, **kw)
@@ -544,7 +548,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             if stat <= target_vc * (1.0 + tolerance):
                 break
             fraction *= target_vc / stat
-            keep = [c for c, u in zip(cars, draw) if u < fraction]
+            keep = subset(fraction)
             vc = load(keep)
             stat = vc[f"vc_{VC_STATISTIC}"]
             rounds.append((round(len(keep) / hours, 1), round(stat, 3)))
@@ -555,7 +559,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
     capped = len(keep) / hours > max_vehicles_per_lane_km_h * km
     if capped:
         fraction *= max_vehicles_per_lane_km_h * km / (len(keep) / hours)
-        keep = [c for c, u in zip(cars, draw) if u < fraction]
+        keep = subset(fraction)
         vc = load(keep)
         stat = vc[f"vc_{VC_STATISTIC}"]
         rounds.append((round(len(keep) / hours, 1), round(stat, 3)))
@@ -578,12 +582,17 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             w = bus_window(bus_routes, earliest_s=begin_s, latest_s=day_end_s, length_s=CHECK_REPEATS * window_s)
             opts.update(start_s=w["start_s"], load_s=w["load_s"])
         base = jam_check(net_file, [], others, work, label="jam check, the buses alone", **opts) if bus_routes else None
-        while True:
-            c = jam_check(net_file, [v for v, _ in keep], others, work, label=f"jam check {len(checks) + 1}", bus_base=base,
-                          **opts)
+
+        def run_check(sample, sample_vc, label, bus_base, check_opts, **extra):
+            """Check the cars ``sample`` (their v/c ``sample_vc``) and record it in ``checks``."""
+            c = jam_check(net_file, [v for v, _ in sample], others, work, label=label, bus_base=bus_base, **check_opts)
             c.pop("_stop_delays", None), c.pop("_legs", None)  # each stop's delay: the base's are the reference, a check's only its numbers
-            c.update({"cars_per_h": round(len(keep) / hours, 1), "vc_max": round(vc["vc_max"], 3)})
+            c.update({"cars_per_h": round(len(sample) / hours, 1), "vc_max": round(sample_vc["vc_max"], 3), **extra})
             checks.append(c)
+            return c
+
+        while True:
+            c = run_check(keep, vc, f"jam check {len(checks) + 1}", base, opts)
             if c["jam"]:
                 jammed = (f_try, keep, vc)
             else:
@@ -594,7 +603,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             if len(checks) >= int(max_checks):
                 break
             f_try = jammed[0] * CHECK_THIN if passed is None else math.sqrt(passed[0] * jammed[0])
-            keep = [c for c, u in zip(cars, draw) if u < f_try]
+            keep = subset(f_try)
             if not keep:
                 break
             vc = load(keep)
@@ -607,12 +616,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
             lower = sorted((p for p in passes if p[0] < passed[0]), key=lambda p: -p[0])
             tried = passed
             for k in range(MAX_CONFIRMS):
-                c = jam_check(net_file, [v for v, _ in tried[1]], others, work, bus_base=day_base,
-                              label=f"jam check over the day {k + 1}", **day_opts)
-                c.pop("_stop_delays", None), c.pop("_legs", None)
-                c.update({"cars_per_h": round(len(tried[1]) / hours, 1), "vc_max": round(tried[2]["vc_max"], 3),
-                          "over_the_day": True})
-                checks.append(c)
+                c = run_check(tried[1], tried[2], f"jam check over the day {k + 1}", day_base, day_opts, over_the_day=True)
                 if not c["jam"]:
                     passed = tried
                     break
@@ -621,7 +625,7 @@ def capacity_traffic(net_file, out_file, *, target_vc: float, begin_s: float, en
                     tried = lower.pop(0)
                 else:
                     f_next = tried[0] * CHECK_THIN
-                    nxt = [x for x, u in zip(cars, draw) if u < f_next]
+                    nxt = subset(f_next)
                     if not nxt:
                         break
                     tried = (f_next, nxt, load(nxt))
@@ -721,6 +725,16 @@ def judge_check(c: dict) -> list[str]:
         if c["bus_stops"] < (1.0 - JAM_BUS_STOPS_SHARE) * base["bus_stops"]:
             why.append(f"buses made {c['bus_stops']} of their {base['bus_stops']} stops")
     return why
+
+
+def _over_alone(with_cars: dict, alone: dict) -> np.ndarray:
+    """Per key in both (a bus stop, or a leg to it): the time with cars less the time in the buses' own run [s]."""
+    return np.array([d - alone[k] for k, d in with_cars.items() if k in alone], dtype=float)
+
+
+def _quantile_s(x: np.ndarray, q: float) -> float:
+    """The ``q``-th percentile of ``x`` (100: the maximum) to 0.1 s; 0 when empty."""
+    return round(float(np.percentile(x, q)), 1) if x.size else 0.0
 
 
 def bus_window(bus_routes, *, earliest_s: float, latest_s: float, length_s: float, step_s: float = 60.0) -> dict:
@@ -900,15 +914,11 @@ def jam_check(net_file, vehicles, others, work_dir, *, begin_s: float, window_s:
                   "_stop_delays": delays, "_legs": legs})
         if bus_base is not None:
             c["bus_base"] = {k: bus_base[k] for k in ("bus_stops", "bus_delay_max_s")}
-            alone = bus_base.get("_stop_delays", {})
-            more = np.array([d - alone[k] for k, d in delays.items() if k in alone], dtype=float)
-            c["bus_delay_p95_s"] = round(float(np.percentile(more, 95)), 1) if more.size else 0.0
-            c["bus_delay_increase_max_s"] = round(float(more.max()), 1) if more.size else 0.0
-            alone_legs = bus_base.get("_legs", {})
-            longer = np.array([d - alone_legs[k] for k, d in legs.items() if k in alone_legs], dtype=float)
-            c["bus_leg_p95_s"] = round(float(np.percentile(longer, 95)), 1) if longer.size else 0.0
-            c["bus_leg_p99_s"] = round(float(np.percentile(longer, 99)), 1) if longer.size else 0.0
-            c["bus_leg_max_s"] = round(float(longer.max()), 1) if longer.size else 0.0
+            more = _over_alone(delays, bus_base.get("_stop_delays", {}))
+            longer = _over_alone(legs, bus_base.get("_legs", {}))
+            c["bus_delay_p95_s"], c["bus_delay_increase_max_s"] = _quantile_s(more, 95), _quantile_s(more, 100)
+            c["bus_leg_p95_s"], c["bus_leg_p99_s"] = _quantile_s(longer, 95), _quantile_s(longer, 99)
+            c["bus_leg_max_s"] = _quantile_s(longer, 100)
     c["reasons"] = judge_check(c)
     c["jam"] = bool(c["reasons"])
     shutil.rmtree(work, ignore_errors=True)
