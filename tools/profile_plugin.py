@@ -9,7 +9,9 @@ step and per bus-step, and the series writer thread's CPU time (beside the step 
 ``--cprofile`` adds cProfile's table of the plugin's calls (which slows them).
 To compare two releases, run it alternately with each one's sources on ``PYTHONPATH``.
 
-Run: ``python tools/profile_plugin.py [--scenario DIR|FILE] [--end-s 32400] [--from-s 25200] [--driver limit] [--cprofile]``
+Run: ``python tools/profile_plugin.py [--scenario DIR|FILE] [--begin-s T] [--end-s 32400] [--from-s 25200] [--driver limit]
+[--cprofile [--sort cumulative]]`` (a SUMO scenario ebussim did not build: import it first,
+:func:`ebussim.schedule.foreign.import_scenario`, and give the folder's ``scenario.sumocfg``)
 """
 
 from __future__ import annotations
@@ -30,7 +32,10 @@ def main(argv=None):
     ap.add_argument("--from-s", type=float, default=25200.0, help="the window's start (simulation time)")
     ap.add_argument("--driver", choices=("schedule", "limit"), default="schedule")
     ap.add_argument("--mode", choices=("full", "read"), default="full", help="read: the reading-only floor")
+    ap.add_argument("--begin-s", type=float, default=None,
+                    help="start SUMO at this time (its --begin), as bench_coupled.py's --begin-s")
     ap.add_argument("--cprofile", action="store_true")
+    ap.add_argument("--sort", default="tottime", help="cProfile table order (tottime, cumulative)")
     ap.add_argument("--vehicle", default=None, help="catalogue bus for every bus (default: its vType)")
     args = ap.parse_args(argv)
 
@@ -55,7 +60,8 @@ def main(argv=None):
         read_only=args.mode == "read", pacing=PacingConfig() if args.driver == "schedule" else None,
         unroaded_m={v: float(m) for v, m in zip(veh["vehicle"], veh["unroaded_deadhead_m"]) if m > 0})
     ls = start_libsumo(["-c", str(cfg), "--no-warnings", "true", "--no-step-log", "true", "--seed", "42",
-                        "--stop-output", str(out / "stops.out.xml"), "--tripinfo-output", str(out / "tripinfo.out.xml")])
+                        "--stop-output", str(out / "stops.out.xml"), "--tripinfo-output", str(out / "tripinfo.out.xml")]
+                       + ([] if args.begin_s is None else ["--begin", f"{args.begin_s:g}"]))
     plugin = EnergyPlugin(ls, config, out, ls.simulation.getDeltaT())
     import inspect
 
@@ -102,7 +108,7 @@ def main(argv=None):
     if prof is not None:
         import pstats
 
-        pstats.Stats(prof).sort_stats("tottime").print_stats(25)
+        pstats.Stats(prof).sort_stats(args.sort).print_stats(40)
     return 0
 
 

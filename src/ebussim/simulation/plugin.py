@@ -133,7 +133,7 @@ class EnergyPlugin:
         self.batch_steps = int(cfg.batch_steps)
         self.run_trace = run_trace
         self.refused_regen_to_friction = refused_regen_to_friction
-        # buffered steps of the current set on the road (one kernel block): speeds, times, height changes, SUMO's power.
+        # buffered steps of the current set on the road (one kernel block): speeds, times, heights, SUMO's power.
         # Speeds are kept as SUMO gave them, plain lists (one a step) of the buses read; a step that read only
         # some (the others stand at stops) has its selection in ``buf_sel`` {step in the block: the moving_j
         # list}, a step not in it is a whole row. The block's array is built once in _evaluate (a numpy array
@@ -141,7 +141,7 @@ class EnergyPlugin:
         self.buf_speed_mps: list = []
         self.buf_sel: dict = {}
         self.buf_time_s: list = []
-        self.buf_dz_m: list = []
+        self.buf_z_m: list = []  # with heights: the heights read, as the speeds
         self.buf_sumo_power_w: list = []
         n = len(self.bus_names)
         self.n_buses = n
@@ -167,7 +167,7 @@ class EnergyPlugin:
         # a stand-in for libsumo (the tests) gives its getters.
         raw = getattr(ls, "_libsumo", None)
         self.get_speed = getattr(raw, "vehicle_getSpeed", None) or ls.vehicle.getSpeed
-        self.get_z = lambda v, _p=ls.vehicle.getPosition3D: _p(v)[-1]  # [-1]: a teleporting bus gets (x, y)
+        self.get_position3d = getattr(raw, "vehicle_getPosition3D", None) or ls.vehicle.getPosition3D  # height: [-1]
         self.get_energy = ls.vehicle.getElectricityConsumption
         # A bus on the road as two SUMO vehicles at once (its next trip's vehicle departed before the
         # previous one arrived): SOC at gather, per slot, so both vehicles' drops come off the one battery.
@@ -399,9 +399,11 @@ class EnergyPlugin:
         """Read the active buses' speed (and height) for this step; the kernel runs on the
         buffered steps in :meth:`_evaluate`.
 
-        On a flat network the speeds stay a plain list until the block is evaluated (SUMO's
-        invalid values of a teleporting bus are zeroed there, as here before); with heights, or
-        SUMO's own energy, each step is an array, as the jump and height logic need it."""
+        Speeds and heights stay plain lists (one a step, of the buses read) until the block is
+        evaluated; the block's arrays, SUMO's invalid values of a teleporting bus and the heights
+        of the buses not read are handled there, for all its steps at once (per-step numpy
+        handling of the heights cost 30-100 us of a 220-280 us plugin step on MoST's morning).
+        SUMO's own energy (the cross-check) is one array a step."""
         if self.moving_dirty:  # the buses on the road that are not standing at a stop
             at_stop = self.at_stop
             self.moving_j = [j for j, v in enumerate(self.on_road) if v not in at_stop]
@@ -409,94 +411,65 @@ class EnergyPlugin:
             self.moving_all = len(self.moving_j) == m
             self.moving_dirty = False
         sp = list(map(self.get_speed, self.moving_vehicles))
-        sel = None if self.moving_all else self.moving_j
-        pace = self.pacer is not None and t >= self.pacer.next_check_s
-        if not (self.elevation or self.sumo_energy):
-            if sel is not None:
-                self.buf_sel[len(self.buf_time_s)] = sel
-            self.buf_speed_mps.append(sp)
-            self.buf_time_s.append(t)
-            if pace:  # buses moving off after a halt between stops
-                self.pacer.starts(sp, self.moving_vehicles, t, self.road_bus)
-            if len(self.buf_time_s) >= self.batch_steps:
-                self._evaluate()
-            return
-        v1 = self._speed_row(sp, sel, m)
+        if not self.moving_all:
+            self.buf_sel[len(self.buf_time_s)] = self.moving_j
+        self.buf_speed_mps.append(sp)
         if self.elevation:
-            z1 = self.road_height_m.copy()  # standing buses keep their height
-            gz = self.get_z
-            z1[self.moving_j] = np.fromiter([gz(v) for v in self.moving_vehicles], float, len(self.moving_j))
-        else:
-            z1 = self.road_height_m
-        if self.road_fresh or (sp and min(sp) < -1.0):  # SUMO's invalid values (teleport), or buses new on the road
-            ok = self._valid_row(sp, sel, m)
-            if self.elevation:
-                z1[~ok] = self.road_height_m[~ok]
-                fresh = ~(ok & self.road_valid)
-                self.road_height_m[fresh] = z1[fresh]  # no height change across a jump or at the first step
-            self.road_valid = ok
-            self.road_fresh = not ok.all()
-        if pace:
-            self.pacer.starts(sp, self.moving_vehicles, t, self.road_bus)
-        self.buf_speed_mps.append(v1)
-        self.buf_time_s.append(t)
-        if self.elevation:
-            self.buf_dz_m.append(z1 - self.road_height_m)
-            self.road_height_m = z1
+            self.buf_z_m.append([p[-1] for p in map(self.get_position3d, self.moving_vehicles)])
         if self.sumo_energy:
-            ge = self.get_energy
-            e = np.fromiter([ge(v) for v in self.on_road], float, m)
+            e = np.fromiter(map(self.get_energy, self.on_road), float, m)
             self.buf_sumo_power_w.append(np.where(e > -1e9, e, 0.0) * (3600.0 / self.dt_s))  # Wh a step -> W
+        self.buf_time_s.append(t)
+        if self.pacer is not None and t >= self.pacer.next_check_s:  # buses moving off after a halt between stops
+            self.pacer.starts(sp, self.moving_vehicles, t, self.road_bus)
         if len(self.buf_time_s) >= self.batch_steps:
             self._evaluate()
 
-    @staticmethod
-    def _valid_row(sp: list, sel, m: int):
-        """Which of the ``m`` buses on the road have a valid value this step (standing ones do)."""
-        ok = np.ones(m, dtype=bool)
-        if sp:
-            good = np.asarray(sp, dtype=float) > -1.0
-            if sel is None:
-                ok = good
-            else:
-                ok[sel] = good
-        return ok
-
-    @staticmethod
-    def _speed_row(sp: list, sel, m: int):
-        """One step's speeds of all ``m`` buses on the road (standing ones 0, SUMO's invalid values 0)."""
-        if sel is None:
-            v1 = np.array(sp, dtype=float).reshape(m)
-        else:
-            v1 = np.zeros(m)
-            v1[sel] = sp
-        v1[v1 < -1.0] = 0.0
-        return v1
-
-    def _speed_block(self, n_steps: int, m: int):
-        """The buffered steps' speeds as one (n_steps + 1) x m array, row 0 the speed before the
-        block (standing buses 0; a teleporting bus's invalid value 0)."""
-        speed = np.zeros((n_steps + 1, m))
-        speed[0] = self.road_speed_mps
-        sels, rows = self.buf_sel, self.buf_speed_mps
+    def _block(self, rows: list, first, fill: float):
+        """The buffered steps' values ``rows`` (a list a step, of the buses read then: ``buf_sel``)
+        as one (steps + 1) x m array, row 0 ``first`` (the value before the block), ``fill`` where
+        a bus was not read."""
+        n_steps = len(rows)
+        out = np.full((n_steps + 1, len(first)), fill)
+        out[0] = first
+        sels = self.buf_sel
         if not sels:
-            speed[1:] = rows
-            k = n_steps
-        else:
-            k = 0
+            out[1:] = rows
+            return out
+        k = 0
         while k < n_steps:  # runs of steps read for the same selection of buses (None: all of them)
             sel = sels.get(k)
             e = k + 1
             while e < n_steps and sels.get(e) is sel:
                 e += 1
             if sel is None:
-                speed[k + 1:e + 1] = rows[k:e]
+                out[k + 1:e + 1] = rows[k:e]
             elif len(sel):
-                speed[k + 1:e + 1, sel] = rows[k:e]
+                out[k + 1:e + 1, sel] = rows[k:e]
             k = e
-        body = speed[1:]
-        body[body < -1.0] = 0.0  # SUMO's invalid values (a teleporting bus): standing
-        return speed
+        return out
+
+    def _height_change(self, invalid):
+        """The buffered steps' height changes [m] (steps x m) from the heights read, and the road
+        arrays' heights and validity moved to the block's end.
+
+        A bus not read (standing at a stop) or with SUMO's invalid values (``invalid``: teleporting)
+        keeps its last height; a step with no valid position before it (a bus new on the road, or
+        back from a teleport) books no height change (its jump is not a slope)."""
+        z = self._block(self.buf_z_m, self.road_height_m, np.nan)
+        z[1:][invalid] = np.nan
+        rows = np.where(np.isnan(z), 0, np.arange(len(z))[:, None])  # row 0 (the height before) is never NaN
+        np.maximum.accumulate(rows, axis=0, out=rows)
+        z = np.take_along_axis(z, rows, axis=0)  # each NaN takes the last height before it
+        valid = ~invalid
+        booked = valid.copy()
+        booked[0] &= self.road_valid
+        booked[1:] &= valid[:-1]
+        dz = np.where(booked, z[1:] - z[:-1], 0.0)
+        self.road_height_m = z[-1].copy()
+        self.road_valid = valid[-1].copy()
+        self.road_fresh = not self.road_valid.all()
+        return dz
 
     def _evaluate(self):
         """Run the energy kernel over the buffered steps of the current active set.
@@ -511,15 +484,15 @@ class EnergyPlugin:
             return
         m = len(self.road_bus)
         if self.read_only:  # the benchmark's floor: read, book nothing
-            self.road_speed_mps = self._speed_row(self.buf_speed_mps[-1], self.buf_sel.get(n_steps - 1), m)
-            for buf in (self.buf_speed_mps, self.buf_sel, self.buf_time_s, self.buf_dz_m, self.buf_sumo_power_w):
-                buf.clear()
+            self._clear()
             return
         dt = self.dt_s
-        speed = self._speed_block(n_steps, m)
+        speed = self._block(self.buf_speed_mps, self.road_speed_mps, 0.0)
+        invalid = speed[1:] < -1.0  # SUMO's invalid values (a teleporting bus): standing
+        speed[1:][invalid] = 0.0
         if self.elevation:
             # Slope from the height change over SUMO's (Euler) position update v1 dt.
-            grade = np.asarray(self.buf_dz_m) / np.maximum(speed[1:] * dt, 1e-3)
+            grade = self._height_change(invalid) / np.maximum(speed[1:] * dt, 1e-3)
             np.clip(grade, -0.5, 0.5, out=grade)
             slope = np.arcsin(grade)
         else:
@@ -540,11 +513,11 @@ class EnergyPlugin:
         self.road_speed_mps = speed[-1].copy()
         if soc.min() < self.reserve_soc:
             self._strand(soc)
-        self.buf_speed_mps.clear()
-        self.buf_sel.clear()
-        self.buf_time_s.clear()
-        self.buf_dz_m.clear()
-        self.buf_sumo_power_w.clear()
+        self._clear()
+
+    def _clear(self):
+        for buf in (self.buf_speed_mps, self.buf_sel, self.buf_time_s, self.buf_z_m, self.buf_sumo_power_w):
+            buf.clear()
 
     def _stop_start(self, v: str, t: float):
         """Vehicle ``v`` started a stop: record the event, stop reading it, plug it in at a charger."""
