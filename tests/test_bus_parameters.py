@@ -56,8 +56,12 @@ def test_select_and_pickle_give_read_only_sets_with_their_own_constants(table2):
     p = bus_parameters([table2, get_vehicle("byd_k9")])
     step(p, soc=np.full(2, 0.9), speed_start_mps=np.full(2, 10.0), speed_end_mps=np.full(2, 10.0), dt_s=1.0)
     for q in (p.select(np.array([1])), pickle.loads(pickle.dumps(p))):
-        assert "_derived_cache" not in q.__dict__
         assert all(not getattr(q, f.name).flags.writeable for f in fields(q) if f.name != "efficiency_map")
+    assert "_derived_cache" not in pickle.loads(pickle.dumps(p)).__dict__  # a pickled set derives its own
+    # a selection takes its buses' rows of the constants derived already (tests/test_kernel_subset.py: the same numbers)
+    (d,) = p.select(np.array([1])).__dict__["_derived_cache"].values()
+    (fleet,) = p.__dict__["_derived_cache"].values()
+    assert d is not fleet and d.road.inertial_mass_kg.tolist() == fleet.road.inertial_mass_kg[[1]].tolist()
     q = pickle.loads(pickle.dumps(p))
     assert np.array_equal(q.mass_kg, p.mass_kg) and np.array_equal(q.ocv_table_v, p.ocv_table_v)
 

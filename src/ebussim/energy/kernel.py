@@ -108,7 +108,8 @@ class BusParameters:
     copy and an in-place edit (``p.mass_kg[0] *= 2``) raises numpy's ``ValueError:
     assignment destination is read-only`` instead of going unseen by the cache. To change a
     value build a new one (``dataclasses.replace(p, mass_kg=...)``, :meth:`select`,
-    :meth:`from_values`): a new instance starts with no cached constants.
+    :meth:`from_values`): a new instance starts with no cached constants (a :meth:`select`ion
+    takes its buses' rows of the ones derived already).
     """
 
     mass_kg: np.ndarray
@@ -237,9 +238,19 @@ class BusParameters:
         return cls(efficiency_map=efficiency_map, **arrays)
 
     def select(self, index) -> "BusParameters":
-        """Parameters of a subset of buses (index array or boolean mask)."""
+        """Parameters of a subset of buses (index array or boolean mask).
+
+        The kernel's per-bus constants already derived for these parameters come along, taken for
+        the subset (:meth:`_Derived.take`: the same numbers its own derivation gives), so a subset
+        costs no new derivation: the energy plugin selects the buses on the road at every change of
+        that set (about 250 us a derivation for 20 buses, every 15 steps on Bologna)."""
         kw = {f.name: getattr(self, f.name)[index] for f in fields(self) if f.name != "efficiency_map"}
-        return BusParameters(efficiency_map=self.efficiency_map, **kw)
+        sub = BusParameters(efficiency_map=self.efficiency_map, **kw)
+        cache = self.__dict__.get("_derived_cache")
+        if cache:
+            rows = np.arange(self.n_buses)[index]  # a mask as the indices it selects
+            object.__setattr__(sub, "_derived_cache", {key: d.take(rows, sub) for key, d in cache.items()})
+        return sub
 
 
 @dataclass(frozen=True)
@@ -314,6 +325,47 @@ class _Derived:
         self.r_factor_last = None  # (ambient_c, resistance factor or None) of the last scalar ambient temperature
         self.r_follows_t = bool(np.any(p.battery_resistance_activation_j_per_mol > 0))
         self.block = None  # the compiled kernel's (rows, N) array of these constants, built on its first use
+
+    def take(self, rows, params: "BusParameters") -> "_Derived":
+        """These constants for the buses ``rows`` (indices) of the fleet; ``params`` is that subset.
+
+        Every constant is per bus, so taking its entries gives the subset's own derivation, bit for bit
+        (``tests/test_kernel_subset.py``), except the OCV table: the subset keeps the fleet's flat
+        table with its buses' row offsets (the same voltages looked up), and where only some of the
+        fleet's curves are flat it looks up the subset's flat ones (lo + 0 f = lo exactly). The flags
+        that say something of all buses are derived afresh from the subset."""
+        pick = lambda x: x[rows] if np.ndim(x) else x  # noqa: E731
+        d = object.__new__(_Derived)
+        d.road = type(self.road)(*map(pick, self.road))
+        drive = type(self.drive)(*(x if isinstance(x, bool) else pick(x) for x in self.drive))
+        d.drive = drive._replace(shared_limits=bool(np.all(drive.regen_max_torque_nm == drive.motor_max_torque_nm)
+                                                    and np.all(drive.regen_max_power_w == drive.motor_max_power_w)))
+        b = self.battery
+        ocv = b.ocv._replace(row_offset=pick(b.ocv.row_offset),
+                             constant_v=None if b.ocv.constant_v is None else b.ocv.constant_v[rows])
+        soc_min = pick(b.soc_min)
+        d.battery = b._replace(
+            ocv=ocv, half_ocv_v=None if b.half_ocv_v is None else b.half_ocv_v[rows],
+            **{k: pick(getattr(b, k)) for k in ("capacity_as", "internal_resistance_ohm", "inverse_r",
+                                                "max_discharge_power_w", "max_charge_power_w", "charge_limit_per_soc",
+                                                "soc_max")},
+            soc_min=soc_min, soc_min_is_zero=bool(np.all(np.asarray(soc_min) == 0)), per_dt=[None])
+        d.aux_last = None if self.aux_last is None else (self.aux_last[0], _read_only(pick(self.aux_last[1])))
+        d.r_follows_t = bool(np.any(params.battery_resistance_activation_j_per_mol > 0))
+        d.r_factor_last = None
+        if d.r_follows_t and self.r_factor_last is not None:
+            f = self.r_factor_last[1]
+            f = None if f is None or np.all(f[rows] == 1.0) else _read_only(f[rows])
+            d.r_factor_last = (self.r_factor_last[0], f)
+        d.block = None if self.block is None else self.block[:, rows]
+        return d
+
+
+def _read_only(a):
+    a = np.asarray(a)
+    if type(a) is np.ndarray:
+        a.flags.writeable = False
+    return a
 
 
 def _derived(params: BusParameters, options: KernelOptions) -> _Derived:

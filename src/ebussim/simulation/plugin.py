@@ -220,11 +220,12 @@ class EnergyPlugin:
         if n and not self.read_only:
             # The kernel's one-time start (a compiled kernel loads its machine code on the first call of a
             # process, per kind of input) belongs to the run's start, not to its first block: one one-step call on
-            # two buses with the inputs _evaluate gives (arrays of slope, charger offer and SOC; the air as there).
-            two = self.params.select(np.zeros(2, dtype=np.intp))
+            # the whole fleet with the inputs _evaluate gives (arrays of slope, charger offer and SOC; the air as
+            # there). It also derives the fleet's per-bus constants once, which every selection of the buses on
+            # the road then takes its rows of (BusParameters.select) instead of deriving its own.
             air = self.ambient_c if isinstance(self.ambient_c, float) else ambient_at(self.ambient_c, np.zeros(1))[:, None]
-            self.run_trace(two, np.zeros((2, 2)), self.dt_s, slope_rad=np.zeros((1, 2)), ambient_c=air,
-                           charger_power_w=np.zeros(2), soc_start=np.full(2, 0.5), options=self.options)
+            self.run_trace(self.params, np.zeros((2, n)), self.dt_s, slope_rad=np.zeros((1, n)), ambient_c=air,
+                           charger_power_w=np.zeros(n), soc_start=np.full(n, 0.5), options=self.options)
 
     @property
     def series_files(self) -> list:
