@@ -335,7 +335,7 @@ class _Derived:
         fleet's curves are flat it looks up the subset's flat ones (lo + 0 f = lo exactly). The flags
         that say something of all buses are derived afresh from the subset."""
         pick = lambda x: x[rows] if np.ndim(x) else x  # noqa: E731
-        d = object.__new__(_Derived)
+        d = object.__new__(type(self))
         d.road = type(self.road)(*map(pick, self.road))
         drive = type(self.drive)(*(x if isinstance(x, bool) else pick(x) for x in self.drive))
         d.drive = drive._replace(shared_limits=bool(np.all(drive.regen_max_torque_nm == drive.motor_max_torque_nm)

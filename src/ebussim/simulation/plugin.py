@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import bisect
 import math
+from itertools import chain
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -426,38 +427,42 @@ class EnergyPlugin:
         if len(self.buf_time_s) >= self.batch_steps:
             self._evaluate()
 
-    def _block(self, rows: list, first, fill: float):
-        """The buffered steps' values ``rows`` (a list a step, of the buses read then: ``buf_sel``)
-        as one (steps + 1) x m array, row 0 ``first`` (the value before the block), ``fill`` where
-        a bus was not read."""
-        n_steps = len(rows)
-        out = np.full((n_steps + 1, len(first)), fill)
+    def _block_index(self):
+        """Where the buffered values go in a block's array: (row, column) index arrays of every value
+        read, in the order the lists hold them (row 0 is the value before the block), or None when
+        every step read every bus. One pair for the speeds and the heights: the fancy assignment a run
+        of steps with the same selection made before cost more than the kernel on MoST, whose stop
+        events change the selection every few steps."""
+        if not self.buf_sel:
+            return None
+        n_steps = len(self.buf_time_s)
+        every = range(len(self.road_bus))
+        sels = [self.buf_sel.get(k, every) for k in range(n_steps)]
+        lengths = np.fromiter(map(len, sels), np.intp, n_steps)
+        cols = np.fromiter(chain.from_iterable(sels), np.intp, int(lengths.sum()))
+        return np.repeat(np.arange(1, n_steps + 1), lengths), cols
+
+    def _block(self, values: list, first, fill: float, index):
+        """The buffered steps' ``values`` (a list a step, of the buses read then) as one
+        (steps + 1) x m array, row 0 ``first`` (the value before the block), ``fill`` where a bus was
+        not read; ``index`` from :meth:`_block_index`."""
+        n_steps, m = len(values), len(first)
+        out = np.full((n_steps + 1, m), fill)
         out[0] = first
-        sels = self.buf_sel
-        if not sels:
-            out[1:] = rows
-            return out
-        k = 0
-        while k < n_steps:  # runs of steps read for the same selection of buses (None: all of them)
-            sel = sels.get(k)
-            e = k + 1
-            while e < n_steps and sels.get(e) is sel:
-                e += 1
-            if sel is None:
-                out[k + 1:e + 1] = rows[k:e]
-            elif len(sel):
-                out[k + 1:e + 1, sel] = rows[k:e]
-            k = e
+        if index is None:
+            out[1:] = np.fromiter(chain.from_iterable(values), float, n_steps * m).reshape(n_steps, m)
+        else:
+            out[index] = np.fromiter(chain.from_iterable(values), float, len(index[1]))
         return out
 
-    def _height_change(self, invalid):
+    def _height_change(self, invalid, index):
         """The buffered steps' height changes [m] (steps x m) from the heights read, and the road
         arrays' heights and validity moved to the block's end.
 
         A bus not read (standing at a stop) or with SUMO's invalid values (``invalid``: teleporting)
         keeps its last height; a step with no valid position before it (a bus new on the road, or
         back from a teleport) books no height change (its jump is not a slope)."""
-        z = self._block(self.buf_z_m, self.road_height_m, np.nan)
+        z = self._block(self.buf_z_m, self.road_height_m, np.nan, index)
         z[1:][invalid] = np.nan
         rows = np.where(np.isnan(z), 0, np.arange(len(z))[:, None])  # row 0 (the height before) is never NaN
         np.maximum.accumulate(rows, axis=0, out=rows)
@@ -488,12 +493,13 @@ class EnergyPlugin:
             self._clear()
             return
         dt = self.dt_s
-        speed = self._block(self.buf_speed_mps, self.road_speed_mps, 0.0)
+        index = self._block_index()
+        speed = self._block(self.buf_speed_mps, self.road_speed_mps, 0.0, index)
         invalid = speed[1:] < -1.0  # SUMO's invalid values (a teleporting bus): standing
         speed[1:][invalid] = 0.0
         if self.elevation:
             # Slope from the height change over SUMO's (Euler) position update v1 dt.
-            grade = self._height_change(invalid) / np.maximum(speed[1:] * dt, 1e-3)
+            grade = self._height_change(invalid, index) / np.maximum(speed[1:] * dt, 1e-3)
             np.clip(grade, -0.5, 0.5, out=grade)
             slope = np.arcsin(grade)
         else:
