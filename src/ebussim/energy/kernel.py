@@ -330,10 +330,10 @@ class _Derived:
         """These constants for the buses ``rows`` (indices) of the fleet; ``params`` is that subset.
 
         Every constant is per bus, so taking its entries gives the subset's own derivation, bit for bit
-        (``tests/test_kernel_subset.py``), except the OCV table: the subset keeps the fleet's flat
-        table with its buses' row offsets (the same voltages looked up), and where only some of the
-        fleet's curves are flat it looks up the subset's flat ones (lo + 0 f = lo exactly). The flags
-        that say something of all buses are derived afresh from the subset."""
+        (``tests/test_kernel_subset.py``), except the OCV table: the subset keeps the fleet's table
+        (all rows in one array) with its buses' row offsets, so the same voltages are looked up, and
+        where only some of the fleet's curves are flat it looks up the subset's flat ones too (lo + 0 f
+        = lo exactly). The flags that say something of all buses are derived afresh from the subset."""
         pick = lambda x: x[rows] if np.ndim(x) else x  # noqa: E731
         d = object.__new__(type(self))
         d.road = type(self.road)(*map(pick, self.road))
@@ -362,6 +362,7 @@ class _Derived:
 
 
 def _read_only(a):
+    """``a`` as an array nobody may change (it is handed out on every step)."""
     a = np.asarray(a)
     if type(a) is np.ndarray:
         a.flags.writeable = False

@@ -44,8 +44,8 @@ from __future__ import annotations
 
 import bisect
 import math
-from itertools import chain
 from dataclasses import dataclass, field, replace
+from itertools import chain
 from pathlib import Path
 
 import numpy as np

@@ -105,6 +105,12 @@ class SeriesWriter:
     error the thread met. Chunks are written in order, each whole under a hidden name and then
     renamed, so a killed run leaves only readable chunks.
 
+    A chunk goes to Parquet as a pyarrow table built from the column arrays, with the schema (and
+    pandas' metadata) that ``DataFrame.to_parquet`` wrote before, so it reads back as the same
+    DataFrame: the DataFrame and pandas' conversion cost 2-3x the CPU of the rest of the write
+    (90,000 rows x 30 columns: 50-90 ms against 26-31 ms) in a thread that runs beside SUMO's step
+    and slows it (MoST: SUMO's step 0.2-0.3 ms slower while a chunk was written).
+
     Floats are written without Parquet's dictionary encoding (only ``bus`` has it): a dictionary
     over continuous values costs ~8x the write time of plain encoding and saves nothing
     (130,000 rows x 17 columns: 165 ms -> 20 ms, 12.4 MB -> 8.5 MB; /tmp/h5/pq.py in the
@@ -124,6 +130,7 @@ class SeriesWriter:
         self._queue = None
         self._thread = None
         self._error: BaseException | None = None
+        self._schema = None  # the chunks' Arrow schema, pandas' metadata included (built with the first chunk)
 
     def _new_buffers(self):
         self.columns: dict[str, list] = {k: [] for k in SERIES[2:]}
@@ -205,15 +212,24 @@ class SeriesWriter:
             data["sumo_power_w"] = np.concatenate([a.ravel() for a in sumo_power_w])
         if on_rows is not None:
             on_rows(codes, data)
-        df = pd.DataFrame({
-            "time_s": np.repeat(np.array(time_s, dtype=float), m),
-            "bus": pd.Categorical.from_codes(codes, categories=self.bus_names),
-            **{k: (v if k in FLOAT64_COLUMNS else v.astype(np.float32)) for k, v in data.items()},
-        })
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        columns = {"time_s": np.repeat(np.array(time_s, dtype=float), m),
+                   **{k: (v if k in FLOAT64_COLUMNS else v.astype(np.float32)) for k, v in data.items()}}
+        if self._schema is None:  # the schema pandas' to_parquet wrote (its metadata: read back as the same DataFrame)
+            like = pd.DataFrame({"time_s": columns["time_s"][:0], "bus": pd.Categorical.from_codes([], categories=self.bus_names),
+                                 **{k: v[:0] for k, v in columns.items() if k != "time_s"}})
+            self._schema = pa.Schema.from_pandas(like, preserve_index=False)
+        bus_type = self._schema.field("bus").type  # dictionary: the bus names, indexed by the codes
+        bus = pa.DictionaryArray.from_arrays(pa.array(codes, type=bus_type.index_type),
+                                             pa.array(self.bus_names, type=bus_type.value_type))
+        table = pa.Table.from_arrays([bus if name == "bus" else pa.array(columns[name]) for name in self._schema.names],
+                                     schema=self._schema)
         self.folder.mkdir(parents=True, exist_ok=True)
         path = self.folder / f"part-{number:06d}.parquet"
         tmp = self.folder / f".{path.name}.tmp"  # hidden: pyarrow's dataset discovery skips it
-        df.to_parquet(tmp, index=False, use_dictionary=["bus"])
+        pq.write_table(table, tmp, use_dictionary=["bus"])
         os.replace(tmp, path)  # whole files only: a killed run leaves no half-written chunk
         self.files.append(str(path))
         self.write_s += time.perf_counter() - t0
