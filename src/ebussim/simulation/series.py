@@ -108,8 +108,9 @@ class SeriesWriter:
     A chunk goes to Parquet as a pyarrow table built from the column arrays, with the schema (and
     pandas' metadata) that ``DataFrame.to_parquet`` wrote before, so it reads back as the same
     DataFrame: the DataFrame and pandas' conversion cost 2-3x the CPU of the rest of the write
-    (90,000 rows x 30 columns: 50-90 ms against 26-31 ms) in a thread that runs beside SUMO's step
-    and slows it (MoST: SUMO's step 0.2-0.3 ms slower while a chunk was written).
+    (90,000 rows x 30 columns: 50-90 ms against 26-31 ms). The thread runs beside SUMO's step, and
+    SUMO's step is slower while a chunk is written (MoST: 0.1-0.35 ms a step; the README's
+    Benchmark section has the measurements, and those of writing in the step loop instead).
 
     Floats are written without Parquet's dictionary encoding (only ``bus`` has it): a dictionary
     over continuous values costs ~8x the write time of plain encoding and saves nothing
@@ -215,16 +216,16 @@ class SeriesWriter:
         import pyarrow as pa
         import pyarrow.parquet as pq
 
-        columns = {"time_s": np.repeat(np.array(time_s, dtype=float), m),
-                   **{k: (v if k in FLOAT64_COLUMNS else v.astype(np.float32)) for k, v in data.items()}}
+        arrays = {"time_s": np.repeat(np.array(time_s, dtype=float), m),
+                  **{k: (v if k in FLOAT64_COLUMNS else v.astype(np.float32)) for k, v in data.items()}}
         if self._schema is None:  # the schema pandas' to_parquet wrote (its metadata: read back as the same DataFrame)
-            like = pd.DataFrame({"time_s": columns["time_s"][:0], "bus": pd.Categorical.from_codes([], categories=self.bus_names),
-                                 **{k: v[:0] for k, v in columns.items() if k != "time_s"}})
+            like = pd.DataFrame({"time_s": arrays["time_s"][:0], "bus": pd.Categorical.from_codes([], categories=self.bus_names),
+                                 **{k: v[:0] for k, v in arrays.items() if k != "time_s"}})
             self._schema = pa.Schema.from_pandas(like, preserve_index=False)
         bus_type = self._schema.field("bus").type  # dictionary: the bus names, indexed by the codes
         bus = pa.DictionaryArray.from_arrays(pa.array(codes, type=bus_type.index_type),
                                              pa.array(self.bus_names, type=bus_type.value_type))
-        table = pa.Table.from_arrays([bus if name == "bus" else pa.array(columns[name]) for name in self._schema.names],
+        table = pa.Table.from_arrays([bus if name == "bus" else pa.array(arrays[name]) for name in self._schema.names],
                                      schema=self._schema)
         self.folder.mkdir(parents=True, exist_ok=True)
         path = self.folder / f"part-{number:06d}.parquet"
