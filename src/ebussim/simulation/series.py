@@ -109,8 +109,8 @@ class SeriesWriter:
     pandas' metadata) that ``DataFrame.to_parquet`` wrote before, so it reads back as the same
     DataFrame: the DataFrame and pandas' conversion cost 2-3x the CPU of the rest of the write
     (90,000 rows x 30 columns: 50-90 ms against 26-31 ms). The thread runs beside SUMO's step, and
-    SUMO's step is slower while a chunk is written (MoST: 0.1-0.35 ms a step; the README's
-    Benchmark section has the measurements, and those of writing in the step loop instead).
+    SUMO's step is slower while a chunk is written (MoST: up to 0.3 ms a step against writing it in
+    the step loop; the README's Benchmark section has the measurements).
 
     Floats are written without Parquet's dictionary encoding (only ``bus`` has it): a dictionary
     over continuous values costs ~8x the write time of plain encoding and saves nothing
