@@ -260,10 +260,15 @@ def battery_constants(
         max_charge_power_w=max_charge_power_w,
         charge_limit_per_soc=max_charge_power_w / taper_span,
         soc_min=soc_min,
-        soc_min_is_zero=bool(np.all(np.asarray(soc_min) == 0)),
+        soc_min_is_zero=soc_floor_is_zero(soc_min),
         soc_max=soc_max,
         per_dt=[None],
     )
+
+
+def soc_floor_is_zero(soc_min) -> bool:
+    """Every bus's SOC floor is 0 (:attr:`BatteryConstants.soc_min_is_zero`)."""
+    return bool(np.all(np.asarray(soc_min) == 0))
 
 
 def _per_dt(c: BatteryConstants, dt_s):

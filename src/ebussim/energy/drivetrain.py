@@ -214,11 +214,17 @@ def drive_constants(
     *, gear_ratio, wheel_radius_m, motor_max_torque_nm, motor_max_power_w, regen_max_torque_nm, regen_max_power_w,
     drivetrain_efficiency, regen_efficiency, regen_share, regen_min_speed_mps,
 ) -> DriveConstants:
-    shared = bool(np.all(regen_max_torque_nm == motor_max_torque_nm) and np.all(regen_max_power_w == motor_max_power_w))
+    shared = limits_shared(regen_max_torque_nm=regen_max_torque_nm, motor_max_torque_nm=motor_max_torque_nm,
+                           regen_max_power_w=regen_max_power_w, motor_max_power_w=motor_max_power_w)
     return DriveConstants(
         gear_ratio / wheel_radius_m, motor_max_torque_nm, motor_max_power_w, regen_max_torque_nm, regen_max_power_w,
         drivetrain_efficiency, regen_efficiency, regen_share, regen_min_speed_mps, shared,
     )
+
+
+def limits_shared(*, regen_max_torque_nm, motor_max_torque_nm, regen_max_power_w, motor_max_power_w) -> bool:
+    """Every bus's generating limits equal its motoring limits (:attr:`DriveConstants.shared_limits`)."""
+    return bool(np.all(regen_max_torque_nm == motor_max_torque_nm) and np.all(regen_max_power_w == motor_max_power_w))
 
 
 # 0-d array operands: numpy converts a Python float operand on every call, which costs about

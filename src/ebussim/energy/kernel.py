@@ -39,8 +39,9 @@ from ebussim.energy.battery import (
     battery_soc_path,
     battery_temperature_c,
     resistance_temperature_factor,
+    soc_floor_is_zero,
 )
-from ebussim.energy.drivetrain import DriveConstants, EfficiencyMap, drive, drive_constants
+from ebussim.energy.drivetrain import DriveConstants, EfficiencyMap, drive, drive_constants, limits_shared
 from ebussim.energy.forces import RoadLoadConstants, road_load, road_load_constants
 from ebussim.errors import ParameterError
 
@@ -323,7 +324,7 @@ class _Derived:
         )
         self.aux_last = None  # (ambient_c, auxiliary power) of the last scalar ambient temperature
         self.r_factor_last = None  # (ambient_c, resistance factor or None) of the last scalar ambient temperature
-        self.r_follows_t = bool(np.any(p.battery_resistance_activation_j_per_mol > 0))
+        self.r_follows_t = _follows_temperature(p)
         self.block = None  # the compiled kernel's (rows, N) array of these constants, built on its first use
 
     def take(self, rows, params: "BusParameters") -> "_Derived":
@@ -337,9 +338,10 @@ class _Derived:
         pick = lambda x: x[rows] if np.ndim(x) else x  # noqa: E731
         d = object.__new__(type(self))
         d.road = type(self.road)(*map(pick, self.road))
-        drive = type(self.drive)(*(x if isinstance(x, bool) else pick(x) for x in self.drive))
-        d.drive = drive._replace(shared_limits=bool(np.all(drive.regen_max_torque_nm == drive.motor_max_torque_nm)
-                                                    and np.all(drive.regen_max_power_w == drive.motor_max_power_w)))
+        drive = type(self.drive)(*map(pick, self.drive))
+        d.drive = drive._replace(shared_limits=limits_shared(
+            regen_max_torque_nm=drive.regen_max_torque_nm, motor_max_torque_nm=drive.motor_max_torque_nm,
+            regen_max_power_w=drive.regen_max_power_w, motor_max_power_w=drive.motor_max_power_w))
         b = self.battery
         ocv = b.ocv._replace(row_offset=pick(b.ocv.row_offset),
                              constant_v=None if b.ocv.constant_v is None else b.ocv.constant_v[rows])
@@ -349,9 +351,9 @@ class _Derived:
             **{k: pick(getattr(b, k)) for k in ("capacity_as", "internal_resistance_ohm", "inverse_r",
                                                 "max_discharge_power_w", "max_charge_power_w", "charge_limit_per_soc",
                                                 "soc_max")},
-            soc_min=soc_min, soc_min_is_zero=bool(np.all(np.asarray(soc_min) == 0)), per_dt=[None])
+            soc_min=soc_min, soc_min_is_zero=soc_floor_is_zero(soc_min), per_dt=[None])
         d.aux_last = None if self.aux_last is None else (self.aux_last[0], _read_only(pick(self.aux_last[1])))
-        d.r_follows_t = bool(np.any(params.battery_resistance_activation_j_per_mol > 0))
+        d.r_follows_t = _follows_temperature(params)
         d.r_factor_last = None
         if d.r_follows_t and self.r_factor_last is not None:
             f = self.r_factor_last[1]
@@ -359,6 +361,11 @@ class _Derived:
             d.r_factor_last = (self.r_factor_last[0], f)
         d.block = None if self.block is None else self.block[:, rows]
         return d
+
+
+def _follows_temperature(params) -> bool:
+    """Some bus's pack resistance follows its temperature (:attr:`_Derived.r_follows_t`)."""
+    return bool(np.any(params.battery_resistance_activation_j_per_mol > 0))
 
 
 def _read_only(a):
