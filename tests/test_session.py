@@ -153,16 +153,18 @@ def test_a_missing_tool_script_is_a_sumo_error():
         run_tool("noSuchTool.py", [])
 
 
-def test_the_series_writer_thread_s_error_is_raised_in_the_caller(tmp_path):
-    """A chunk the writer thread cannot write (here: its folder is a file) is an error at the next
-    flush in the step loop's thread, not a silent loss."""
+def test_a_chunk_that_cannot_be_written_is_an_error_at_its_flush(tmp_path):
+    """A chunk the writer cannot write (here: its folder is a file) raises at its flush, not a
+    silent loss, and the chunk before it stays on disk."""
     from ebussim.simulation.series import SERIES_DIR
 
-    (tmp_path / SERIES_DIR).write_text("not a folder")
     rng = np.random.default_rng(3)
     w = SeriesWriter(tmp_path, ["A"])
     w.add([1.0], np.array([0]), _block(rng, 1, [0]))
-    w.flush(wait=False)
+    w.flush()
+    assert len(w.files) == 1
+    (tmp_path / SERIES_DIR / "part-000001.parquet").mkdir()  # the next chunk's name is taken by a folder
     w.add([2.0], np.array([0]), _block(rng, 1, [0]))
-    with pytest.raises((FileExistsError, NotADirectoryError, OSError)):
-        w.flush(wait=True)
+    with pytest.raises(OSError):
+        w.flush()
+    assert read_series(tmp_path)["time_s"].tolist() == [1.0]

@@ -15,7 +15,7 @@ Round ``k`` starts with kind ``k`` (a rotating order: no kind always runs first 
 before), and the paired figures pair the kinds' runs of one round. Printed per run kind: the wall time of the step loop, SUMO's own step time (inside
 ``simulationStep``) and the plugin's own time per step and per bus-step, as wall time and as
 the step loop's CPU time (``time.thread_time``: less sensitive to the other jobs on the
-machine), the series writer thread's time (beside the step loop), the vehicles and buses on the
+machine), the time writing the series chunks (part of the plugin's), the vehicles and buses on the
 road (mean over the steps) and the peak RSS of the run's process (``getrusage``). Then one
 whole-overhead percentage per scenario: median full wall / median bare wall - 1, with the
 min-max of the paired runs' ratios.
@@ -98,7 +98,7 @@ def _row(name: str, runs: list) -> str:
                 f"{spread(per_bus([r.kernel_s for r in runs]))} us a bus-step "
                 f"(CPU {spread(per_bus([r.plugin_cpu_s for r in runs]))})")
         if any(r.writer_s for r in runs):
-            out += f"; writer thread {spread([r.writer_s for r in runs])} s (CPU {spread([r.writer_cpu_s for r in runs])})"
+            out += f"; of it writing the series {spread([r.writer_s for r in runs])} s (CPU {spread([r.writer_cpu_s for r in runs])})"
     out += f"; peak RSS {spread([r.peak_rss_mb for r in runs])} MB"
     return out
 

@@ -5,7 +5,8 @@ scenario in this process, as the session's loop does, and times every plugin ste
 and by this thread's CPU time (``time.thread_time``: what the other jobs on a shared machine
 disturb least). It prints, for the whole run and for the steps after ``--from-s`` (the issue's
 7-9 h window on Cairns: ``--from-s 25200 --end-s 32400``), SUMO's step and the plugin's time per
-step and per bus-step, and the series writer thread's CPU time (beside the step loop).
+step and per bus-step, and the CPU time spent writing the series (part of the plugin's; the releases
+before this one wrote it in a thread beside the step loop).
 ``--cprofile`` adds cProfile's table of the plugin's calls (which slows them).
 To compare two releases, run it alternately with each one's sources on ``PYTHONPATH``.
 
@@ -65,7 +66,7 @@ def main(argv=None):
     plugin = EnergyPlugin(ls, config, out, ls.simulation.getDeltaT())
     import inspect
 
-    # a release before the writer thread has flush() without ``wait`` (it writes in the step loop)
+    # the releases with the writer thread have flush(wait=...) (wait=False: the loop goes on while it writes)
     flush = (lambda: plugin.flush(wait=False)) if "wait" in inspect.signature(plugin.flush).parameters else plugin.flush
     prof = None
     if args.cprofile:
@@ -104,7 +105,7 @@ def main(argv=None):
         print(f"{label}: {acc['steps']:,} steps, {acc['bus_steps'] / n:.1f} buses on the road; SUMO's step "
               f"{acc['sumo'] / n * 1e6:.1f} us; plugin {acc['wall'] / n * 1e6:.1f} us a step, "
               f"{acc['wall'] / nb * 1e6:.2f} us a bus-step (CPU {acc['cpu'] / nb * 1e6:.2f})")
-    print(f"series writer thread: {getattr(plugin.series, 'write_cpu_s', 0.0):.2f} s CPU ({args.mode}, {args.driver} driver, {cfg})")
+    print(f"series writing: {getattr(plugin.series, 'write_cpu_s', 0.0):.2f} s CPU ({args.mode}, {args.driver} driver, {cfg})")
     if prof is not None:
         import pstats
 

@@ -59,10 +59,10 @@ class CoupledRun:
     params: object = None  # the BusParameters the buses ran with, one row per bus of ``buses``
     sessions: pd.DataFrame | None = None  # every stop-charger session (ChargerBank.session_table)
     sumo_cpu_s: float = 0.0  # CPU time inside SUMO's step (the step loop's thread)
-    plugin_cpu_s: float = 0.0  # CPU time in the plugin (the step loop's thread; the writer thread's is writer_s)
+    plugin_cpu_s: float = 0.0  # CPU time in the plugin (the step loop's thread), writing the series included
     vehicles_mean: float = 0.0  # vehicles on the road (mean over every 10th step)
-    writer_s: float = 0.0  # the series writer thread's time, beside the step loop (not in kernel_s)
-    writer_cpu_s: float = 0.0  # the series writer thread's CPU time
+    writer_s: float = 0.0  # the time writing the series chunks (part of kernel_s)
+    writer_cpu_s: float = 0.0  # CPU time writing the series chunks (part of plugin_cpu_s)
     bus_steps: int = 0  # steps booked, summed over the buses on the road
     peak_rss_mb: float = 0.0  # the simulation process's peak resident memory [MB]
     # the steps and bus-steps the loop's times are of (all, or those from measure_from_s on)

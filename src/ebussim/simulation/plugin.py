@@ -34,8 +34,8 @@ previous trip ran late), both draw from the one battery: each starts from the bu
 set on the road last changed and the bus's SOC then goes down by the sum of their drops (charger
 energy likewise); one warning per bus (:attr:`EnergyPlugin.notices`, which the session passes on)
 names the bus, both vehicles, when and for how long. The evaluated steps go to a
-:class:`~ebussim.simulation.series.SeriesWriter` (handed over every ``chunk_steps`` steps to its
-writer thread); per-bus totals are summed per chunk there.
+:class:`~ebussim.simulation.series.SeriesWriter` (written as a chunk every ``chunk_steps`` steps);
+per-bus totals are summed per chunk there.
 
 Sign convention (as everywhere in ebussim): battery power and current > 0 is discharge.
 """
@@ -646,11 +646,10 @@ class EnergyPlugin:
             "layover or another bus for the later trip (further overlaps of this bus are not reported)")
 
     # -- output --
-    def flush(self, wait: bool = True):
-        """Evaluate the buffered steps and hand the series since the last flush over as one chunk
-        (``wait``: return once every chunk is on disk; the step loop does not wait)."""
+    def flush(self):
+        """Evaluate the buffered steps and write the series since the last flush as one chunk."""
         self._evaluate()
-        self.series.flush(on_rows=self._add_totals, wait=wait)
+        self.series.flush(on_rows=self._add_totals)
 
     def _add_totals(self, codes, d):
         """Add a chunk's rows (bus codes, series columns) to the per-bus totals and SOC minima."""

@@ -96,21 +96,22 @@ def step_amounts(d, dt_s: float, gravity_mps2: float) -> dict:
 class SeriesWriter:
     """Collects evaluated blocks of steps and writes them as one chunk per :meth:`flush`.
 
-    ``add`` keeps references to the block's arrays (steps x buses on the road); ``flush`` hands
-    what was added to a writer thread, which flattens it into rows, calls ``on_rows(bus_codes,
-    columns)`` (the plugin's per-bus totals) and writes ``out_dir/series/part-NNNNNN.parquet``,
-    so the step loop does not wait for Parquet (pyarrow's writing releases the GIL). At most one
-    chunk waits for the thread (a bounded queue: memory stays at two chunks). :meth:`close`
-    (or ``flush(wait=True)``) waits until every chunk handed over is on disk and raises here any
-    error the thread met. Chunks are written in order, each whole under a hidden name and then
-    renamed, so a killed run leaves only readable chunks.
+    ``add`` keeps references to the block's arrays (steps x buses on the road); ``flush``
+    flattens what was added into rows, calls ``on_rows(bus_codes, columns)`` (the plugin's per-bus
+    totals) and writes ``out_dir/series/part-NNNNNN.parquet``. Chunks are written in order, each
+    whole under a hidden name and then renamed, so a killed run leaves only readable chunks; an
+    error writing one is raised by its ``flush``.
+
+    The chunk is written in the step loop's own thread. A writer thread beside the loop (the
+    releases before this one) cost more than it saved: libsumo holds the GIL through SUMO's step,
+    so the thread waited for it (1.3-1.8 s of wall for 0.12-0.16 s of CPU on MoST's window),
+    and meanwhile SUMO's step ran 0.3-0.6 ms slower on MoST and 0.1-0.25 ms on Cairns; the whole
+    run was slower in every one of 7 alternated rounds (README, Benchmark).
 
     A chunk goes to Parquet as a pyarrow table built from the column arrays, with the schema (and
     pandas' metadata) that ``DataFrame.to_parquet`` wrote before, so it reads back as the same
     DataFrame: the DataFrame and pandas' conversion cost 2-3x the CPU of the rest of the write
-    (90,000 rows x 30 columns: 50-90 ms against 26-31 ms). The thread runs beside SUMO's step, and
-    SUMO's step is slower while a chunk is written (MoST: up to 0.3 ms a step against writing it in
-    the step loop; the README's Benchmark section has the measurements).
+    (90,000 rows x 30 columns: 50-90 ms against 26-31 ms).
 
     Floats are written without Parquet's dictionary encoding (only ``bus`` has it): a dictionary
     over continuous values costs ~8x the write time of plain encoding and saves nothing
@@ -118,19 +119,15 @@ class SeriesWriter:
     commit that made it). The schema is the same.
     """
 
-    def __init__(self, out_dir, bus_names, *, sumo_energy: bool = False, threaded: bool = True):
+    def __init__(self, out_dir, bus_names, *, sumo_energy: bool = False):
         self.folder = Path(out_dir) / SERIES_DIR
         self.bus_names = list(bus_names)
         self.sumo_energy = bool(sumo_energy)
-        self.threaded = bool(threaded)
         self._new_buffers()
-        self.files: list[str] = []  # chunks on disk, in order (appended by the writer)
-        self.n_chunks = 0  # chunks handed over (numbers the files)
-        self.write_s = 0.0  # wall time the writer spent on the chunks (in its thread when threaded)
-        self.write_cpu_s = 0.0  # CPU time of that (the writing thread's)
-        self._queue = None
-        self._thread = None
-        self._error: BaseException | None = None
+        self.files: list[str] = []  # chunks on disk, in order
+        self.n_chunks = 0  # chunks written (numbers the files)
+        self.write_s = 0.0  # wall time spent writing the chunks (part of the plugin's own time)
+        self.write_cpu_s = 0.0  # CPU time of that
         self._schema = None  # the chunks' Arrow schema, pandas' metadata included (built with the first chunk)
 
     def _new_buffers(self):
@@ -153,53 +150,14 @@ class SeriesWriter:
         self.buses_per_step.append((n_steps, m))
         self.bus_codes.append(bus_codes)
 
-    def flush(self, on_rows=None, *, wait: bool = True) -> None:
-        """Hand what was added since the last flush over as the next chunk (nothing if empty);
-        ``wait``: return once every chunk so far is on disk (and ``on_rows`` has run for it). An
-        error the writer thread met is raised at the next flush."""
-        if self._error is not None:
-            self.close()
+    def flush(self, on_rows=None) -> None:
+        """Write what was added since the last flush as the next chunk (nothing if empty), after
+        ``on_rows`` has seen its rows."""
         if self.time_s:
             job = (self.n_chunks, self.time_s, self.buses_per_step, self.bus_codes, self.columns, self.sumo_power_w, on_rows)
             self.n_chunks += 1
             self._new_buffers()
-            if self.threaded:
-                self._start()
-                self._queue.put(job)
-            else:
-                self._write(job)
-        if wait:
-            self.close()
-
-    def close(self) -> None:
-        """Wait for the writer thread to write every chunk handed over; its error is raised here."""
-        if self._thread is not None:
-            self._queue.put(None)
-            self._thread.join()
-            self._thread = self._queue = None
-        if self._error is not None:
-            e, self._error = self._error, None
-            raise e
-
-    def _start(self):
-        if self._thread is None:
-            import queue
-            import threading
-
-            self._queue = queue.Queue(maxsize=1)
-            self._thread = threading.Thread(target=self._run, name="series-writer", daemon=True)
-            self._thread.start()
-
-    def _run(self):
-        while True:
-            job = self._queue.get()
-            if job is None:
-                return
-            if self._error is None:  # after an error, drain without writing (close raises it)
-                try:
-                    self._write(job)
-                except BaseException as e:  # noqa: BLE001 (raised again in the caller's thread by close)
-                    self._error = e
+            self._write(job)
 
     def _write(self, job) -> None:
         import time

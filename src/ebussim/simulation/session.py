@@ -249,8 +249,8 @@ class SessionResult:
     sumo_cpu_s: float = 0.0  # CPU time of the step loop's thread inside simulationStep
     plugin_cpu_s: float = 0.0  # CPU time of the step loop's thread in the plugin
     vehicles_mean: float = 0.0  # vehicles on the road, mean over every 10th step (SUMO's count after the step)
-    writer_s: float = 0.0  # the series writer thread's wall time (beside the step loop, not in plugin_s)
-    writer_cpu_s: float = 0.0  # the writer thread's CPU time
+    writer_s: float = 0.0  # wall time writing the series chunks (part of plugin_s)
+    writer_cpu_s: float = 0.0  # CPU time of that (part of plugin_cpu_s)
     bus_steps: int = 0  # steps booked, summed over the buses on the road (the plugin's count)
     peak_rss_mb: float = 0.0  # the child's peak resident memory [MB] (getrusage)
     # The steps and bus-steps the times above are of: all of them, or those from SessionSpec.measure_from_s on.
@@ -357,7 +357,7 @@ def _session_child(spec: SessionSpec, queue):
                 c0 = cpu()
                 plugin.step(t, arrived)
                 if steps % plugin.chunk_steps == 0:
-                    plugin.flush(wait=False)  # the writer thread writes it; the loop goes on
+                    plugin.flush()
                 if plugin.notices:
                     for w in plugin.notices:
                         queue.put(("warning", w))
@@ -389,10 +389,11 @@ def _session_child(spec: SessionSpec, queue):
             timed_from = steps
         result.timed_steps = steps - timed_from
         if plugin is not None:
+            if timing:  # the chunks written within the timed steps (the last one, written after them, is not)
+                result.writer_s = plugin.series.write_s - writer_from[0]
+                result.writer_cpu_s = plugin.series.write_cpu_s - writer_from[1]
             result.buses, result.events, result.stranded, result.chargers, result.sessions = plugin.finish(t, begin)
             result.series = list(plugin.series_files)
-            result.writer_s = plugin.series.write_s - writer_from[0]
-            result.writer_cpu_s = plugin.series.write_cpu_s - writer_from[1]
             result.bus_steps = plugin.bus_steps
             result.timed_bus_steps = plugin.bus_steps - bus_steps_from if timing else 0
             for w in plugin.notices:
