@@ -163,13 +163,18 @@ def bench(source: Path, *, repeat: int, batch_steps: int, end_s, driver: str, bu
                   + ("" if "limit" in name else " (paced buses: not quite the same simulation)")
                   + f"; overhead in CPU of the step loop {100 * statistics.median(cpu):+.1f} % "
                   f"[{100 * min(cpu):+.1f} to {100 * max(cpu):+.1f}]")
-    print(f"  reading only: +{100 * (statistics.median(r.wall_s for r in read) / b_med - 1):.1f} % "
+    print(f"  reading only: {100 * (statistics.median(r.wall_s for r in read) / b_med - 1):+.1f} % "
           f"(paired {100 * min(ratio_read):+.1f} to {100 * max(ratio_read):+.1f} %)")
     plugin_us = statistics.median(r.kernel_s / r.timed_bus_steps * 1e6 for r in full)
     plugin_cpu_us = statistics.median(r.plugin_cpu_s / r.timed_bus_steps * 1e6 for r in full)
+    # The plugin's own time against bare SUMO's step: the part of the overhead that the machine's noise
+    # between whole runs (which moves bare SUMO's step by 10-30 % here) does not hide.
+    own = statistics.median(r.kernel_s for r in full) / statistics.median(r.sumo_s for r in bare)
     print(f"WHOLE OVERHEAD {source.parent.name}: {100 * overhead:+.1f} % (paired runs {100 * min(ratio):+.1f} to "
-          f"{100 * max(ratio):+.1f} %); the plugin's own time {plugin_us:.2f} us a bus-step (CPU {plugin_cpu_us:.2f})")
-    return {"overhead": overhead, "plugin_us_per_bus_step": plugin_us, "plugin_cpu_us_per_bus_step": plugin_cpu_us}
+          f"{100 * max(ratio):+.1f} %); the plugin's own time {plugin_us:.2f} us a bus-step (CPU {plugin_cpu_us:.2f}), "
+          f"{100 * own:.1f} % of bare SUMO's step")
+    return {"overhead": overhead, "plugin_us_per_bus_step": plugin_us, "plugin_cpu_us_per_bus_step": plugin_cpu_us,
+            "plugin_share_of_sumo_step": own}
 
 
 def main(argv=None):
