@@ -2,7 +2,10 @@
 
 Each case runs ``simulate_day`` on the shipped Cairns example (``sumo_networks/cairns_shapes``) in
 a fresh child process (peak RSS only grows within a process), with ``DayConfig.end_s`` set to the
-period's end (None: the scenario's end, the whole day). The child reports
+period's end (None: the scenario's end, the whole day). The case ``2days`` runs a two-day copy of
+the scenario (:func:`two_day_copy`: every bus's vehicle, trip and block again 86,400 s later,
+the same buses, so each battery carries on into the second day with no overnight charge, and the
+background traffic again) to its end. The child reports
 
 * its own peak RSS (``resource.getrusage(RUSAGE_SELF).ru_maxrss``): the parent of the
   simulation, where the tables are computed from the series;
@@ -15,12 +18,13 @@ read at once (``read_series`` + ``SeriesIndex`` + ``energy_closure``, what it di
 child that only imports the same modules as the floor. Peak RSS in MB (ru_maxrss is in KiB on
 Linux). One simulation at a time.
 
-Run: ``python tools/bench_memory.py [--ends 30000,54000,none,189787] [--keep DIR]``
+Run: ``python tools/bench_memory.py [--ends 30000,54000,none,2days] [--keep DIR]``
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import os
 import resource
@@ -33,6 +37,56 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 CAIRNS = ROOT / "sumo_networks" / "cairns_shapes"
+DAY_S = 86400.0
+
+
+def two_day_copy(src: Path, dest: Path) -> Path:
+    """A copy of the scenario folder ``src`` in ``dest`` whose timetable runs twice, the second day
+    86,400 s after the first: each vehicle of the route files again (id + ``_d2``, departure and stop
+    ``until`` + 1 day, ``tripId`` + ``_d2``; a bus's ``bus`` parameter kept, so it is the same
+    battery), the trips and blocks tables likewise, the configuration's end + 1 day. Returns the
+    copy's sumocfg. The second day's vehicles follow the first day's in each route file, so the files
+    stay sorted by departure (every first-day departure is before the second day's first)."""
+    from lxml import etree
+
+    shutil.copytree(src, dest)
+    cfg = next(c for c in sorted(dest.glob("*.sumocfg")) if c.name != "run.sumocfg")
+    root = etree.parse(str(cfg))
+    end = root.find("time/end")
+    if end is not None:
+        end.set("value", f"{float(end.get('value')) + DAY_S:g}")
+    root.write(str(cfg), xml_declaration=True, encoding="UTF-8")
+    shift = lambda v: f"{float(v) + DAY_S:g}"  # noqa: E731
+    for name in root.find("input/route-files").get("value").split(","):
+        path = dest / name.strip()
+        tree = etree.parse(str(path))
+        top = tree.getroot()
+        for veh in [el for el in top if el.tag in ("vehicle", "trip")]:
+            again = copy.deepcopy(veh)
+            again.set("id", veh.get("id") + "_d2")
+            again.set("depart", shift(veh.get("depart")))
+            for st in again.iter("stop"):
+                if st.get("until") is not None:
+                    st.set("until", shift(st.get("until")))
+                if st.get("tripId"):
+                    st.set("tripId", st.get("tripId") + "_d2")
+            top.append(again)
+        tree.write(str(path), xml_declaration=True, encoding="UTF-8")
+    import pandas as pd
+
+    for table, keys, times in (("trips.csv", ("trip_id", "block"), ("start_s", "end_s")),
+                               ("blocks.csv", ("block",), ("depart_s", "first_departure_s", "last_arrival_s"))):
+        path = dest / table
+        if not path.is_file():
+            continue
+        df = pd.read_csv(path, dtype=str, keep_default_na=False)
+        again = df.copy()
+        for k in keys:
+            again[k] = again[k] + "_d2"
+        for t in times:
+            again[t] = (pd.to_numeric(again[t]) + DAY_S).map(repr)
+        pd.concat([df, again], ignore_index=True).to_csv(path, index=False)
+    return cfg
 
 _SIM = """
 import json, resource, sys, time
@@ -93,9 +147,9 @@ def child(code, *args, env=None):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--ends", default="30000,54000,none,189787",
-                    help="comma-separated end_s of the cases, 'none' = the scenario's end (default: 8:20, 15:00, the "
-                         "whole day, two days = begin + 48 h; the run stops when every bus is home)")
+    ap.add_argument("--ends", default="30000,54000,none,2days",
+                    help="comma-separated end_s of the cases, 'none' = the scenario's end, '2days' = the end of a two-day "
+                         "copy of the scenario (default: 8:20, 15:00, the whole day, two days)")
     ap.add_argument("--scenario", default=str(CAIRNS), help="scenario folder (default the Cairns example)")
     ap.add_argument("--keep", help="keep the run folders under this folder (default: a temporary one)")
     args = ap.parse_args(argv)
@@ -111,7 +165,10 @@ def main(argv=None):
         for end in [e.strip() for e in args.ends.split(",") if e.strip()]:
             out = work / f"run_{end}"
             t0 = time.perf_counter()
-            sim = child(_SIM, args.scenario, out, end, env=env)
+            scenario = args.scenario
+            if end == "2days":
+                scenario = two_day_copy(Path(args.scenario), work / "two_days")
+            sim = child(_SIM, scenario, out, "none" if end == "2days" else end, env=env)
             files = sorted((out / "series").glob("part-*.parquet"))
             import pyarrow.parquet as pq
 
