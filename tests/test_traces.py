@@ -125,6 +125,11 @@ def test_a_plain_numeric_csv_reads_through_numpy_as_through_the_rows(tmp_path, m
     path.write_text("\n" + "time_s,speed_kmh,elevation_m\n"
                     + "\n".join(f"{a:g},{float(b)!r}, {float(c)!r} " for a, b, c in zip(t, v, z)) + "\n\n")
     fast = trace_mod.read_trace(path)
+    assert isinstance(trace_mod._read_table(path)[1], np.ndarray)  # the fast path took it, blank lines and blanks in lines included
+    crlf = tmp_path / "crlf.csv"
+    crlf.write_bytes(path.read_text().rstrip("\n").replace("\n", "\r\n").encode())  # CR LF, no line end after the last row
+    assert isinstance(trace_mod._read_table(crlf)[1], np.ndarray)
+    assert np.array_equal(trace_mod.read_trace(crlf).speed_mps, fast.speed_mps)
     calls = []
     real = trace_mod.np.loadtxt
 

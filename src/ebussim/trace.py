@@ -8,6 +8,7 @@ the boundary; the rest of ebussim only sees :class:`Trace`.
 from __future__ import annotations
 
 import csv
+import re
 import warnings
 from dataclasses import dataclass
 from importlib import resources
@@ -165,18 +166,21 @@ def _speed_factor(col: str):
 
 def _read_table(path: Path):
     text = read_text(path, "trace file", TraceError, _TRACE_HINT)
-    lines = [ln for ln in text.splitlines() if ln.strip()]
-    if not lines:
+    first, skip = _header_line(text)
+    if first is None:
         raise TraceError(f"{path}: empty file; a trace needs a header (e.g. time_s,speed_mps) and rows")
-    sep = ";" if ";" in lines[0] else ","  # VECTO headers hold commas ("Urban, 13m") inside ;-separated fields
+    sep = ";" if ";" in first else ","  # VECTO headers hold commas ("Urban, 13m") inside ;-separated fields
     if sep == "," and '"' not in text:  # a plain numeric table (every field a number): numpy's C parser, 6x the split below
-        header = [h.strip() for h in lines[0].split(sep)]
+        header = [h.strip() for h in first.split(sep)]
         try:  # from the file itself (a third of the time of parsing the text again); it skips empty lines as below
-            data = np.loadtxt(path, delimiter=sep, comments=None, ndmin=2, skiprows=_header_row(text), encoding="utf-8-sig")
+            data = np.loadtxt(path, delimiter=sep, comments=None, ndmin=2, skiprows=skip, encoding="utf-8-sig")
         except (ValueError, UnicodeDecodeError):  # a blank or bad field, a short row: the rows below, whose errors name the line
             data = None
-        if data is not None and data.shape[1] == len(header) and len(data) == len(lines) - 1:
+        # Every non-blank line below the header read (counted in C: a third of the time of listing the lines)
+        if data is not None and data.shape[1] == len(header) and len(data) == _rows_after(text, skip):
             return header, data
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    sep = ";" if ";" in lines[0] else ","  # from the first line as splitlines() cuts it (a file of bare CR line ends)
     if '"' in text:  # quoted fields: the csv module
         rows = list(csv.reader(lines, delimiter=sep))
     else:  # no quotes: splitting at the separator gives the csv module's fields, in a seventh of the time
@@ -190,14 +194,34 @@ def _read_table(path: Path):
     return header, body
 
 
-def _header_row(text: str) -> int:
-    """Lines up to and including the header (the first line with anything on it)."""
-    n = 0
-    for ln in text.splitlines():
+_BLANK_LINE = re.compile(r"^[^\S\n]*\n", re.M)  # a line of nothing but blanks, its line end included
+
+
+def _header_line(text: str):
+    """The header (the first line with anything on it, or None) and the number of lines up to and
+    including it, read line by line from the top (not the whole text)."""
+    n = start = 0
+    while start < len(text):
+        end = text.find("\n", start)
+        end = len(text) if end < 0 else end + 1
         n += 1
-        if ln.strip():
-            return n
-    return n
+        line = text[start:end].rstrip("\r\n")
+        if line.strip():
+            return line, n
+        start = end
+    return None, n
+
+
+def _rows_after(text: str, skip: int) -> int:
+    """The non-blank lines of ``text`` below its first ``skip`` lines."""
+    start = 0
+    for _ in range(skip):
+        start = text.find("\n", start) + 1
+        if start == 0:
+            return 0
+    rest = text[start:]
+    last = rest[rest.rfind("\n") + 1:]  # the text after the last line end ('' when it ends with one)
+    return rest.count("\n") - len(_BLANK_LINE.findall(rest)) + (1 if last.strip() else 0)
 
 
 def _column(path, header, body, name):
