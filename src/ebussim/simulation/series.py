@@ -104,9 +104,11 @@ class SeriesWriter:
 
     The chunk is written in the step loop's own thread. A writer thread beside the loop (the
     releases before this one) cost more than it saved: libsumo holds the GIL through SUMO's step,
-    so the thread waited for it (1.3-1.8 s of wall for 0.12-0.16 s of CPU on MoST's window),
-    and meanwhile SUMO's step ran 0.3-0.6 ms slower on MoST and 0.1-0.25 ms on Cairns; the whole
-    run was slower in every one of 7 alternated rounds (README, Benchmark).
+    so the thread mostly waited for it (1.3-1.8 s of wall for 0.12-0.16 s of CPU on MoST's
+    08:00-08:20), its writing took twice the CPU (Cairns 7-9 h: 0.43-0.44 s against 0.20-0.28 s),
+    and SUMO's step was slower meanwhile: 2.2-2.5 ms against 1.7-1.9 ms in the loop (bare SUMO
+    1.8-1.9) on MoST, 392-503 us against 254-419 us (bare 220-246) on Cairns. The whole run was
+    slower threaded in all 7 alternated rounds (README, Benchmark).
 
     A chunk goes to Parquet as a pyarrow table built from the column arrays, with the schema (and
     pandas' metadata) that ``DataFrame.to_parquet`` wrote before, so it reads back as the same
