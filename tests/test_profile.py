@@ -270,3 +270,21 @@ def test_cruise_spread_is_seeded_and_bounded():
     assert integral_m(a) == pytest.approx(8000.0, rel=1e-9)
     with pytest.raises(ParameterError, match="sigma"):
         CruiseSpread(sigma=-0.1)
+
+
+def test_the_cli_defaults_are_the_profile_s_and_its_parser_loads_no_numpy():
+    """The profile command's defaults, written out in the CLI, agree with ebussim.profile's; and
+    building the parser (every command's start, `ebussim --help`) imports neither numpy nor pandas."""
+    import subprocess
+    import sys
+
+    from ebussim import cli
+    from ebussim.profile import MEASURED_CRUISE_SPREAD, MIN_CRUISE_SPEED_MPS
+
+    prof = cli.build_parser()._subparsers._group_actions[0].choices["profile"]
+    defaults = {a.dest: a for a in prof._actions}
+    assert defaults["min_cruise_kmh"].default == round(MIN_CRUISE_SPEED_MPS * 3.6, 2)
+    assert f"measured cycles {MEASURED_CRUISE_SPREAD})" in defaults["cruise_spread"].help
+    code = "import sys, ebussim.cli as c; c.build_parser(); print(sorted(m for m in ('numpy', 'pandas') if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "[]"

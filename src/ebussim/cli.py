@@ -1147,7 +1147,9 @@ def build_parser() -> argparse.ArgumentParser:
     dr.add_argument("--plot", metavar="PNG", help="the reference's Figure 5: speeds, omega and torque, current, SOC")
     dr.set_defaults(func=cmd_drive)
 
-    from ebussim.profile import MEASURED_CRUISE_SPREAD, MIN_CRUISE_SPEED_MPS  # the defaults' one source
+    # ebussim.profile's MIN_CRUISE_SPEED_MPS and MEASURED_CRUISE_SPREAD, written out: importing them loaded numpy
+    # into every command's parser, `ebussim --help` included (tests/test_profile.py checks they agree)
+    MIN_CRUISE_SPEED_MPS, MEASURED_CRUISE_SPREAD = 6.3, 0.22  # noqa: N806
 
     pr = sub.add_parser("profile", help="synthetic desired-speed profile of a GTFS trip from its timetable")
     pr.add_argument("feed", help="GTFS feed: a .zip or a folder of .txt files")
