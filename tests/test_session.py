@@ -154,8 +154,8 @@ def test_a_missing_tool_script_is_a_sumo_error():
 
 
 def test_a_chunk_that_cannot_be_written_is_an_error_at_its_flush(tmp_path):
-    """A chunk the writer cannot write (here: its folder is a file) raises at its flush, not a
-    silent loss, and the chunk before it stays on disk."""
+    """A chunk the writer cannot write (here: a folder holds its file name) raises at its flush,
+    not a silent loss, and the chunk before it stays on disk."""
     from ebussim.simulation.series import SERIES_DIR
 
     rng = np.random.default_rng(3)

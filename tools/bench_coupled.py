@@ -18,7 +18,7 @@ the step loop's CPU time (``time.thread_time``: less sensitive to the other jobs
 machine), the time writing the series chunks (part of the plugin's), the vehicles and buses on the
 road (mean over the steps) and the peak RSS of the run's process (``getrusage``). Then one
 whole-overhead percentage per scenario: median full wall / median bare wall - 1, with the
-min-max of the paired runs' ratios.
+min-max of the paired runs' ratios, and the plugin's own time as a share of bare SUMO's step.
 
 ``--driver limit`` makes the plugin runs drive as the bare one does (SUMO at the limit), so
 SUMO's step with and without the plugin is the same simulation; ``schedule`` (the default, as
