@@ -376,6 +376,8 @@ def stop_pool(pool, *, join_s: float) -> None:
     kill what is left, then join the pool's manager thread, so the interpreter's exit hook has nothing
     left to race (it once printed 'Bad file descriptor' from the closed pipes)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())  # no public handle on the workers
+    call_queue = getattr(pool, "_call_queue", None)  # shutdown() drops the pool's references to both
+    manager = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         p.terminate()
@@ -384,6 +386,16 @@ def stop_pool(pool, *, join_s: float) -> None:
         if p.is_alive():
             p.kill()
             p.join(timeout=5)
+    # With the workers gone nothing reads the call queue's pipe. A call the queue's feeder thread was
+    # writing into a full pipe then blocks it for ever, and with it the manager thread, which joins the
+    # feeder on shutdown, and the interpreter's exit, which joins the manager (a SIGTERMed `optimise`
+    # once never exited). Closing the read end here makes that write fail instead: CPython does the same
+    # when a pool breaks (gh-94777), not when it is shut down.
+    if call_queue is not None:
+        with contextlib.suppress(OSError):
+            call_queue._reader.close()
+    if manager is not None:
+        manager.join(timeout=join_s + 5)
     pool.shutdown(wait=True)
 
 
