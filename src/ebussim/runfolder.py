@@ -394,9 +394,8 @@ def stop_pool(pool, *, join_s: float) -> None:
     if call_queue is not None:
         with contextlib.suppress(OSError):
             call_queue._reader.close()
-    if manager is not None:
+    if manager is not None:  # (shutdown(wait=True) would not: the first shutdown dropped the pool's handle on it)
         manager.join(timeout=join_s + 5)
-    pool.shutdown(wait=True)
 
 
 __all__ = ["stop_pool", "on_pool", "pool_worker_start", "MARKER", "STATUSES", "RECORD", "RECORD_FORMAT", "file_sha256", "software_versions", "plain", "Interrupted", "RunFolder", "read_status", "is_scenario_folder", "stop_signals",

@@ -166,7 +166,7 @@ def _speed_factor(col: str):
 
 def _read_table(path: Path):
     text = read_text(path, "trace file", TraceError, _TRACE_HINT)
-    first, skip = _header_line(text)
+    first, skip, body_at = _header_line(text)
     if first is None:
         raise TraceError(f"{path}: empty file; a trace needs a header (e.g. time_s,speed_mps) and rows")
     sep = ";" if ";" in first else ","  # VECTO headers hold commas ("Urban, 13m") inside ;-separated fields
@@ -177,7 +177,7 @@ def _read_table(path: Path):
         except (ValueError, UnicodeDecodeError):  # a blank or bad field, a short row: the rows below, whose errors name the line
             data = None
         # Every non-blank line below the header read (counted in C: a third of the time of listing the lines)
-        if data is not None and data.shape[1] == len(header) and len(data) == _rows_after(text, skip):
+        if data is not None and data.shape[1] == len(header) and len(data) == _nonblank_lines(text[body_at:]):
             return header, data
     lines = [ln for ln in text.splitlines() if ln.strip()]
     sep = ";" if ";" in lines[0] else ","  # from the first line as splitlines() cuts it (a file of bare CR line ends)
@@ -198,8 +198,8 @@ _BLANK_LINE = re.compile(r"^[^\S\n]*\n", re.M)  # a line of nothing but blanks, 
 
 
 def _header_line(text: str):
-    """The header (the first line with anything on it, or None) and the number of lines up to and
-    including it, read line by line from the top (not the whole text)."""
+    """The header (the first line with anything on it, or None), the number of lines up to and
+    including it and where the text after it starts, read line by line from the top (not the whole text)."""
     n = start = 0
     while start < len(text):
         end = text.find("\n", start)
@@ -207,21 +207,15 @@ def _header_line(text: str):
         n += 1
         line = text[start:end].rstrip("\r\n")
         if line.strip():
-            return line, n
+            return line, n, end
         start = end
-    return None, n
+    return None, n, len(text)
 
 
-def _rows_after(text: str, skip: int) -> int:
-    """The non-blank lines of ``text`` below its first ``skip`` lines."""
-    start = 0
-    for _ in range(skip):
-        start = text.find("\n", start) + 1
-        if start == 0:
-            return 0
-    rest = text[start:]
-    last = rest[rest.rfind("\n") + 1:]  # the text after the last line end ('' when it ends with one)
-    return rest.count("\n") - len(_BLANK_LINE.findall(rest)) + (1 if last.strip() else 0)
+def _nonblank_lines(text: str) -> int:
+    """The lines of ``text`` with anything on them (counted in C)."""
+    last = text[text.rfind("\n") + 1:]  # the text after the last line end ('' when it ends with one)
+    return text.count("\n") - len(_BLANK_LINE.findall(text)) + (1 if last.strip() else 0)
 
 
 def _column(path, header, body, name):

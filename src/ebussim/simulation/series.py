@@ -156,16 +156,15 @@ class SeriesWriter:
         """Write what was added since the last flush as the next chunk (nothing if empty), after
         ``on_rows`` has seen its rows."""
         if self.time_s:
-            job = (self.n_chunks, self.time_s, self.buses_per_step, self.bus_codes, self.columns, self.sumo_power_w, on_rows)
+            number, added = self.n_chunks, (self.time_s, self.buses_per_step, self.bus_codes, self.columns, self.sumo_power_w)
             self.n_chunks += 1
-            self._new_buffers()
-            self._write(job)
+            self._new_buffers()  # before writing: a chunk that cannot be written is not tried again
+            self._write(number, *added, on_rows)
 
-    def _write(self, job) -> None:
+    def _write(self, number, time_s, shape, bus_codes, columns, sumo_power_w, on_rows) -> None:
         import time
 
         t0, c0 = time.perf_counter(), time.thread_time()
-        number, time_s, shape, bus_codes, columns, sumo_power_w, on_rows = job
         m = np.concatenate([np.full(n, k, dtype=np.intp) for n, k in shape])
         codes = np.concatenate([np.tile(c, n) for (n, _), c in zip(shape, bus_codes)])
         data = {k: np.concatenate([a.ravel() for a in v]) for k, v in columns.items()}
