@@ -49,16 +49,18 @@ def two_day_copy(src: Path, dest: Path) -> Path:
     stay sorted by departure (every first-day departure is before the second day's first)."""
     from lxml import etree
 
+    from ebussim.schedule.folder import read_scenario
+
     shutil.copytree(src, dest)
-    cfg = next(c for c in sorted(dest.glob("*.sumocfg")) if c.name != "run.sumocfg")
+    scenario = read_scenario(dest)  # the one reader of a scenario folder: its sumocfg and route files
+    cfg = scenario.sumocfg
     root = etree.parse(str(cfg))
     end = root.find("time/end")
     if end is not None:
         end.set("value", f"{float(end.get('value')) + DAY_S:g}")
     root.write(str(cfg), xml_declaration=True, encoding="UTF-8")
     shift = lambda v: f"{float(v) + DAY_S:g}"  # noqa: E731
-    for name in root.find("input/route-files").get("value").split(","):
-        path = dest / name.strip()
+    for path in scenario.route_files:
         tree = etree.parse(str(path))
         top = tree.getroot()
         for veh in [el for el in top if el.tag in ("vehicle", "trip")]:
