@@ -388,13 +388,128 @@ def battery_soc_path(soc_start, request_w, dt_s, c: BatteryConstants, resistance
     return path, soc
 
 
-def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: BatteryConstants, factor):
-    """:func:`battery_soc_path` for one bus (shape (T, 1)): :func:`_limited_step`'s operations on
-    Python floats, in its order (so the same bits: IEEE doubles either way, ``math.sqrt`` is
-    correctly rounded as ``np.sqrt`` is). A numpy call on a one-element array costs about 1 us
-    whatever it does, a float operation about 30 ns: a one-bus day of 65,149 steps takes about
-    0.1 s here against 1.1 s stepping numpy (measured, tools/bench_energy.py)."""
+# The one-bus SOC path in chunks (see _soc_path_one_bus). Chosen from the runs of the cycle
+# benchmark's day on four catalogue buses at -10/20/35 degC and three start SOCs (every path the
+# same bits as stepping): chunks of 512-16,384 steps, at most 12 tries a chunk, given up once
+# the verified part stops growing after the 4th; stepping then runs 64-8,192 steps on.
+_CHUNK_STEPS = (512, 4096, 16384)  # smallest, first, largest chunk
+_STEP_RUN = (64, 8192)  # first, longest stepping run after a chunk failed
+_TRIES, _STALL_AFTER = 12, 3
+
+
+def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: BatteryConstants, factor, stats=None):
+    """:func:`battery_soc_path` for one bus (shape (T, 1)), the same bits as stepping it.
+
+    The path of a chunk of steps is solved at once by fixed-point iteration: the SOC a guessed
+    path gives, ``soc_start - cumsum(current(guess) * dt / capacity)`` (a sequential sum:
+    ``a - b`` and ``a + (-b)`` are the same double), is the next guess. Where a guess
+    reproduces itself bit for bit, every step in it is exactly the step :func:`_limited_step`
+    would take (by induction over the steps), so that part is kept; the first step that differs,
+    or would leave (0, 1] (the clip), ends it. A flat OCV far from the limits needs 2 tries a
+    chunk. Where the chunk does not settle (an emptying battery, where the current is the charge
+    left; the CC-CV taper), :func:`_stepper` steps on, on Python floats; an empty battery asked
+    for power holds its SOC. ``stats`` (a dict), if given, gets the steps "solved" (in chunks or
+    held) and "stepped".
+    """
     n_steps = request_w.shape[0]
+    path = np.empty((n_steps + 1, 1))
+    soc = float(np.asarray(soc_start, dtype=float).reshape(-1)[0])
+    path[0, 0] = soc
+    soc_min = float(np.broadcast_to(np.asarray(c.soc_min, dtype=float), (1,))[0])
+    step_on = None
+    chunk, run = _CHUNK_STEPS[1], _STEP_RUN[0]
+    pos = solved = 0
+    step_next = False
+    while pos < n_steps:
+        if soc - soc_min <= 0.0 and request_w[pos, 0] >= 0.0:
+            # Empty and asked for power: no charge left gives no current, so the SOC stays as it
+            # is, exactly (the OCV > 0), until the first step that charges (or is not a number).
+            held = _held_until(request_w, pos)
+            path[pos + 1:held + 1, 0] = soc
+            solved += held - pos
+            pos = held
+            # What follows is mostly a little regeneration spent again at once, and held again:
+            # stepped (the stepper holds too), in runs that grow.
+            step_next = True
+            continue
+        if not step_next:
+            end = min(pos + chunk, n_steps)
+            kept = _settle_chunk(soc, pos, end, request_w, charge_per_dt, dt_per_charge, c, factor, path)
+            pos += kept
+            solved += kept
+            soc = float(path[pos, 0])
+            if pos == end:
+                chunk, run = min(chunk * 2, _CHUNK_STEPS[2]), _STEP_RUN[0]
+                continue
+            chunk = max(chunk // 2, _CHUNK_STEPS[0])
+            if kept and soc - soc_min <= 0.0:
+                continue  # emptied: held above, or stepped on from there
+        step_next = False
+        if step_on is None:
+            step_on = _stepper(request_w, charge_per_dt, dt_per_charge, c, factor)
+        stepped = step_on(float(path[pos, 0]), pos, min(pos + run, n_steps))
+        path[pos + 1:pos + len(stepped) + 1, 0] = stepped
+        pos += len(stepped)
+        soc = float(path[pos, 0])
+        run = min(run * 2, _STEP_RUN[1])
+    if stats is not None:
+        stats.update(solved=solved, stepped=n_steps - solved)
+    return path[:n_steps], path[n_steps]
+
+
+def _held_until(request_w, start: int) -> int:
+    """The first step from ``start`` on whose request is not >= 0 (a charge, NaN), or the end;
+    searched in windows, so that a short hold costs no pass over the whole day."""
+    n = request_w.shape[0]
+    window = 256
+    while start < n:
+        part = request_w[start:start + window, 0]
+        stop = np.flatnonzero(~(part >= 0.0))
+        if len(stop):
+            return start + int(stop[0])
+        start += len(part)
+        window *= 4
+    return n
+
+
+def _settle_chunk(soc, start, end, request_w, charge_per_dt, dt_per_charge, c, factor, path) -> int:
+    """Steps ``start`` to ``end`` solved at once (see :func:`_soc_path_one_bus`): writes the SOC
+    after each verified step to ``path[start + 1:]`` and returns how many steps were verified."""
+    n = end - start
+    req, k, d = request_w[start:end], charge_per_dt[start:end], dt_per_charge[start:end]
+    f = None if factor is None else factor[start:end]
+    guess = np.full((n, 1), soc)
+    new = np.empty((n + 1, 1))
+    before = 0
+    for attempt in range(_TRIES):
+        current = _limited_step(guess, req, c, k, d, f)[2]
+        np.multiply(current, d, out=new[1:])
+        np.negative(new[1:], out=new[1:])
+        new[0, 0] = soc
+        np.cumsum(new, axis=0, out=new)
+        # new[0:kept + 1] are exact; kept grows by at least one a try (the exact steps of the
+        # guess give exact steps, one more each time)
+        same = new[:n, 0] == guess[:, 0]
+        kept = n if same.all() else int(np.argmin(same))
+        inside = (new[1:kept + 1, 0] > 0.0) & (new[1:kept + 1, 0] <= 1.0)  # where the clip does nothing
+        if not inside.all():
+            kept = int(np.argmin(inside))
+            break
+        if kept == n or (attempt >= _STALL_AFTER and kept <= before + 8):
+            break
+        before = kept
+        guess = new[:n].copy()
+    path[start + 1:start + kept + 1] = new[1:kept + 1]
+    return kept
+
+
+def _stepper(request_w, charge_per_dt, dt_per_charge, c: BatteryConstants, factor):
+    """A function ``(soc, start, stop) -> [SOC after each step]`` that steps one bus:
+    :func:`_limited_step`'s operations on Python floats, in its order (so the same bits: IEEE
+    doubles either way, ``math.sqrt`` is correctly rounded as ``np.sqrt`` is). A numpy call on a
+    one-element array costs about 1 us whatever it does, a float operation about 30 ns: a one-bus
+    day of 65,149 steps took about 0.1 s stepped so against 1.1 s stepping numpy (measured,
+    tools/bench_energy.py)."""
     table = c.ocv
     off = int(np.broadcast_to(np.asarray(table.row_offset), (1,))[0])
     lower = table.lower_v.tolist()
@@ -405,49 +520,56 @@ def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: Bat
     r0, inv_r0 = one(c.internal_resistance_ohm), one(c.inverse_r)
     soc_min, soc_max = one(c.soc_min), one(c.soc_max)
     max_dis, max_chg, per_soc = one(c.max_discharge_power_w), one(c.max_charge_power_w), one(c.charge_limit_per_soc)
-    req = request_w[:, 0].tolist()
-    cpd = charge_per_dt[:, 0].tolist()
-    dpc = dt_per_charge[:, 0].tolist()
-    fac = None if factor is None else factor[:, 0].tolist()
     sqrt = math.sqrt
-    path = [0.0] * n_steps
-    soc = float(np.asarray(soc_start, dtype=float).reshape(-1)[0])
-    # min(a, b) and max(a, b) written out as Python evaluates them (min: b if b < a else a; max:
-    # b if b > a else a), a third of the time of the builtin calls.
-    for t in range(n_steps):
-        path[t] = soc
-        x = soc if soc > 0.0 else 0.0
-        x = (1.0 if 1.0 < x else x) * intervals
-        i = int(x)
-        i = last if last < i else i
-        j = i + off
-        ocv = lower[j] + rise[j] * (x - i)
-        half_ocv = ocv * 0.5
-        if fac is None:
-            r, inverse_r = r0, inv_r0
-        else:
-            r, inverse_r = r0 * fac[t], inv_r0 / fac[t]
-        k = cpd[t]
-        a = soc - soc_min
-        a = (a if a > 0.0 else 0.0) * k
-        b = half_ocv * inverse_r
-        i_avail = b if b < a else a
-        b = i_avail * (ocv - r * i_avail)
-        d_limit = b if b < max_dis else max_dis
-        room = soc_max - soc
-        room = room if room > 0.0 else 0.0
-        i_room = room * k
-        a = room * per_soc
-        a = max_chg if max_chg < a else a
-        b = i_room * (ocv + r * i_room)
-        c_limit = b if b < a else a
-        a = req[t]
-        b = -c_limit
-        a = b if b > a else a
-        power = d_limit if d_limit < a else a
-        a = half_ocv * half_ocv - r * power
-        current = power / (half_ocv + sqrt(a if a > 0.0 else 0.0))
-        a = soc - current * dpc[t]
-        a = a if a > 0.0 else 0.0
-        soc = 1.0 if 1.0 < a else a
-    return np.array(path).reshape(n_steps, 1), np.array([soc])
+
+    def step_on(soc, start, stop):
+        """The SOC after each step from ``start`` to ``stop``."""
+        req = request_w[start:stop, 0].tolist()
+        cpd = charge_per_dt[start:stop, 0].tolist()
+        dpc = dt_per_charge[start:stop, 0].tolist()
+        fac = None if factor is None else factor[start:stop, 0].tolist()
+        out = [0.0] * (stop - start)
+        # min(a, b) and max(a, b) written out as Python evaluates them (min: b if b < a else a; max:
+        # b if b > a else a), a third of the time of the builtin calls.
+        for t in range(stop - start):
+            if soc - soc_min <= 0.0 and req[t] >= 0.0:  # empty, asked for power: held (see _soc_path_one_bus)
+                out[t] = soc
+                continue
+            x = soc if soc > 0.0 else 0.0
+            x = (1.0 if 1.0 < x else x) * intervals
+            i = int(x)
+            i = last if last < i else i
+            j = i + off
+            ocv = lower[j] + rise[j] * (x - i)
+            half_ocv = ocv * 0.5
+            if fac is None:
+                r, inverse_r = r0, inv_r0
+            else:
+                r, inverse_r = r0 * fac[t], inv_r0 / fac[t]
+            k = cpd[t]
+            a = soc - soc_min
+            a = (a if a > 0.0 else 0.0) * k
+            b = half_ocv * inverse_r
+            i_avail = b if b < a else a
+            b = i_avail * (ocv - r * i_avail)
+            d_limit = b if b < max_dis else max_dis
+            room = soc_max - soc
+            room = room if room > 0.0 else 0.0
+            i_room = room * k
+            a = room * per_soc
+            a = max_chg if max_chg < a else a
+            b = i_room * (ocv + r * i_room)
+            c_limit = b if b < a else a
+            a = req[t]
+            b = -c_limit
+            a = b if b > a else a
+            power = d_limit if d_limit < a else a
+            a = half_ocv * half_ocv - r * power
+            current = power / (half_ocv + sqrt(a if a > 0.0 else 0.0))
+            a = soc - current * dpc[t]
+            a = a if a > 0.0 else 0.0
+            soc = 1.0 if 1.0 < a else a
+            out[t] = soc
+        return out
+
+    return step_on

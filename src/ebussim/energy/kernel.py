@@ -612,11 +612,12 @@ _COMPILED = {}  # "module": ebussim.energy.compiled's soc_path, or None when num
 
 
 #: Unset EBUSSIM_KERNEL, a single bus's trace shorter than this runs the numpy twin until the
-#: compiled module is loaded: numba's import and cache load cost about 0.5 s once a process, the
-#: numpy twin's one-bus SOC loop about 1.5 us a step (battery._soc_path_one_bus), so numba pays
-#: from a few hundred thousand steps on (measured, tools/bench_energy.py and
-#: tools/bench_cycle_process.py; the figure is chosen from those, not tuned).
-ONE_BUS_NUMPY_STEPS = 200_000
+#: compiled module is loaded: numba's import and cache load cost about 0.5 s once a process,
+#: while the numpy twin solves one bus's SOC path mostly in chunks (battery._soc_path_one_bus).
+#: Measured, run_trace of one bus on MANHATTAN laps from a fresh process, numpy / compiled:
+#: 200,000 steps 0.25 / 0.60 s, 400,000 0.31 / 0.71 s, 600,000 0.83 / 1.03 s (0.86 / 0.77 s
+#: with the LFP curve of byd_k9). The figure is chosen from those, not tuned.
+ONE_BUS_NUMPY_STEPS = 500_000
 
 
 def kernel_name(n_steps: int | None = None, n_buses: int | None = None) -> str:
