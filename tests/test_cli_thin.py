@@ -150,3 +150,12 @@ def test_write_day_figures_from_a_day_result(tmp_path):
     paths = write_day_figures(result, reserve_soc=0.2)
     assert [p.name for p in paths] == ["soc_b1.png", "soc_b_2.png", "soc_fleet.png"]
     assert all(p.parent == tmp_path / "figures" and p.stat().st_size > 0 for p in paths)
+
+
+def test_the_cli_asks_openblas_for_one_thread_unless_the_user_chose(monkeypatch, capsys):
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    assert cli.main(["--version"]) == 0
+    assert cli.os.environ["OPENBLAS_NUM_THREADS"] == "1"
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "2")
+    assert cli.main(["--version"]) == 0
+    assert cli.os.environ["OPENBLAS_NUM_THREADS"] == "2"

@@ -13,7 +13,6 @@ import math
 import os
 import re
 import sys
-import tempfile
 import time
 import traceback
 import warnings
@@ -157,6 +156,8 @@ def _check_writable(option: str, target: Path, folder: Path) -> None:
     if near.exists() and not near.is_dir():
         raise ParameterError(f"{option} {target}: {near} is a file, not a folder; choose a path in a folder")
     try:
+        import tempfile  # here, not at the top: with shutil, bz2 and lzma it is 5 ms of every command's start
+
         with tempfile.NamedTemporaryFile(dir=near, prefix=".ebussim-write-test-"):
             pass
     except OSError as e:
@@ -1418,6 +1419,8 @@ def _write_log(args, argv, exc: BaseException) -> Path | None:
     name = f"ebussim-{stamp}-{os.getpid()}.log"
     text = (f"ebussim {ebussim.__version__}, python {sys.version.split()[0]}, {time.strftime('%Y-%m-%d %H:%M:%S %z')}\n"
             f"command: ebussim {' '.join(argv)}\n\n" + "".join(traceback.format_exception(type(exc), exc, exc.__traceback__)))
+    import tempfile
+
     places = [d for d in (_log_folder(args), Path(tempfile.gettempdir())) if d is not None]
     for folder in places:
         try:
@@ -1447,6 +1450,11 @@ def main(argv=None) -> int:
     1: an internal failure, its traceback kept in a log file the line names; 130: stopped.
     """
     argv = list(sys.argv[1:] if argv is None else argv)
+    # No command does large linear algebra, and days and sweeps run a process a core: OpenBLAS's
+    # worker threads, started at numpy's import, only cost start-up and exit (about 15 ms a
+    # process, tools/bench_cycle_process.py) and contend for the cores. One thread unless the
+    # user sets it, as dask's workers do (distributed.nanny.pre-spawn-environ).
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     parser = build_parser()
     try:
         args = parser.parse_args(_attach_negative_values(argv, parser))

@@ -11,13 +11,12 @@ import csv
 import re
 import warnings
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from ebussim.errors import TraceError
-from ebussim.userfile import read_text
+from ebussim.userfile import PACKAGE_DATA, read_text
 
 _TIME_COLUMNS = ("time_s", "time", "t", "t_s", "seconds")
 _SPEED_UNITS = {"mps": 1.0, "m_s": 1.0, "ms": 1.0, "kmh": 1 / 3.6, "km_h": 1 / 3.6, "kph": 1 / 3.6, "mph": 0.44704}
@@ -172,12 +171,13 @@ def _read_table(path: Path):
     sep = ";" if ";" in first else ","  # VECTO headers hold commas ("Urban, 13m") inside ;-separated fields
     if sep == "," and '"' not in text:  # a plain numeric table (every field a number): numpy's C parser, 6x the split below
         header = [h.strip() for h in first.split(sep)]
-        try:  # from the file itself (a third of the time of parsing the text again); it skips empty lines as below
-            data = np.loadtxt(path, delimiter=sep, comments=None, ndmin=2, skiprows=skip, encoding="utf-8-sig")
+        try:  # from the file itself (a third of the time of parsing the text again); it skips empty lines as below.
+            # Opened here: numpy's own opener imports gzip, bz2 and lzma for names that end so.
+            with open(path, encoding="utf-8-sig") as f:
+                data = np.loadtxt(f, delimiter=sep, comments=None, ndmin=2, skiprows=skip)
         except (ValueError, UnicodeDecodeError):  # a blank or bad field, a short row: the rows below, whose errors name the line
             data = None
-        # Every non-blank line below the header read (counted in C: a third of the time of listing the lines)
-        if data is not None and data.shape[1] == len(header) and len(data) == _nonblank_lines(text[body_at:]):
+        if data is not None and data.shape[1] == len(header) and _every_line_read(text, body_at, len(data)):
             return header, data
     lines = [ln for ln in text.splitlines() if ln.strip()]
     sep = ";" if ";" in lines[0] else ","  # from the first line as splitlines() cuts it (a file of bare CR line ends)
@@ -212,10 +212,16 @@ def _header_line(text: str):
     return None, n, len(text)
 
 
-def _nonblank_lines(text: str) -> int:
-    """The lines of ``text`` with anything on them (counted in C)."""
+def _every_line_read(text: str, start: int, n_rows: int) -> bool:
+    """Is every line of ``text[start:]`` with anything on it one of the ``n_rows`` rows read?
+
+    Counted in C, a third of the time of listing the lines; the blank lines are searched for
+    only when the count of all lines is off (``n_rows`` can be no more than the non-blank ones).
+    ``start`` is where a line begins.
+    """
     last = text[text.rfind("\n") + 1:]  # the text after the last line end ('' when it ends with one)
-    return text.count("\n") - len(_BLANK_LINE.findall(text)) + (1 if last.strip() else 0)
+    lines = text.count("\n", start) + (1 if last.strip() else 0)
+    return n_rows == lines or n_rows == lines - len(_BLANK_LINE.findall(text, start))
 
 
 def _column(path, header, body, name):
@@ -325,8 +331,7 @@ def read_trace(path, column: str | None = None, grade_file=None, name: str | Non
 
 def cycle_path(filename: str) -> Path:
     """Path of a shipped cycle file."""
-    with resources.as_file(resources.files("ebussim").joinpath("data").joinpath("cycles").joinpath(filename)) as p:
-        return Path(p)
+    return PACKAGE_DATA / "cycles" / filename
 
 
 def load_cycle(name: str) -> Trace:

@@ -10,6 +10,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+#: The package's data folder (the vehicle catalogue, the shipped cycles). ebussim installs
+#: unpacked (a wheel), so these are plain files; ``importlib.resources`` would import zipfile
+#: and threading on the way, about 5 ms of every command's start.
+PACKAGE_DATA = Path(__file__).resolve().parent / "data"
+
 
 def check_readable(path, what: str, error: type[Exception], hint: str = "") -> Path:
     """``path`` as a :class:`Path` if it is an existing regular file, else ``error`` naming it.

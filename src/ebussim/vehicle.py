@@ -13,7 +13,6 @@ import csv
 import io
 import math
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +21,7 @@ from ebussim.constants import AIR_DENSITY_KG_PER_M3, J_PER_KWH
 from ebussim.energy import BusParameters, EfficiencyMap, ocv_table_v
 from ebussim.energy.battery import OCV_SHAPES
 from ebussim.errors import VehicleError
-from ebussim.userfile import read_text
+from ebussim.userfile import PACKAGE_DATA, read_text
 
 # parameter -> (unit, kind, lower bound, upper bound, description). kind: "float", "int" or "str".
 PARAMETERS: dict[str, tuple[str, str, float | None, float | None, str]] = {
@@ -375,23 +374,20 @@ class Catalogue:
         return pd.DataFrame(rows)
 
 
-def _packaged(name):
-    return resources.files("ebussim").joinpath("data").joinpath(name)
+def _packaged(name) -> Path:
+    return PACKAGE_DATA / name
 
 
 def load_catalogue(extra_files=()) -> Catalogue:
     """The shipped catalogue plus any user vehicle files (same CSV format)."""
     defaults: dict[str, dict[str, tuple]] = {}
-    with resources.as_file(_packaged("class_defaults.csv")) as p:
-        for lineno, row in _read_rows(p, ["size_class", "parameter", "value", "unit", "source"]):
-            val = _parse(p, lineno, row["parameter"], row["value"], row["unit"])
-            defaults.setdefault(row["size_class"], {})[row["parameter"]] = (val, row["source"], str(p))
+    p = _packaged("class_defaults.csv")
+    for lineno, row in _read_rows(p, ["size_class", "parameter", "value", "unit", "source"]):
+        val = _parse(p, lineno, row["parameter"], row["value"], row["unit"])
+        defaults.setdefault(row["size_class"], {})[row["parameter"]] = (val, row["source"], str(p))
 
     given: dict[str, dict[str, tuple]] = {}
-    files = []
-    with resources.as_file(_packaged("vehicles.csv")) as p:
-        files.append(Path(p))
-    files += [Path(f) for f in extra_files]
+    files = [_packaged("vehicles.csv")] + [Path(f) for f in extra_files]
     for path in files:
         for lineno, row in _read_rows(path, ["vehicle", "parameter", "value", "unit", "source"]):
             vid = row["vehicle"].strip()

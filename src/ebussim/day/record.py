@@ -161,13 +161,9 @@ def driver_used(driver: str) -> dict:
 
 
 def _vehicle_files() -> dict:
-    from importlib import resources
+    from ebussim.userfile import PACKAGE_DATA
 
-    out = {}
-    for name in ("vehicles.csv", "class_defaults.csv"):
-        with resources.as_file(resources.files("ebussim").joinpath("data").joinpath(name)) as p:
-            out[f"ebussim/data/{name}"] = file_sha256(p)
-    return out
+    return {f"ebussim/data/{name}": file_sha256(PACKAGE_DATA / name) for name in ("vehicles.csv", "class_defaults.csv")}
 
 
 #: The traffic counts' copy, its suffix kept (``.csv`` reads as CSV, anything else as edgeData XML).
