@@ -159,3 +159,11 @@ def test_the_cli_asks_openblas_for_one_thread_unless_the_user_chose(monkeypatch,
     monkeypatch.setenv("OPENBLAS_NUM_THREADS", "2")
     assert cli.main(["--version"]) == 0
     assert cli.os.environ["OPENBLAS_NUM_THREADS"] == "2"
+
+
+def test_the_program_runs_main_then_freezes_the_objects_for_a_quick_exit(monkeypatch):
+    calls = []
+    monkeypatch.setattr(cli, "main", lambda: calls.append("main") or 3)
+    monkeypatch.setattr(cli.gc, "freeze", lambda: calls.append("freeze"))
+    assert cli.entry() == 3
+    assert calls == ["main", "freeze"]

@@ -1,5 +1,5 @@
 import sys
 
-from ebussim.cli import main
+from ebussim.cli import entry
 
-sys.exit(main())
+sys.exit(entry())

@@ -9,6 +9,7 @@ import argparse
 import contextlib
 import dataclasses
 import errno
+import gc
 import math
 import os
 import re
@@ -1441,6 +1442,18 @@ def _internal(args, argv, exc: BaseException, message: str) -> int:
     where = f" (full traceback in {log})" if log and str(log) not in message else ""
     print(f"ebussim: internal error: {_one_line(message).splitlines()[0]}{where}", file=sys.stderr)
     return 1
+
+
+def entry() -> int:
+    """The ``ebussim`` program (the console script, ``python -m ebussim``): :func:`main`, then the
+    process's objects frozen out of the garbage collector, whose passes at the interpreter's exit
+    would walk every object numpy and the command made, about 20 ms of every process (``import
+    numpy`` as a whole process, 20 alternated runs: median 125 ms, 105 ms with ``gc.freeze()``
+    before the exit). Exit handlers and finalizers still run. Not in :func:`main`, which tests
+    and scripts call in a process that goes on."""
+    code = main()
+    gc.freeze()
+    return code
 
 
 def main(argv=None) -> int:
