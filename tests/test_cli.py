@@ -46,6 +46,36 @@ def test_cycle_writes_parquet_and_summary(tmp_path, capsys):
     assert float(summary["mass_kg"]) == pytest.approx(13790 + 40 * 68)
 
 
+def test_cycle_tables_are_what_pandas_writes_and_need_no_pandas(tmp_path):
+    """The per-step table (CSV, Parquet) reads back bit for bit as ``result.steps``, the summary
+    file is byte for byte ``summary.to_frame("value").to_csv()``, and the process writing them
+    never imports pandas."""
+    import subprocess
+    import sys
+
+    import numpy as np
+
+    from ebussim.cycle import CycleResult, run_cycle
+    from ebussim.trace import load_cycle
+    from ebussim.vehicle import get_vehicle
+
+    result = run_cycle(load_cycle("SORT2"), get_vehicle("byd_k9"), ambient_c=-5.0)
+    for name in ("steps.csv", "steps.parquet"):
+        summary = result.write(tmp_path / name)
+        back = pd.read_csv(tmp_path / name, dtype=float) if name.endswith(".csv") else pd.read_parquet(tmp_path / name)
+        assert list(back.columns) == list(result.steps.columns)
+        for col in back:
+            assert np.array_equal(back[col].to_numpy(), result.steps[col].to_numpy(), equal_nan=True), (name, col)
+        assert summary.read_text() == result.summary.to_frame("value").to_csv()
+    odd = CycleResult({"time_s": np.array([1.0])}, {"cycle": "x", "a": np.nan, "b": None, "c": np.float64(2.5), "d": 3, "e": True})
+    assert odd.write(tmp_path / "odd.csv").read_text() == odd.summary.to_frame("value").to_csv()
+    code = ("import sys; from ebussim.cli import main; "
+            f"r = main(['cycle', 'SORT2', '--vehicle', 'byd_k9', '--out', {str(tmp_path / 'p.parquet')!r}]); "
+            "print(r, 'pandas' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.stdout.strip().splitlines()[-1] == "0 False", done.stdout + done.stderr
+
+
 def test_cycle_from_a_user_csv(tmp_path, capsys):
     f = tmp_path / "mine.csv"
     f.write_text("time_s,speed_kmh\n0,0\n10,36\n20,36\n30,0\n")

@@ -314,10 +314,9 @@ def cmd_cycle(args) -> int:
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
     if out:
-        _write_table(result.steps, out, "per-step table")
-        summary_path = out.with_name(out.stem + "_summary.csv")
-        result.summary.to_frame("value").to_csv(summary_path)
-        print(f"\nper-step table ({len(result.steps)} rows) -> {out}; summary -> {summary_path}")
+        with _writing(out):
+            summary_path = result.write(out)
+        print(f"\nper-step table ({len(result.columns['time_s'])} rows) -> {out}; summary -> {summary_path}")
     if args.plot:
         from ebussim.report.cycle_figure import plot_cycle
 

@@ -12,9 +12,11 @@ refused is in ``friction_brake_kwh``, as in the day's series).
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 import numbers
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -69,6 +71,58 @@ class CycleResult:
 
             self._summary = pd.Series(self.summary_values)
         return self._summary
+
+    def write(self, out) -> Path:
+        """The per-step table to ``out`` (``.parquet`` or ``.csv``) and the totals beside it,
+        ``<stem>_summary.csv`` (a row per total, as ``summary.to_frame("value").to_csv``
+        writes it); returns the summary's path.
+
+        Written by pyarrow from :attr:`columns`, without pandas: on a 65,149-step day pandas'
+        import and its CSV writer took 0.32 s and 1.23 s, pyarrow's 0.13 s and 0.16 s (the values
+        read back bit for bit the same; a float with no fraction is written without ``.0``).
+        """
+        import pyarrow as pa
+
+        out = Path(out)
+        suffix = out.suffix.lower()
+        if suffix not in (".parquet", ".csv"):
+            raise ParameterError(f"{out}: use a .parquet or .csv file name for the per-step table")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        table = pa.Table.from_arrays([_arrow_array(v) for v in self.columns.values()], names=list(self.columns))
+        if suffix == ".parquet":
+            import pyarrow.parquet as pq
+
+            pq.write_table(table, out)
+        else:
+            import pyarrow.csv as pa_csv
+
+            pa_csv.write_csv(table, out, pa_csv.WriteOptions(quoting_header="none"))
+        summary_path = out.with_name(out.stem + "_summary.csv")
+        with open(summary_path, "w", newline="", encoding="utf-8") as f:
+            rows = csv.writer(f, lineterminator="\n")
+            rows.writerow(["", "value"])
+            for name, value in self.summary_values.items():
+                rows.writerow([name, _csv_field(value)])
+        return summary_path
+
+
+def _arrow_array(values):
+    """A float64 column as an Arrow array over the same memory. ``pa.array`` would do, but it
+    imports pandas to check whether it was given pandas data (0.3 s)."""
+    import pyarrow as pa
+
+    a = np.asarray(values)
+    if a.dtype != np.float64 or a.ndim != 1:
+        return pa.array(a)
+    a = np.ascontiguousarray(a)
+    return pa.Array.from_buffers(pa.float64(), len(a), [None, pa.py_buffer(a)])
+
+
+def _csv_field(value) -> str:
+    """A total as pandas' CSV writer gives it: str(), and nothing for a missing value."""
+    if value is None or (isinstance(value, numbers.Real) and not isinstance(value, numbers.Integral) and value != value):
+        return ""
+    return str(value)
 
 
 #: Largest headwind taken [m/s]. Chosen: hurricane force starts at 32.7 m/s (Beaufort 12).
