@@ -97,3 +97,13 @@ def test_the_fleet_loop_gives_the_same_bits_as_the_one_bus_path():
     np.testing.assert_array_equal(two[:, 0], one[:, 0])
     np.testing.assert_array_equal(two[:, 1], one[:, 0])
     assert end2[0] == end[0]
+
+
+def test_a_short_path_is_stepped_and_the_same():
+    rng = np.random.default_rng(8)
+    args = request_of("byd_k9", rng, 200, 20.0)
+    stats = {}
+    path, end = battery_module._soc_path_one_bus(np.array([0.6]), *args, stats=stats)
+    ref = stepped(0.6, *args)
+    np.testing.assert_array_equal(path[:, 0], ref[:-1])
+    assert end[0] == ref[-1] and stats == {"solved": 0, "stepped": 200}

@@ -395,6 +395,9 @@ def battery_soc_path(soc_start, request_w, dt_s, c: BatteryConstants, resistance
 _CHUNK_STEPS = (512, 4096, 16384)  # smallest, first, largest chunk
 _STEP_RUN = (64, 8192)  # first, longest stepping run after a chunk failed
 _TRIES, _STALL_AFTER = 12, 3
+# A shorter path is stepped: a try costs about 30 numpy calls of ~1 us, a step ~1 us (the
+# simulation hands the kernel blocks of a few steps).
+_STEP_ALL_BELOW = 256
 
 
 def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: BatteryConstants, factor, stats=None):
@@ -415,6 +418,11 @@ def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: Bat
     path = np.empty((n_steps + 1, 1))
     soc = float(np.asarray(soc_start, dtype=float).reshape(-1)[0])
     path[0, 0] = soc
+    if n_steps < _STEP_ALL_BELOW:
+        path[1:, 0] = _stepper(request_w, charge_per_dt, dt_per_charge, c, factor)(soc, 0, n_steps)
+        if stats is not None:
+            stats.update(solved=0, stepped=n_steps)
+        return path[:n_steps], path[n_steps]
     soc_min = float(np.broadcast_to(np.asarray(c.soc_min, dtype=float), (1,))[0])
     step_on = None
     chunk, run = _CHUNK_STEPS[1], _STEP_RUN[0]
