@@ -357,16 +357,17 @@ def test_all_typed_errors_stay_input_errors():
 
 def test_a_write_failing_without_a_file_name_still_names_the_output(monkeypatch, tmp_path, capsys):
     """pyarrow's OSErrors carry no file name; the command names its output and exits 2."""
-    import pandas as pd
+    import pyarrow.parquet as pq
 
-    def full(self, *a, **k):
+    def full(*a, **k):
         raise OSError(errno.ENOSPC, "IOError: No space left on device")
 
-    monkeypatch.setattr(pd.DataFrame, "to_parquet", full)
-    out = tmp_path / "steps.parquet"
-    assert cli.main(["cycle", "SORT1", "--vehicle", "byd_k9", "--out", str(out)]) == 2
-    err = capsys.readouterr().err
-    assert err == f"ebussim: error: {out}: no space left on the device; free some space or write to another disk\n"
+    monkeypatch.setattr(pq, "write_table", full)  # what CycleResult.write and pandas' to_parquet call
+    for command in ("cycle", "drive"):
+        out = tmp_path / f"{command}.parquet"
+        assert cli.main([command, "SORT1", "--vehicle", "byd_k9", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err == f"ebussim: error: {out}: no space left on the device; free some space or write to another disk\n"
 
 
 def test_an_unknown_vehicle_for_the_day_is_named_as_such():
