@@ -368,9 +368,10 @@ def battery_soc_path(soc_start, request_w, dt_s, c: BatteryConstants, resistance
     (T, N) at once), with the same operations and therefore the same bits as stepping.
     """
     # Speculating on the whole path (guess, evaluate all steps at once, keep the steps that
-    # reproduce the guess) was tried: exact, and 2x faster on a flat OCV far from the limits,
-    # but one bus of a hundred in the CC-CV taper breaks every guess, so it was slower on a
-    # real fleet's day. Plain stepping it is.
+    # reproduce the guess) was tried for fleets: exact, and 2x faster on a flat OCV far from
+    # the limits, but one bus of a hundred in the CC-CV taper breaks every guess, so it was
+    # slower on a real fleet's day. Fleets step; one bus speculates chunk by chunk
+    # (_soc_path_one_bus), where a failed chunk costs that bus alone.
     request_w = np.asarray(request_w, dtype=float)
     n_steps = request_w.shape[0]
     dt = np.broadcast_to(np.asarray(dt_s, dtype=float), request_w.shape)
