@@ -424,7 +424,7 @@ def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: Bat
         if stats is not None:
             stats.update(solved=0, stepped=n_steps)
         return path[:n_steps], path[n_steps]
-    soc_min = float(np.broadcast_to(np.asarray(c.soc_min, dtype=float), (1,))[0])
+    soc_min = _one_bus_value(c.soc_min)
     step_on = None
     chunk, run = _CHUNK_STEPS[1], _STEP_RUN[0]
     pos = solved = 0
@@ -456,7 +456,7 @@ def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: Bat
         step_next = False
         if step_on is None:
             step_on = _stepper(request_w, charge_per_dt, dt_per_charge, c, factor)
-        stepped = step_on(float(path[pos, 0]), pos, min(pos + run, n_steps))
+        stepped = step_on(soc, pos, min(pos + run, n_steps))  # soc is path[pos] here
         path[pos + 1:pos + len(stepped) + 1, 0] = stepped
         pos += len(stepped)
         soc = float(path[pos, 0])
@@ -464,6 +464,11 @@ def _soc_path_one_bus(soc_start, request_w, charge_per_dt, dt_per_charge, c: Bat
     if stats is not None:
         stats.update(solved=solved, stepped=n_steps - solved)
     return path[:n_steps], path[n_steps]
+
+
+def _one_bus_value(a) -> float:
+    """A per-bus battery constant of a one-bus fleet as a float."""
+    return float(np.broadcast_to(np.asarray(a, dtype=float), (1,))[0])
 
 
 def _held_until(request_w, start: int) -> int:
@@ -525,7 +530,7 @@ def _stepper(request_w, charge_per_dt, dt_per_charge, c: BatteryConstants, facto
     rise = table.step_v.tolist()
     intervals = float(table.intervals)
     last = int(table.last_interval)
-    one = lambda a: float(np.broadcast_to(np.asarray(a, dtype=float), (1,))[0])  # noqa: E731  (per-bus constant)
+    one = _one_bus_value
     r0, inv_r0 = one(c.internal_resistance_ohm), one(c.inverse_r)
     soc_min, soc_max = one(c.soc_min), one(c.soc_max)
     max_dis, max_chg, per_soc = one(c.max_discharge_power_w), one(c.max_charge_power_w), one(c.charge_limit_per_soc)
